@@ -1,0 +1,46 @@
+// Writes plot data as CSV and runs common/plot/plot.py (matplotlib) to draw the PNG.
+#include "common/plot.hpp"
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <sstream>
+
+#include "common/error.hpp"
+#include "common/files.hpp"
+#include "common/log.hpp"
+
+namespace jetgroove::common {
+
+namespace {
+std::string quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+}  // namespace
+
+void plot_png(const std::filesystem::path& png, const PlotSpec& spec) {
+  // Data file: header lines "#key=value", then "series,label,style" and "x,y" rows.
+  std::ostringstream os;
+  os.precision(12);
+  os << "#title=" << spec.title << "\n#xlabel=" << spec.xlabel << "\n#ylabel=" << spec.ylabel
+     << "\n#logx=" << spec.logx << "\n#logy=" << spec.logy << "\n";
+  for (const auto& s : spec.series) {
+    os << "@series\t" << s.label << "\t" << s.style << "\n";
+    for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) os << s.x[i] << "," << s.y[i] << "\n";
+  }
+  AtomicPath out(png);
+  const auto data = out.tmp().string() + ".csv";
+  write_file_atomic(data, os.str());
+  const std::string cmd = cat("python3 ", quote(std::string(JETGROOVE_SOURCE_DIR) + "/common/plot/plot.py"), " ",
+                              quote(data), " ", quote(out.tmp().string()), " 2>&1");
+  const int rc = std::system(cmd.c_str());
+  std::filesystem::remove(data);
+  if (rc != 0)
+    throw ExternalToolError(cat(png.string(), ": plotting failed (python3 with matplotlib, Debian package "
+                                "python3-matplotlib; exit status ", WEXITSTATUS(rc), ")"));
+  out.commit();
+}
+
+}  // namespace jetgroove::common

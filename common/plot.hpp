@@ -1,0 +1,25 @@
+// PNG line plots through Debian's python3-matplotlib (common/plot/plot.py): C++ writes the
+// data as CSV, the script draws it. Used by every stage for its diagnostic plots.
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace jetgroove::common {
+
+struct PlotSeries {
+  std::string label;
+  std::vector<double> x, y;
+  std::string style = "-";  // matplotlib format: "-", "--", "o", "o-", ...
+};
+
+struct PlotSpec {
+  std::string title, xlabel, ylabel;
+  bool logx = false, logy = false;
+  std::vector<PlotSeries> series;
+};
+
+// Writes `png` atomically; throws ExternalToolError if python3/matplotlib fails.
+void plot_png(const std::filesystem::path& png, const PlotSpec& spec);
+
+}  // namespace jetgroove::common

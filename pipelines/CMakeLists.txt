@@ -1,0 +1,8 @@
+# pipelines: the command-line front end and the stage runner. Depends on every stage; no physics.
+add_library(pipelines STATIC args.cpp case_file.cpp cli.cpp runner.cpp stages.cpp)
+target_link_libraries(pipelines PUBLIC common)
+jetgroove_target_defaults(pipelines)
+
+add_executable(jetgroove main.cpp)
+target_link_libraries(jetgroove PRIVATE pipelines)
+jetgroove_target_defaults(jetgroove)

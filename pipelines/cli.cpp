@@ -1,0 +1,135 @@
+// Command table, help texts and the error-to-exit-code mapping of the jetgroove binary.
+#include "pipelines/cli.hpp"
+
+#include <cstdio>
+#include <iostream>
+
+#include "common/error.hpp"
+#include "common/log.hpp"
+#include "pipelines/case_file.hpp"
+#include "pipelines/runner.hpp"
+#include "pipelines/stages.hpp"
+
+namespace jetgroove::pipelines {
+
+using common::cat;
+
+namespace {
+
+std::string case_arg(const Args& a, const char* command) {
+  if (a.positional().size() > 1)
+    throw common::ConfigError(cat("jetgroove ", command, ": expected one CASE, got ", a.positional().size(),
+                                  " arguments"));
+  return a.positional().empty() ? std::string("cases/demo") : a.positional()[0];
+}
+
+int cmd_check(const Args& a) {
+  if (a.positional().size() != 1) throw common::ConfigError("jetgroove check: expected one CASE (see --help)");
+  const CaseFile c = load_case(a.positional()[0]);
+  std::printf("%s: OK (case \"%s\", %zu defaults used)\n", c.path.c_str(), c.name.c_str(),
+              c.config.defaults_used().size());
+  if (a.flag("resolved")) std::printf("%s", c.config.resolved_yaml().c_str());
+  return 0;
+}
+
+int cmd_schema(const Args&) {
+  std::printf("%s", common::schema_markdown(case_schema(), "jetgroove case file reference").c_str());
+  return 0;
+}
+
+int cmd_run(const Args& a) {
+  RunOptions o;
+  o.from = a.get("from");
+  o.only = a.get("only");
+  o.force = a.flag("force");
+  o.resume = a.flag("resume");
+  o.jobs = a.get_int("jobs", 2);
+  o.runs_dir = a.get("runs-dir", "runs");
+  return run_case(load_case(case_arg(a, "run")), o);
+}
+
+const std::vector<OptionSpec> kRunOptions = {
+    {"from", "STAGE", "start at this stage (earlier stages must be complete)"},
+    {"only", "STAGE", "run just this stage"},
+    {"force", "", "rerun stages even when their inputs are unchanged"},
+    {"resume", "", "continue an interrupted FDEM run from its last checkpoint"},
+    {"jobs", "N", "concurrent workers within a stage (default 2)"},
+    {"runs-dir", "DIR", "where run directories go (default runs)"},
+};
+
+}  // namespace
+
+const std::vector<Command>& commands() {
+  static const std::vector<Command> c = {
+      {"run", "run the pipeline on a case (default cases/demo)", "jetgroove run [CASE] [options]",
+       "Runs cfd -> coupling -> fdem -> report, each stage in runs/<case>/<stage>/ with its manifest.yaml.\n"
+       "A stage whose inputs are unchanged is skipped.",
+       kRunOptions, cmd_run},
+      {"check", "validate a case file without running it", "jetgroove check CASE [--resolved]",
+       "Reports every problem in the case file as file:line:col: key.path: message; exit status 1 if any.",
+       {{"resolved", "", "also print the resolved configuration with every default filled in"}}, cmd_check},
+      {"schema", "print the case-file key reference (Markdown)", "jetgroove schema",
+       "Generated from the same declarations the parser uses.", {}, cmd_schema},
+  };
+  return c;
+}
+
+namespace {
+
+void print_overview() {
+  std::printf("jetgroove %s: water-jet grooving of granite, OpenFOAM jet -> boundary table -> FDEM rock\n\n"
+              "usage: jetgroove [--verbose|--quiet] <command> [arguments]\n\ncommands:\n",
+              JETGROOVE_VERSION);
+  for (const auto& c : commands()) std::printf("  %-10s %s\n", c.name.c_str(), c.summary.c_str());
+  std::printf("\n'jetgroove <command> --help' describes a command.\n"
+              "exit status: 0 success, 1 bad input, 2 numerical or external-tool failure, 3 internal error\n");
+}
+
+void print_help(const Command& c) {
+  std::printf("usage: %s\n\n%s\n", c.usage.c_str(), c.details.c_str());
+  if (!c.options.empty()) std::printf("\noptions:\n");
+  for (const auto& o : c.options) {
+    const std::string lhs = "--" + o.name + (o.value_name.empty() ? "" : " " + o.value_name);
+    std::printf("  %-18s %s\n", lhs.c_str(), o.help.c_str());
+  }
+}
+
+int dispatch(std::vector<std::string> argv) {
+  while (!argv.empty() && (argv[0] == "--verbose" || argv[0] == "--quiet")) {
+    common::set_log_level(argv[0] == "--verbose" ? common::LogLevel::Debug : common::LogLevel::Warn);
+    argv.erase(argv.begin());
+  }
+  if (argv.empty() || argv[0] == "--help" || argv[0] == "-h" || argv[0] == "help") {
+    print_overview();
+    return argv.empty() ? 1 : 0;
+  }
+  for (const auto& c : commands()) {
+    if (c.name != argv[0]) continue;
+    std::vector<std::string> rest(argv.begin() + 1, argv.end());
+    for (const auto& r : rest)
+      if (r == "--help" || r == "-h") return print_help(c), 0;
+    return c.run(Args(c.name, rest, c.options));
+  }
+  std::vector<std::string> names;
+  for (const auto& c : commands()) names.push_back(c.name);
+  const std::string near = common::closest_match(argv[0], names);
+  throw common::ConfigError(cat("unknown command \"", argv[0], "\"",
+                                near.empty() ? "" : cat(" (did you mean \"", near, "\"?)"),
+                                "; 'jetgroove --help' lists the commands"));
+}
+
+}  // namespace
+
+int run_cli(int argc, char** argv) {
+  try {
+    return dispatch(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const common::Error& e) {
+    std::fprintf(stderr, "jetgroove: %s:\n%s\n", e.kind(), e.what());
+    return static_cast<int>(e.exit_code());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "jetgroove: internal error: %s\n", e.what());
+    return static_cast<int>(common::ExitCode::Internal);
+  }
+}
+
+}  // namespace jetgroove::pipelines

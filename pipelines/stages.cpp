@@ -1,0 +1,28 @@
+// Stage registry. A stage without an implementation says so instead of pretending.
+#include "pipelines/stages.hpp"
+
+#include "common/error.hpp"
+#include "common/log.hpp"
+
+namespace jetgroove::pipelines {
+
+const std::vector<Stage>& stages() {
+  static const std::vector<Stage> s = {
+      {"cfd", "OpenFOAM jet runs (or an imported profile) -> pressure_profiles.h5", nullptr},
+      {"coupling", "profile fits, standoff decay, time/path -> boundary_table.h5", nullptr},
+      {"fdem", "FDEM granite model under the jet -> crater metrics", nullptr},
+      {"report", "report.md / report.html with plots", nullptr},
+  };
+  return s;
+}
+
+const Stage& find_stage(const std::string& name) {
+  std::string valid;
+  for (const auto& s : stages()) {
+    if (s.name == name) return s;
+    valid += (valid.empty() ? "" : ", ") + s.name;
+  }
+  throw common::ConfigError(common::cat("unknown stage \"", name, "\" (valid stages: ", valid, ")"));
+}
+
+}  // namespace jetgroove::pipelines
