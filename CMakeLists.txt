@@ -16,6 +16,7 @@ list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 
 include(JetgrooveDeps)      # find_package for every dependency, with Debian package names
 include(JetgrooveWarnings)  # jetgroove_target_defaults()
+include(JetgrooveLayering) # allowed edges of the target graph
 
 enable_testing()
 include(GoogleTest)
@@ -35,3 +36,4 @@ if(NOT TARGET fdem_joints AND EXISTS ${PROJECT_SOURCE_DIR}/fdem/joints/CMakeList
   add_subdirectory(fdem/joints)
 endif()
 add_subdirectory(tests)
+jetgroove_check_layering()

@@ -386,7 +386,7 @@ Config Config::parse(const std::string& text, const std::string& file_name, cons
     doc = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError(cat(file_name, ":", e.mark.line + 1, ":", e.mark.column + 1,
-                          ": malformed YAML: ", e.msg));
+                          ": (yaml syntax): malformed YAML: ", e.msg));
   }
   if (doc.IsNull() || (doc.IsScalar() && doc.Scalar().empty()))
     throw ConfigError(cat(file_name, ":1:1: (top level): the file is empty; expected a mapping of blocks (",

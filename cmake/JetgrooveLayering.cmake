@@ -1,0 +1,28 @@
+# The CMake target graph is the architecture (STYLE.md): each jetgroove library may link only
+# the jetgroove libraries listed here. Configure fails on any other (upward or sideways) edge.
+set(JETGROOVE_ALLOWED_common "")
+set(JETGROOVE_ALLOWED_coupling_table common)
+set(JETGROOVE_ALLOWED_pressure_profiles common)
+set(JETGROOVE_ALLOWED_cfd common pressure_profiles)
+set(JETGROOVE_ALLOWED_coupling common coupling_table pressure_profiles)
+set(JETGROOVE_ALLOWED_fdem_joints common)
+set(JETGROOVE_ALLOWED_fdem common coupling_table fdem_joints)
+set(JETGROOVE_LAYERED_TARGETS common coupling_table pressure_profiles cfd coupling fdem_joints fdem)
+
+function(jetgroove_check_layering)
+  set(ours ${JETGROOVE_LAYERED_TARGETS} pipelines)
+  foreach(tgt ${JETGROOVE_LAYERED_TARGETS})
+    if(NOT TARGET ${tgt})
+      continue()
+    endif()
+    get_target_property(libs ${tgt} LINK_LIBRARIES)
+    get_target_property(ilibs ${tgt} INTERFACE_LINK_LIBRARIES)
+    foreach(lib ${libs} ${ilibs})
+      string(REGEX REPLACE "^\\$<LINK_ONLY:(.*)>$" "\\1" lib "${lib}")
+      if(lib IN_LIST ours AND NOT lib IN_LIST JETGROOVE_ALLOWED_${tgt})
+        message(FATAL_ERROR "jetgroove layering: target '${tgt}' must not link '${lib}' "
+                            "(allowed: ${JETGROOVE_ALLOWED_${tgt}}; see cmake/JetgrooveLayering.cmake)")
+      endif()
+    endforeach()
+  endforeach()
+endfunction()

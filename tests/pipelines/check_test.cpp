@@ -1,0 +1,101 @@
+// `jetgroove check` on deliberately broken case files: each gives its expected
+// file:line:col: key.path: message, exit status 1, and no crash.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <yaml-cpp/yaml.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+
+#include "common/error.hpp"
+#include "pipelines/case_file.hpp"
+
+namespace fs = std::filesystem;
+using namespace jetgroove;
+
+namespace {
+
+struct Outcome {
+  int status;
+  std::string output;
+};
+
+Outcome run_binary(const std::string& args) {
+  const std::string cmd = std::string(JETGROOVE_BINARY) + " " + args + " 2>&1";
+  std::FILE* p = ::popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 512> buf{};
+  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
+  const int rc = ::pclose(p);
+  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, out};
+}
+
+const YAML::Node& expectations() {
+  static const YAML::Node n = YAML::LoadFile("tests/config_errors/expected.yaml");
+  return n;
+}
+
+}  // namespace
+
+TEST(ConfigErrors, AtLeastTwelveBrokenFilesAreCatalogued) {
+  int files = 0;
+  for (const auto& e : fs::directory_iterator("tests/config_errors"))
+    if (e.path().extension() == ".yaml" && e.path().filename() != "expected.yaml") {
+      ++files;
+      EXPECT_TRUE(expectations()[e.path().filename().string()])
+          << e.path() << " has no entry in tests/config_errors/expected.yaml";
+    }
+  EXPECT_GE(files, 12);
+}
+
+TEST(ConfigErrors, LibraryReportsEveryExpectedMessage) {
+  for (const auto& kv : expectations()) {
+    const std::string file = "tests/config_errors/" + kv.first.as<std::string>();
+    std::string message;
+    try {
+      pipelines::load_case(file);
+    } catch (const common::ConfigError& e) {
+      message = e.what();
+    }
+    ASSERT_FALSE(message.empty()) << file << " was accepted";
+    for (const auto& expected : kv.second)
+      EXPECT_NE(message.find(file + ":" + expected.as<std::string>()), std::string::npos)
+          << "expected \"" << file << ":" << expected.as<std::string>() << "\"\ngot:\n" << message;
+  }
+}
+
+TEST(ConfigErrors, CheckCommandExitsOneWithLocatedMessages) {
+  for (const auto& kv : expectations()) {
+    const std::string file = "tests/config_errors/" + kv.first.as<std::string>();
+    const Outcome o = run_binary("check " + file);
+    EXPECT_EQ(o.status, 1) << file << "\n" << o.output;
+    EXPECT_NE(o.output.find(file + ":" + kv.second[0].as<std::string>()), std::string::npos) << o.output;
+  }
+}
+
+TEST(CheckCommand, DemoCaseIsValid) {
+  const Outcome o = run_binary("check cases/demo");
+  EXPECT_EQ(o.status, 0) << o.output;
+  EXPECT_NE(o.output.find("OK"), std::string::npos);
+}
+
+TEST(CheckCommand, MissingCaseIsAUserError) {
+  const Outcome o = run_binary("check cases/no-such-case");
+  EXPECT_EQ(o.status, 1);
+  EXPECT_NE(o.output.find("no such case"), std::string::npos) << o.output;
+}
+
+TEST(Cli, UnknownCommandSuggestsTheClosestOne) {
+  const Outcome o = run_binary("chek");
+  EXPECT_EQ(o.status, 1);
+  EXPECT_NE(o.output.find("did you mean \"check\""), std::string::npos) << o.output;
+}
+
+TEST(Cli, EveryCommandHasHelp) {
+  for (const char* c : {"run", "check", "schema"}) {
+    const Outcome o = run_binary(std::string(c) + " --help");
+    EXPECT_EQ(o.status, 0) << c;
+    EXPECT_NE(o.output.find("usage: jetgroove"), std::string::npos) << c << ": " << o.output;
+  }
+}
