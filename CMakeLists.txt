@@ -12,6 +12,7 @@ endif()
 
 option(JETGROOVE_WERROR "Treat warnings as errors (CI)" OFF)
 option(JETGROOVE_SANITIZE "Build with AddressSanitizer + UBSan" OFF)
+option(JETGROOVE_NATIVE "Tune for the build machine (-march=native)" ON)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 
 include(JetgrooveDeps)      # find_package for every dependency, with Debian package names
@@ -23,7 +24,7 @@ include(GoogleTest)
 
 # Layering (STYLE.md): common <- coupling_table <- fdem ; common <- cfd ; common <- coupling;
 # pipelines depends on all. tests/architecture checks these edges.
-foreach(module common coupling/table coupling cfd fdem pipelines)
+foreach(module common coupling/table coupling cfd fdem bench pipelines)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()
@@ -34,6 +35,9 @@ if(NOT TARGET pressure_profiles AND EXISTS ${PROJECT_SOURCE_DIR}/cfd/profiles/CM
 endif()
 if(NOT TARGET fdem_joints AND EXISTS ${PROJECT_SOURCE_DIR}/fdem/joints/CMakeLists.txt)
   add_subdirectory(fdem/joints)
+endif()
+if(NOT TARGET fdem_granite AND EXISTS ${PROJECT_SOURCE_DIR}/fdem/granite/CMakeLists.txt)
+  add_subdirectory(fdem/granite)
 endif()
 add_subdirectory(tests)
 jetgroove_check_layering()

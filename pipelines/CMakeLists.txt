@@ -1,8 +1,11 @@
 # pipelines: the command-line front end and the stage runner. Depends on every stage; no physics.
 add_library(pipelines STATIC args.cpp case_file.cpp cli.cpp runner.cpp stages.cpp)
-target_link_libraries(pipelines PUBLIC common)
+target_link_libraries(pipelines PUBLIC common bench)
 jetgroove_target_defaults(pipelines)
 
 add_executable(jetgroove main.cpp)
 target_link_libraries(jetgroove PRIVATE pipelines)
 jetgroove_target_defaults(jetgroove)
+
+# `ninja bench_run` runs the benchmarks (never part of ctest).
+add_custom_target(bench_run COMMAND jetgroove bench WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} USES_TERMINAL)

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "bench/bench.hpp"
 #include "common/error.hpp"
 #include "common/log.hpp"
 #include "pipelines/case_file.hpp"
@@ -48,6 +49,15 @@ int cmd_run(const Args& a) {
   return run_case(load_case(case_arg(a, "run")), o);
 }
 
+int cmd_bench(const Args& a) {
+  bench::BenchOptions o;
+  o.quick = a.flag("quick");
+  o.filter = a.get("filter");
+  o.out_dir = a.get("out", o.out_dir);
+  bench::run_benchmarks(o);
+  return 0;
+}
+
 const std::vector<OptionSpec> kRunOptions = {
     {"from", "STAGE", "start at this stage (earlier stages must be complete)"},
     {"only", "STAGE", "run just this stage"},
@@ -70,6 +80,13 @@ const std::vector<Command>& commands() {
        {{"resolved", "", "also print the resolved configuration with every default filled in"}}, cmd_check},
       {"schema", "print the case-file key reference (Markdown)", "jetgroove schema",
        "Generated from the same declarations the parser uses.", {}, cmd_schema},
+      {"bench", "run the benchmarks, results to bench/results/", "jetgroove bench [--quick] [--filter NAME]",
+       "Measures kernel throughput against the machine's measured roofline (STREAM triad, peak FMA)\n"
+       "and writes bench/results/<date>-<host>.md and .json.",
+       {{"quick", "", "smaller sizes, for a smoke run"},
+        {"filter", "NAME", "only benchmarks whose name contains NAME"},
+        {"out", "DIR", "results directory (default bench/results)"}},
+       cmd_bench},
   };
   return c;
 }

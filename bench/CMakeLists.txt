@@ -1,0 +1,10 @@
+# bench: `jetgroove bench` benchmarks (not part of ctest). Sees every stage, like pipelines.
+add_library(bench STATIC bench.cpp machine_limits.cpp)
+target_link_libraries(bench PUBLIC common PRIVATE OpenMP::OpenMP_CXX)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
+set(_flags "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bt}}")
+if(JETGROOVE_NATIVE)
+  string(APPEND _flags " -march=native")
+endif()
+target_compile_definitions(bench PRIVATE JETGROOVE_CXX_FLAGS="${_flags}")
+jetgroove_target_defaults(bench)

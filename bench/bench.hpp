@@ -1,0 +1,40 @@
+// `jetgroove bench`: fixed, committed benchmark inputs; each run writes
+// bench/results/<date>-<host>.md and .json with machine, build and revision facts.
+#pragma once
+#include <map>
+#include <string>
+#include <vector>
+
+namespace jetgroove::bench {
+
+struct BenchOptions {
+  std::vector<int> threads = {1, 2};  // thread counts to measure
+  bool quick = false;                 // smaller sizes (for a smoke run)
+  std::string filter;                 // run benchmarks whose name contains this
+  std::string out_dir = "bench/results";
+};
+
+// One measured row; figure keys carry their unit, e.g. "tet_updates_per_s", "time_per_step_s".
+struct BenchRow {
+  std::string benchmark;
+  std::map<std::string, std::string> params;  // e.g. {"threads", "2"}, {"tets", "100000"}
+  std::map<std::string, double> figures;
+};
+
+struct Benchmark {
+  std::string name;
+  std::string description;
+  std::vector<BenchRow> (*run)(const BenchOptions&);
+};
+
+// The closed set of benchmarks, filled in one place (bench.cpp).
+const std::vector<Benchmark>& benchmarks();
+
+// Runs the selected benchmarks and writes the .md and .json results; returns their base path.
+std::string run_benchmarks(const BenchOptions& o);
+
+// Machine limits measured in the same run (machine_limits.cpp).
+double stream_triad_bytes_per_s(int threads, bool quick);  // [B/s]
+double peak_flops(int threads);                            // [flop/s], double-precision FMA
+
+}  // namespace jetgroove::bench
