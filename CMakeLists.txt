@@ -12,6 +12,7 @@ endif()
 
 option(JETGROOVE_WERROR "Treat warnings as errors (CI)" OFF)
 option(JETGROOVE_SANITIZE "Build with AddressSanitizer + UBSan" OFF)
+option(JETGROOVE_FUZZ "Build the libFuzzer targets (clang)" OFF)
 option(JETGROOVE_NATIVE "Tune for the build machine (-march=native)" ON)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 
@@ -40,4 +41,7 @@ if(NOT TARGET fdem_granite AND EXISTS ${PROJECT_SOURCE_DIR}/fdem/granite/CMakeLi
   add_subdirectory(fdem/granite)
 endif()
 add_subdirectory(tests)
+if(JETGROOVE_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 jetgroove_check_layering()

@@ -10,6 +10,7 @@
 #include "pipelines/case_file.hpp"
 #include "pipelines/runner.hpp"
 #include "pipelines/stages.hpp"
+#include "pipelines/sweep.hpp"
 
 namespace jetgroove::pipelines {
 
@@ -58,6 +59,20 @@ int cmd_bench(const Args& a) {
   return 0;
 }
 
+int cmd_sweep(const Args& a) {
+  if (a.positional().size() != 1) throw common::ConfigError("jetgroove sweep: expected one SWEEP.yaml (see --help)");
+  Sweep s = load_sweep(a.positional()[0], a.get("runs-dir", "runs"));
+  expand_sweep(s);
+  const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+  if (a.flag("emit-snakemake")) {
+    emit_snakemake(s, a.get("emit-snakemake"), self);
+    return 0;
+  }
+  run_sweep_local(s, a.get_int("jobs", 1), self);
+  write_comparison(s);
+  return 0;
+}
+
 const std::vector<OptionSpec> kRunOptions = {
     {"from", "STAGE", "start at this stage (earlier stages must be complete)"},
     {"only", "STAGE", "run just this stage"},
@@ -80,6 +95,14 @@ const std::vector<Command>& commands() {
        {{"resolved", "", "also print the resolved configuration with every default filled in"}}, cmd_check},
       {"schema", "print the case-file key reference (Markdown)", "jetgroove schema",
        "Generated from the same declarations the parser uses.", {}, cmd_schema},
+      {"sweep", "run a parameter grid over a base case", "jetgroove sweep SWEEP.yaml [options]",
+       "Expands the grid into runs/<sweep>/cases/<variant>/case.yaml, runs them (cached stages are\n"
+       "shared) and writes runs/<sweep>/comparison.{csv,md,png}. With --emit-snakemake DIR it writes\n"
+       "DIR/Snakefile instead, whose rules call the stage commands (snakemake --cores 2 runs it).",
+       {{"jobs", "N", "concurrent runs (default 1)"},
+        {"emit-snakemake", "DIR", "write a Snakemake workflow to DIR instead of running"},
+        {"runs-dir", "DIR", "where run directories go (default runs)"}},
+       cmd_sweep},
       {"bench", "run the benchmarks, results to bench/results/", "jetgroove bench [--quick] [--filter NAME]",
        "Measures kernel throughput against the machine's measured roofline (STREAM triad, peak FMA)\n"
        "and writes bench/results/<date>-<host>.md and .json.",

@@ -1,0 +1,44 @@
+// `jetgroove sweep`: a parameter grid over a base case, run by a local worker pool or emitted
+// as a Snakemake workflow; a comparison table (CSV, Markdown) and plot of the final metrics.
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "common/config.hpp"
+
+namespace jetgroove::pipelines {
+
+struct SweepParameter {
+  std::string key;                  // dotted case-file key path, e.g. "granite.di"
+  std::vector<std::string> values;  // YAML scalars substituted verbatim
+};
+
+struct SweepVariant {
+  std::string name;                                        // e.g. "di-0.2_seed-1"
+  std::vector<std::pair<std::string, std::string>> values; // key -> value
+  std::filesystem::path case_file;                         // generated case.yaml
+};
+
+struct Sweep {
+  std::string name;
+  std::filesystem::path file, base_case;
+  std::vector<SweepParameter> parameters;
+  std::vector<std::string> metrics;  // crater.yaml keys to tabulate (empty = all)
+  std::filesystem::path runs_dir = "runs";
+  std::vector<SweepVariant> variants;  // filled by expand_sweep
+};
+
+common::KeySpec sweep_schema();
+Sweep load_sweep(const std::filesystem::path& file, const std::filesystem::path& runs_dir);
+// Writes one case file per grid point under runs/<sweep>/cases/<variant>/case.yaml, each
+// validated against the case schema (a bad key path or value is reported against the sweep file).
+void expand_sweep(Sweep& s);
+// Runs every variant with `jetgroove run` in at most `jobs` concurrent processes.
+void run_sweep_local(const Sweep& s, int jobs, const std::string& jetgroove_binary);
+// Emits DIR/Snakefile whose rules call the stage commands; `snakemake --cores N` runs it.
+void emit_snakemake(const Sweep& s, const std::filesystem::path& dir, const std::string& jetgroove_binary);
+// Reads each variant's crater.yaml and writes runs/<sweep>/comparison.{csv,md} and a plot.
+void write_comparison(const Sweep& s);
+
+}  // namespace jetgroove::pipelines

@@ -1,0 +1,10 @@
+case:
+  description: broken on purpose
+nozzle:
+  diameter: 1 MPa
+  bore_length: 2 mm
+  chamber_pressure: 240 MPa
+  back_pressure: 20 MPa
+fluid:
+  density: 1007 kg/m3
+  viscosity: 1.0e-3 Pa.s
