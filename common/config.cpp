@@ -493,6 +493,14 @@ std::string Config::resolved_yaml() const {
   return std::string(out.c_str()) + "\n";
 }
 
+std::string Config::resolved_yaml(const std::string& block) const {
+  const auto it = root_.members.find(block);
+  if (it == root_.members.end() || !it->second.present) return "";
+  YAML::Emitter out;
+  emit(out, it->second);
+  return std::string(out.c_str()) + "\n";
+}
+
 std::vector<std::string> Config::defaults_used() const {
   std::vector<std::string> out;
   collect_defaults(root_, out);

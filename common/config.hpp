@@ -117,6 +117,8 @@ public:
   const std::string& file() const { return file_; }
   // The resolved configuration as YAML, every default filled in (marked "# default").
   std::string resolved_yaml() const;
+  // The same for one top-level block ("" if the case has no such block).
+  std::string resolved_yaml(const std::string& block) const;
   // Dotted paths of every key that took its default.
   std::vector<std::string> defaults_used() const;
 

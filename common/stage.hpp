@@ -17,6 +17,11 @@ struct StageContext {
   bool resume = false;                // continue from the last checkpoint (--resume)
 
   std::filesystem::path stage_dir(const std::string& stage) const { return run_dir / stage; }
+  // File paths in a case file are relative to the case file's directory.
+  std::filesystem::path input_path(const std::string& value) const {
+    const std::filesystem::path p(value);
+    return p.is_absolute() ? p : case_file.parent_path() / p;
+  }
 };
 
 }  // namespace jetgroove::common

@@ -1,18 +1,24 @@
-// Runs the selected stages in order, each in runs/<case>/<stage>/, and times them.
+// Runs the selected stages in order, each in runs/<case>/<stage>/; skips a stage whose inputs
+// are unchanged and restores shareable stages (cfd, coupling) from runs/.cache/ by input hash.
 #include "pipelines/runner.hpp"
 
 #include <chrono>
+#include <sstream>
 
 #include "common/error.hpp"
+#include "common/files.hpp"
 #include "common/log.hpp"
+#include "common/manifest.hpp"
 #include "common/progress.hpp"
 #include "pipelines/stages.hpp"
 
 namespace jetgroove::pipelines {
 
+namespace fs = std::filesystem;
 using common::cat;
 
 namespace {
+
 std::vector<const Stage*> selected(const RunOptions& o) {
   if (!o.only.empty()) return {&find_stage(o.only)};
   std::vector<const Stage*> out;
@@ -24,6 +30,72 @@ std::vector<const Stage*> selected(const RunOptions& o) {
   }
   return out;
 }
+
+// Value of a dotted key if present and a string, else "".
+std::string string_at(const common::ConfigView& root, const std::string& dotted) {
+  const auto dot = dotted.find('.');
+  const std::string block = dotted.substr(0, dot), key = dotted.substr(dot + 1);
+  if (!root.self().members.count(block) || !root.has(block)) return "";
+  const auto b = root.map(block);
+  if (!b.self().members.count(key) || !b.has(key)) return "";
+  return b.value(key).text;
+}
+
+// What decides a stage's result: its case blocks, upstream files and referenced files.
+std::string stage_inputs(const Stage& s, const common::StageContext& ctx) {
+  std::ostringstream os;
+  os << "stage " << s.name << "\n";
+  for (const auto& b : s.blocks) os << "[" << b << "]\n" << ctx.config->resolved_yaml(b);
+  for (const auto& in : s.inputs) {
+    const fs::path p = ctx.run_dir / in;
+    os << in << " " << (fs::exists(p) ? common::sha256_file(p) : "missing") << "\n";
+  }
+  for (const auto& k : s.file_keys) {
+    const std::string v = string_at(ctx.config->root(), k);
+    if (!v.empty()) os << k << " " << common::sha256_file(ctx.input_path(v)) << "\n";
+  }
+  return os.str();
+}
+
+bool up_to_date(const fs::path& dir, const std::string& key) {
+  const fs::path marker = dir / "inputs.sha256";
+  if (!fs::exists(marker) || !fs::exists(dir / "manifest.yaml")) return false;
+  const std::string text = common::read_file(marker);
+  return text.rfind(key, 0) == 0;
+}
+
+void copy_tree(const fs::path& from, const fs::path& to) {
+  fs::create_directories(to);
+  fs::copy(from, to, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+}
+
+void run_one(const Stage& s, const common::StageContext& ctx, const fs::path& cache_root, bool force) {
+  const fs::path dir = ctx.stage_dir(s.name);
+  const std::string inputs = stage_inputs(s, ctx);
+  const std::string key = common::sha256_hex(inputs);
+  if (!force && up_to_date(dir, key)) {
+    common::log_info("run") << "stage " << s.name << ": inputs unchanged, skipped (--force reruns it)";
+    return;
+  }
+  const fs::path cached = cache_root / s.name / key;
+  if (!force && s.shared_cache && fs::exists(cached / "inputs.sha256")) {
+    fs::remove_all(dir);
+    copy_tree(cached, dir);
+    common::log_info("run") << "stage " << s.name << ": same inputs as a cached run, reused " << cached.string();
+    return;
+  }
+  fs::remove(dir / "inputs.sha256");  // an interrupted rerun must not look complete
+  const auto t0 = std::chrono::steady_clock::now();
+  common::log_info("run") << "stage " << s.name << ": " << s.summary;
+  s.run(ctx);
+  if (!fs::exists(dir / s.output))
+    throw common::InternalError(cat("stage ", s.name, " finished without writing ", (dir / s.output).string()));
+  common::write_file_atomic(dir / "inputs.sha256", key + "\n" + inputs);
+  if (s.shared_cache) copy_tree(dir, cached);
+  const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  common::log_info("run") << "stage " << s.name << " done in " << common::format_duration(dt);
+}
+
 }  // namespace
 
 int run_case(const CaseFile& c, const RunOptions& o) {
@@ -37,18 +109,18 @@ int run_case(const CaseFile& c, const RunOptions& o) {
   common::StageContext ctx;
   ctx.case_name = c.name;
   ctx.case_file = c.path;
-  ctx.run_dir = std::filesystem::path(o.runs_dir) / c.name;
+  ctx.run_dir = fs::path(o.runs_dir) / c.name;
   ctx.config = &c.config;
   ctx.jobs = o.jobs;
   ctx.force = o.force;
   ctx.resume = o.resume;
-  for (const Stage* s : todo) {
-    const auto t0 = std::chrono::steady_clock::now();
-    common::log_info("run") << "stage " << s->name << ": " << s->summary;
-    s->run(ctx);
-    const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    common::log_info("run") << "stage " << s->name << " done in " << common::format_duration(dt);
+  for (const auto& s : stages()) {  // stages before the selection must already be complete
+    if (&s == todo.front()) break;
+    if (!fs::exists(ctx.stage_dir(s.name) / "inputs.sha256"))
+      throw common::ConfigError(cat("case ", c.name, ": stage ", s.name, " has not completed in ",
+                                    ctx.stage_dir(s.name).string(), "; run it first (or drop --from/--only)"));
   }
+  for (const Stage* s : todo) run_one(*s, ctx, fs::path(o.runs_dir) / ".cache", o.force);
   common::log_info("run") << "results in " << ctx.run_dir.string();
   return 0;
 }

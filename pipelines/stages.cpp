@@ -8,10 +8,15 @@ namespace jetgroove::pipelines {
 
 const std::vector<Stage>& stages() {
   static const std::vector<Stage> s = {
-      {"cfd", "OpenFOAM jet runs (or an imported profile) -> pressure_profiles.h5", nullptr},
-      {"coupling", "profile fits, standoff decay, time/path -> boundary_table.h5", nullptr},
-      {"fdem", "FDEM granite model under the jet -> crater metrics", nullptr},
-      {"report", "report.md / report.html with plots", nullptr},
+      {"cfd", "OpenFOAM jet runs (or an imported profile) -> pressure_profiles.h5",
+       {"nozzle", "fluid", "cfd"}, {}, {"cfd.import_file"}, "pressure_profiles.h5", true, nullptr},
+      {"coupling", "profile fits, standoff decay, time/path -> boundary_table.h5",
+       {"nozzle", "fluid", "coupling"}, {"cfd/pressure_profiles.h5"}, {}, "boundary_table.h5", true, nullptr},
+      {"fdem", "FDEM granite model under the jet -> crater metrics",
+       {"fdem", "granite"}, {"coupling/boundary_table.h5"}, {"granite.material_file"}, "crater.yaml", false, nullptr},
+      {"report", "report.md / report.html with plots",
+       {"case"}, {"cfd/manifest.yaml", "coupling/manifest.yaml", "fdem/manifest.yaml"}, {}, "report.html", false,
+       nullptr},
   };
   return s;
 }

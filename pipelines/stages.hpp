@@ -8,9 +8,14 @@
 namespace jetgroove::pipelines {
 
 struct Stage {
-  std::string name;                                // directory name under runs/<case>/
+  std::string name;                          // directory name under runs/<case>/
   std::string summary;
-  void (*run)(const common::StageContext&);        // nullptr: not available in this build
+  std::vector<std::string> blocks;           // case-file blocks whose values decide the result
+  std::vector<std::string> inputs;           // upstream files, relative to runs/<case>/
+  std::vector<std::string> file_keys;        // dotted keys naming further input files
+  std::string output;                        // the stage's main output, relative to its directory
+  bool shared_cache = false;                 // reuse results across cases (runs/.cache/<stage>/<key>/)
+  void (*run)(const common::StageContext&);  // nullptr: not available in this build
 };
 
 const std::vector<Stage>& stages();
