@@ -25,21 +25,22 @@ include(GoogleTest)
 
 # Layering (STYLE.md): common <- coupling_table <- fdem ; common <- cfd ; common <- coupling;
 # pipelines depends on all. tests/architecture checks these edges.
+set(JETGROOVE_SKIP "" CACHE STRING "Module folders to leave out (development only)")
 foreach(module common coupling/table coupling cfd fdem bench pipelines)
-  if(EXISTS ${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt AND NOT module IN_LIST JETGROOVE_SKIP)
     add_subdirectory(${module})
   endif()
 endforeach()
-# Contract/kernel sub-libraries, unless their parent module already added them.
-if(NOT TARGET pressure_profiles AND EXISTS ${PROJECT_SOURCE_DIR}/cfd/profiles/CMakeLists.txt)
-  add_subdirectory(cfd/profiles)
-endif()
-if(NOT TARGET fdem_joints AND EXISTS ${PROJECT_SOURCE_DIR}/fdem/joints/CMakeLists.txt)
-  add_subdirectory(fdem/joints)
-endif()
-if(NOT TARGET fdem_granite AND EXISTS ${PROJECT_SOURCE_DIR}/fdem/granite/CMakeLists.txt)
-  add_subdirectory(fdem/granite)
-endif()
+# Contract/kernel sub-libraries (folder, target), unless their parent module already added them.
+foreach(pair "cfd/profiles:pressure_profiles" "fdem/joints:fdem_joints" "fdem/fracture:fdem_fracture"
+             "fdem/granite:fdem_granite")
+  string(REPLACE ":" ";" pair "${pair}")
+  list(GET pair 0 dir)
+  list(GET pair 1 tgt)
+  if(NOT TARGET ${tgt} AND EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt AND NOT dir IN_LIST JETGROOVE_SKIP)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
 add_subdirectory(tests)
 if(JETGROOVE_FUZZ)
   add_subdirectory(tests/fuzz)
