@@ -3,7 +3,9 @@
 
 #include "common/error.hpp"
 #include "common/log.hpp"
+#include "cfd/cfd_settings.hpp"
 #include "common/nozzle.hpp"
+#include "coupling/coupling_settings.hpp"
 
 namespace jetgroove::pipelines {
 
@@ -17,6 +19,8 @@ common::KeySpec case_schema() {
                          KeySpec::string("description", "one line saying what the case is for")}));
   root.add(common::nozzle_schema());
   root.add(common::fluid_schema());
+  root.add(cfd::cfd_schema());
+  root.add(coupling::coupling_schema());
   return root;
 }
 
@@ -35,7 +39,10 @@ CaseFile load_case(const std::string& arg) {
   const auto root = c.config.root();
   const auto block = root.map("case");
   c.name = block.has("name") ? block.string("name") : fs::absolute(c.path).parent_path().filename().string();
-  common::parse_nozzle(root);
+  // Each stage's own cross-field checks, so `check` finds what a run would.
+  const common::NozzleSetting nozzle = common::parse_nozzle(root);
+  cfd::parse_cfd_settings(root.map("cfd"));
+  coupling::parse_coupling_settings(root.map("coupling"), nozzle);
   return c;
 }
 

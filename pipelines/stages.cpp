@@ -1,7 +1,9 @@
 // Stage registry. A stage without an implementation says so instead of pretending.
 #include "pipelines/stages.hpp"
 
+#include "cfd/cfd_stage.hpp"
 #include "common/error.hpp"
+#include "coupling/coupling_stage.hpp"
 #include "common/log.hpp"
 
 namespace jetgroove::pipelines {
@@ -9,9 +11,9 @@ namespace jetgroove::pipelines {
 const std::vector<Stage>& stages() {
   static const std::vector<Stage> s = {
       {"cfd", "OpenFOAM jet runs (or an imported profile) -> pressure_profiles.h5",
-       {"nozzle", "fluid", "cfd"}, {}, {"cfd.import_file"}, "pressure_profiles.h5", true, nullptr},
+       {"nozzle", "fluid", "cfd"}, {}, {"cfd.import_file"}, "pressure_profiles.h5", true, cfd::run_stage},
       {"coupling", "profile fits, standoff decay, time/path -> boundary_table.h5",
-       {"nozzle", "fluid", "coupling"}, {"cfd/pressure_profiles.h5"}, {}, "boundary_table.h5", true, nullptr},
+       {"nozzle", "fluid", "coupling"}, {"cfd/pressure_profiles.h5"}, {}, "boundary_table.h5", true, coupling::run_stage},
       {"fdem", "FDEM granite model under the jet -> crater metrics",
        {"fdem", "granite"}, {"coupling/boundary_table.h5"}, {"granite.material_file"}, "crater.yaml", false, nullptr},
       {"report", "report.md / report.html with plots",

@@ -11,3 +11,13 @@ nozzle:
 fluid:
   density: 1007 kg/m3
   viscosity: 1.0e-3 Pa.s
+
+cfd:
+  source: openfoam
+  standoffs: [3 mm, 6 mm]
+  mesh: {level: coarse}
+
+coupling:
+  standoff: 3 mm
+  shape: quadratic
+  path: {kind: fixed}

@@ -15,6 +15,8 @@ ALLOWED = {
     "cfd": {"common", "cfd", "cfd/profiles"},
     "coupling": {"common", "coupling", "coupling/table", "cfd/profiles"},
     "fdem/joints": {"common", "fdem/joints"},
+    "fdem/fracture": {"common", "fdem/fracture"},
+    "fdem/granite": {"common", "fdem/granite", "fdem/joints"},
     "fdem": {"common", "fdem", "fdem/joints", "coupling/table"},
 }
 MODULES = sorted(ALLOWED, key=len, reverse=True)

@@ -1,0 +1,288 @@
+// Running one OpenFOAM case: meshing programs, the watched solver, failure diagnosis.
+#include "cfd/case_runner.hpp"
+
+#include <csignal>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "cfd/extraction.hpp"
+#include "cfd/raw_surface.hpp"
+#include "cfd/subprocess.hpp"
+#include "common/error.hpp"
+#include "common/files.hpp"
+#include "common/log.hpp"
+
+namespace jetgroove::cfd {
+namespace fs = std::filesystem;
+using common::cat;
+using common::ExternalToolError;
+
+namespace {
+
+// Reads what was appended to a growing file since the last call.
+class FileTail {
+public:
+  explicit FileTail(fs::path p) : path_(std::move(p)) {}
+  std::string read_new() {
+    std::ifstream in(path_, std::ios::binary);
+    if (!in) return "";
+    in.seekg(0, std::ios::end);
+    const std::streamoff end = in.tellg();
+    if (end <= pos_) return "";
+    in.seekg(pos_);
+    std::string s(static_cast<std::size_t>(end - pos_), '\0');
+    in.read(s.data(), static_cast<std::streamsize>(s.size()));
+    pos_ = end;
+    return s;
+  }
+
+private:
+  fs::path path_;
+  std::streamoff pos_ = 0;
+};
+
+ProcessSpec program(const fs::path& case_dir, const CfdSettings& s, const std::string& name) {
+  ProcessSpec p;
+  p.argv = {(fs::path(s.openfoam_bin_dir) / name).string()};
+  p.cwd = case_dir;
+  p.log = case_dir / ("log." + name);
+  p.env = {{"WM_PROJECT_DIR", s.openfoam_dir}};
+  return p;
+}
+
+void require_openfoam(const CfdSettings& s) {
+  for (const char* prog : {"blockMesh", "extrudeMesh", "checkMesh", "simpleFoam"}) {
+    const fs::path p = fs::path(s.openfoam_bin_dir) / prog;
+    if (!fs::exists(p))
+      throw ExternalToolError(cat("OpenFOAM not found: ", p.string(), " does not exist (Debian: apt-get install openfoam;"
+                                  " or set cfd.openfoam_bin_dir)"));
+  }
+  if (!fs::exists(fs::path(s.openfoam_dir) / "etc" / "controlDict"))
+    throw ExternalToolError(cat("OpenFOAM not found: ", s.openfoam_dir, "/etc/controlDict does not exist (set cfd.openfoam_dir"
+                                " to the WM_PROJECT_DIR of the installation)"));
+}
+
+void run_step(const fs::path& case_dir, const CfdSettings& s, const std::string& name, CaseResult& out) {
+  const ProcessSpec spec = program(case_dir, s, name);
+  const ProcessResult r = run_process(spec);
+  out.program_wall_s[name] = r.wall_s;
+  out.program_cpu_s[name] = r.cpu_s;
+  if (!r.ok())
+    throw ExternalToolError(cat(name, " failed (", r.describe(), ") in ", case_dir.string(), "; end of ", spec.log.string(),
+                                ":\n", tail_file(spec.log.string(), 25)));
+}
+
+// checkMesh exits 0 even when checks fail: read its verdict.
+long long check_mesh(const fs::path& case_dir, const CfdSettings& s, CaseResult& out) {
+  run_step(case_dir, s, "checkMesh", out);
+  const fs::path log = case_dir / "log.checkMesh";
+  const std::string text = common::read_file(log);
+  static const std::regex failed("Failed ([0-9]+) mesh checks");
+  std::smatch m;
+  if (std::regex_search(text, m, failed) || text.find("Mesh OK.") == std::string::npos)
+    throw ExternalToolError(cat("checkMesh: mesh check failed for ", case_dir.string(), " (", log.string(), "):\n",
+                                tail_file(log.string(), 40)));
+  static const std::regex cells("cells: +([0-9]+)");
+  return std::regex_search(text, m, cells) ? std::stoll(m[1]) : 0;
+}
+
+}  // namespace
+
+std::string openfoam_version_from_log(const fs::path& log) {
+  std::ifstream in(log);
+  static const std::regex build("Build +: +OPENFOAM=([0-9]+)( patch=([0-9]+))?");
+  std::smatch m;
+  for (std::string l; std::getline(in, l);)
+    if (std::regex_search(l, m, build)) return cat("v", m[1].str(), m[3].matched ? " patch " + m[3].str() : "");
+  return "unknown";
+}
+
+Profile extract_case(const fs::path& case_dir, const common::NozzleSetting& n, const MeshPlan& plan) {
+  const fs::path pp = case_dir / "postProcessing";
+  const fs::path target = latest_time_dir(pp / "targetPressure"), exit = latest_time_dir(pp / "exitPlane");
+  const RawSurface wall = read_raw_surface(target / "p_target.raw");
+  const WallProfile w = wall_profile(wall, n.density, n.back_pressure, plan.wedge_angle, plan.nozzle_radius);
+  const ExitFlow f =
+      exit_flow(read_raw_surface(exit / "U_exit.raw"), read_raw_surface(exit / "p_exit.raw"), n.density, plan.nozzle_radius,
+                plan.n_core_r);
+  Profile pr;
+  pr.standoff = plan.standoff;
+  pr.r = w.r;
+  pr.p = w.p;
+  pr.force = force_integral(pr.r, pr.p, n.back_pressure);
+  pr.cell_count = plan.cell_count();
+  pr.exit_velocity = f.bulk_velocity;
+  pr.mass_flow = f.mass_flow;
+  pr.momentum_flux = f.momentum_flux;
+  pr.cd = f.mass_flow / (n.density * n.exit_area() * n.ideal_velocity());
+  pr.cv = f.momentum_velocity / n.ideal_velocity();
+  return pr;
+}
+
+namespace {
+
+// Watches simpleFoam while it runs: feeds the residual log and the stagnation probe,
+// decides convergence (stop with SIGUSR1) and divergence (stop with SIGTERM).
+class SolverWatch {
+public:
+  SolverWatch(const fs::path& case_dir, const common::NozzleSetting& n, const CfdSettings& s, const CaseProgressFn& progress)
+      : log_(case_dir / "log.simpleFoam"), probe_(case_dir / "postProcessing" / "stagnation" / "0" / "p"), s_(s),
+        p_ref_(n.driving_pressure() / n.density), progress_(progress) {}
+
+  void poll(int pid) {
+    residuals.feed(log_.read_new());
+    read_probe();
+    if (!diverged.empty() || stop_sent_) return;
+    diverged = divergence();
+    if (!diverged.empty()) {
+      ::kill(pid, SIGTERM);
+      return;
+    }
+    if (converged()) {
+      ::kill(pid, SIGUSR1);  // stopAtWriteNowSignal: write this iteration and exit
+      stop_sent_ = true;
+    }
+    report();
+  }
+  void finish() { residuals.feed(log_.read_new()); }
+
+  ResidualLog residuals;
+  std::string diverged;  // reason, "" if not
+  bool stop_sent() const { return stop_sent_; }
+
+private:
+  void read_probe() {
+    std::istringstream in(pending_ + probe_.read_new());
+    pending_.clear();
+    for (std::string l; std::getline(in, l);) {
+      if (in.eof()) {  // incomplete last line: keep for the next poll
+        pending_ = l;
+        break;
+      }
+      if (l.empty() || l[0] == '#') continue;
+      double it = 0, v = 0;
+      if (std::sscanf(l.c_str(), "%lf %lf", &it, &v) == 2) probe_values_.push_back(v);
+    }
+  }
+
+  std::string divergence() const {
+    if (residuals.saw_nan()) return "a non-finite value (NaN/inf) in the solver output";
+    if (residuals.saw_fatal()) return "a fatal error in the solver output";
+    for (const auto& [field, h] : residuals.history())
+      for (double v : h)
+        if (v > s_.blowup_residual) return cat("the ", field, " residual blew up to ", v);
+    if (!probe_values_.empty() && std::abs(probe_values_.back()) > 100 * p_ref_)
+      return cat("the stagnation pressure blew up to ", probe_values_.back(), " m2/s2 (dP/rho = ", p_ref_, ")");
+    return "";
+  }
+
+  bool below_targets(std::size_t i) const {
+    const auto& h = residuals.history();
+    for (const auto& [field, v] : h) {
+      if (field == "Uz" || i >= v.size()) continue;  // Uz: noise on a zero field of the wedge
+      const double target = field == "p" ? s_.residuals.p : (field == "Ux" || field == "Uy") ? s_.residuals.u
+                                                                                               : s_.residuals.turbulence;
+      if (!(v[i] <= target)) return false;
+    }
+    return !h.empty();
+  }
+
+  bool converged() const {
+    const int complete = residuals.iterations() - 1;  // the last iteration may be half-written
+    const int w = s_.converged_window;
+    if (complete < w || static_cast<int>(probe_values_.size()) < w) return false;
+    for (int i = complete - w; i < complete; ++i)
+      if (!below_targets(static_cast<std::size_t>(i))) return false;
+    double lo = probe_values_.back(), hi = lo;
+    for (std::size_t i = probe_values_.size() - w; i < probe_values_.size(); ++i)
+      lo = std::min(lo, probe_values_[i]), hi = std::max(hi, probe_values_[i]);
+    return (hi - lo) <= s_.stagnation_tolerance * p_ref_;
+  }
+
+  void report() {
+    if (!progress_) return;
+    CaseProgress cp{"simpleFoam", residuals.last_iteration(), ""};
+    for (const char* f : {"p", "Ux", "Uy", "k", "omega", "epsilon"}) {
+      const double v = residuals.last(f);
+      if (!std::isnan(v)) cp.residuals += cat(cp.residuals.empty() ? "" : " ", f, " ", std::to_string(v).substr(0, 8));
+    }
+    progress_(cp);
+  }
+
+  FileTail log_, probe_;
+  const CfdSettings& s_;
+  double p_ref_;
+  CaseProgressFn progress_;
+  std::string pending_;
+  std::vector<double> probe_values_;  // [m2/s2] kinematic stagnation pressure per iteration
+  bool stop_sent_ = false;
+};
+
+std::string residual_excerpt(const ResidualLog& r) {
+  std::string out;
+  for (const auto& [field, h] : r.history()) out += cat("    ", field, ": last initial residual ", r.last(field), "\n");
+  return out;
+}
+
+void run_solver(const fs::path& case_dir, const common::NozzleSetting& n, const CfdSettings& s,
+                const CaseProgressFn& progress, CaseResult& out) {
+  SolverWatch watch(case_dir, n, s, progress);
+  const ProcessSpec spec = program(case_dir, s, "simpleFoam");
+  const ProcessResult r = run_process(spec, [&](int pid) { watch.poll(pid); }, 0.5);
+  watch.finish();
+  out.program_wall_s["simpleFoam"] = r.wall_s;
+  out.program_cpu_s["simpleFoam"] = r.cpu_s;
+  out.residuals = watch.residuals;
+  out.iterations = watch.residuals.last_iteration();
+  const std::string log = spec.log.string();
+  if (!watch.diverged.empty() || watch.residuals.saw_nan() || watch.residuals.saw_fatal()) {
+    const int at = watch.residuals.trouble_line();
+    const std::string excerpt =
+        at > 0 ? excerpt_lines(common::read_file(spec.log), at - 12, at + 6) : tail_file(log, 25);
+    throw ExternalToolError(cat("simpleFoam diverged in ", case_dir.string(), " at iteration ", out.iterations, ": ",
+                                watch.diverged.empty() ? "the solver crashed" : watch.diverged, " (", r.describe(),
+                                "); ", log, at > 0 ? cat(" around line ", at) : std::string(" (end)"), ":\n", excerpt));
+  }
+  if (!r.ok())
+    throw ExternalToolError(cat("simpleFoam failed (", r.describe(), ") in ", case_dir.string(), "; end of ", log, ":\n",
+                                tail_file(log, 25)));
+  out.stop_reason = watch.stop_sent() ? "converged" : "iteration limit";
+  if (!watch.stop_sent()) {
+    const std::string msg = cat("simpleFoam did not converge within ", s.iterations, " iterations in ", case_dir.string(),
+                                " (targets p ", s.residuals.p, ", U ", s.residuals.u, ", turbulence ", s.residuals.turbulence,
+                                " for ", s.converged_window, " iterations, stagnation probe steady to ",
+                                s.stagnation_tolerance, " dP/rho); ", log, ":\n", residual_excerpt(watch.residuals),
+                                tail_file(log, 10));
+    if (s.require_convergence) throw ExternalToolError(msg);
+    common::log_warn("cfd") << msg;
+  }
+}
+
+}  // namespace
+
+CaseResult run_case(const fs::path& case_dir, const common::NozzleSetting& n, const CfdSettings& s, const MeshPlan& plan,
+                    const CaseProgressFn& progress) {
+  require_openfoam(s);
+  CaseResult out;
+  for (const char* step : {"blockMesh", "extrudeMesh"}) {
+    if (progress) progress({step, 0, ""});
+    run_step(case_dir, s, step, out);
+  }
+  if (progress) progress({"checkMesh", 0, ""});
+  const long long cells = check_mesh(case_dir, s, out);
+  if (progress) progress({"simpleFoam", 0, ""});
+  run_solver(case_dir, n, s, progress, out);
+  out.profile = extract_case(case_dir, n, plan);
+  if (cells > 0) out.profile.cell_count = cells;
+  out.profile.mesh_level = s.mesh_level;
+  out.profile.turbulence_model = s.turbulence_model;
+  out.profile.openfoam_version = openfoam_version_from_log(case_dir / "log.simpleFoam");
+  out.profile.converged = out.stop_reason == "converged";
+  if (progress) progress({"done", out.iterations, out.stop_reason});
+  return out;
+}
+
+}  // namespace jetgroove::cfd

@@ -1,0 +1,102 @@
+// posix_spawn-based child processes with log files (no shell, no OpenFOAM linking).
+#include "cfd/subprocess.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <map>
+#include <thread>
+
+#include "common/error.hpp"
+#include "common/log.hpp"
+
+extern char** environ;
+
+namespace jetgroove::cfd {
+using common::cat;
+
+std::string ProcessResult::describe() const {
+  if (signal != 0) return cat("killed by signal ", signal, " (", strsignal(signal), ")");
+  return cat("exit code ", exit_code);
+}
+
+namespace {
+
+std::vector<std::string> child_environment(const ProcessSpec& spec) {
+  std::map<std::string, std::string> env;
+  for (char** e = environ; e && *e; ++e) {
+    const std::string kv = *e;
+    const auto eq = kv.find('=');
+    if (eq != std::string::npos) env[kv.substr(0, eq)] = kv.substr(eq + 1);
+  }
+  for (const auto& [k, v] : spec.env) env[k] = v;
+  std::vector<std::string> out;
+  for (const auto& [k, v] : env) out.push_back(k + "=" + v);
+  return out;
+}
+
+std::vector<char*> c_strings(std::vector<std::string>& v) {
+  std::vector<char*> out;
+  for (auto& s : v) out.push_back(s.data());
+  out.push_back(nullptr);
+  return out;
+}
+
+// posix_spawn with the log as stdout+stderr, /dev/null as stdin, and cwd; returns the pid.
+pid_t spawn(const ProcessSpec& spec) {
+  const std::string& prog = spec.argv.at(0);
+  if (::access(prog.c_str(), X_OK) != 0)
+    throw common::ExternalToolError(cat(prog, ": program not found or not executable (", std::strerror(errno), ")"));
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 1, spec.log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  if (!spec.cwd.empty()) posix_spawn_file_actions_addchdir_np(&fa, spec.cwd.c_str());
+  std::vector<std::string> args = spec.argv, env = child_environment(spec);
+  std::vector<char*> argv = c_strings(args), envp = c_strings(env);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, prog.c_str(), &fa, nullptr, argv.data(), envp.data());
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc != 0) throw common::ExternalToolError(cat(prog, ": cannot start: ", std::strerror(rc), " (log ", spec.log.string(), ")"));
+  return pid;
+}
+
+}  // namespace
+
+ProcessResult run_process(const ProcessSpec& spec, const PollFn& poll, double poll_interval_s) {
+  const auto start = std::chrono::steady_clock::now();
+  const pid_t pid = spawn(spec);
+  const auto interval = std::chrono::duration<double>(poll_interval_s);
+  int status = 0;
+  struct rusage usage {};
+  for (;;) {
+    const pid_t r = ::wait4(pid, &status, WNOHANG, &usage);
+    if (r == pid) break;
+    if (r < 0 && errno != EINTR) throw common::ExternalToolError(cat(spec.argv[0], ": waitpid failed: ", std::strerror(errno)));
+    try {
+      if (poll) poll(pid);
+    } catch (...) {  // never leave an orphan solver running behind an exception
+      ::kill(pid, SIGTERM);
+      ::waitpid(pid, &status, 0);
+      throw;
+    }
+    std::this_thread::sleep_for(interval);
+  }
+  ProcessResult res;
+  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  res.cpu_s = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+              1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+  if (WIFSIGNALED(status)) res.signal = WTERMSIG(status);
+  else res.exit_code = WEXITSTATUS(status);
+  return res;
+}
+
+}  // namespace jetgroove::cfd

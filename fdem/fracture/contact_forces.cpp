@@ -1,0 +1,103 @@
+// Batched contact forces over a pair list (see contact_forces.hpp).
+#include "fdem/fracture/contact_forces.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include "common/error.hpp"
+
+namespace jetgroove::fdem {
+
+ContactForces::ContactForces(std::span<const int32_t> tet_nodes, int32_t n_nodes, ContactLaw law)
+    : tet_nodes_(tet_nodes.begin(), tet_nodes.end()), n_nodes_(n_nodes), law_(law) {
+  if (!(law.normal_penalty > 0.0) || law.tangential_penalty < 0.0 || law.friction < 0.0)
+    throw common::ConfigError("ContactForces: expected normal_penalty > 0 [Pa], "
+                              "tangential_penalty >= 0 [Pa] and friction >= 0 [-]");
+  for (int32_t id : tet_nodes_)
+    if (id < 0 || id >= n_nodes)
+      throw common::ConfigError("ContactForces: tet node id " + std::to_string(id) +
+                                " outside [0, " + std::to_string(n_nodes) + ")");
+  inc_off_.assign(static_cast<size_t>(n_nodes) + 1, 0);
+}
+
+void ContactForces::set_pairs(std::span<const int32_t> pairs) {
+  old_pairs_.swap(pairs_);
+  old_ft_.swap(ft_);
+  pairs_.assign(pairs.begin(), pairs.end());
+  const size_t np = pairs_.size() / 2, no = old_pairs_.size() / 2;
+  ft_.assign(3 * np, 0.0);
+  // Both lists are sorted by (a, b): one merge pass carries the history of persisting pairs.
+  size_t o = 0;
+  for (size_t p = 0; p < np; ++p) {
+    const int64_t key = (int64_t(pairs_[2 * p]) << 32) | uint32_t(pairs_[2 * p + 1]);
+    while (o < no && ((int64_t(old_pairs_[2 * o]) << 32) | uint32_t(old_pairs_[2 * o + 1])) < key)
+      ++o;
+    if (o < no && ((int64_t(old_pairs_[2 * o]) << 32) | uint32_t(old_pairs_[2 * o + 1])) == key)
+      std::copy_n(&old_ft_[3 * o], 3, &ft_[3 * p]);
+  }
+  slots_.assign(24 * np, 0.0);
+  diss_.assign(np, 0.0);
+  state_.assign(np, 0);
+  build_incidence();
+}
+
+void ContactForces::build_incidence() {
+  const size_t np = pairs_.size() / 2;
+  std::fill(inc_off_.begin(), inc_off_.end(), 0);
+  for (size_t p = 0; p < np; ++p)
+    for (int s = 0; s < 2; ++s)
+      for (int c = 0; c < 4; ++c) ++inc_off_[tet_nodes_[4 * pairs_[2 * p + s] + c] + 1];
+  for (int32_t i = 0; i < n_nodes_; ++i) inc_off_[i + 1] += inc_off_[i];
+  inc_slot_.resize(8 * np);
+  cursor_.assign(inc_off_.begin(), inc_off_.end() - 1);
+  for (size_t p = 0; p < np; ++p)  // increasing slot order, so each node's list is sorted
+    for (int s = 0; s < 2; ++s)
+      for (int c = 0; c < 4; ++c) {
+        const int32_t node = tet_nodes_[4 * pairs_[2 * p + s] + c];
+        inc_slot_[cursor_[node]++] = static_cast<int32_t>(8 * p + 4 * s + c);
+      }
+}
+
+ContactTotals ContactForces::compute(std::span<const double> x, std::span<const double> v,
+                                     double dt) {
+  if (x.size() != 3 * static_cast<size_t>(n_nodes_) || v.size() != x.size())
+    throw common::InternalError("ContactForces::compute: x and v must be 3N long");
+  const int32_t np = pair_count();
+#pragma omp parallel for schedule(dynamic, 64)
+  for (int32_t p = 0; p < np; ++p) {
+    double xa[12], xb[12], va[12], vb[12];
+    const int32_t* na = &tet_nodes_[4 * pairs_[2 * p]];
+    const int32_t* nb = &tet_nodes_[4 * pairs_[2 * p + 1]];
+    for (int c = 0; c < 4; ++c)
+      for (int d = 0; d < 3; ++d) {
+        xa[3 * c + d] = x[3 * na[c] + d];
+        xb[3 * c + d] = x[3 * nb[c] + d];
+        va[3 * c + d] = v[3 * na[c] + d];
+        vb[3 * c + d] = v[3 * nb[c] + d];
+      }
+    const PairEval ev = contact_pair(xa, xb, va, vb, dt, law_, &ft_[3 * p], &slots_[24 * p]);
+    diss_[p] = ev.dissipated;
+    state_[p] = static_cast<uint8_t>((ev.touching ? 1 : 0) | (ev.slipping ? 2 : 0));
+  }
+  ContactTotals t;  // serial sums in pair order: independent of the thread count
+  for (int32_t p = 0; p < np; ++p) {
+    t.dissipated += diss_[p];
+    t.touching += state_[p] & 1;
+    t.slipping += (state_[p] >> 1) & 1;
+  }
+  return t;
+}
+
+void ContactForces::gather(std::span<double> f) const {
+  if (f.size() != 3 * static_cast<size_t>(n_nodes_))
+    throw common::InternalError("ContactForces::gather: f must be 3N long");
+#pragma omp parallel for schedule(static)
+  for (int32_t i = 0; i < n_nodes_; ++i) {
+    double s[3] = {0, 0, 0};
+    for (int32_t k = inc_off_[i]; k < inc_off_[i + 1]; ++k)
+      for (int d = 0; d < 3; ++d) s[d] += slots_[3 * inc_slot_[k] + d];
+    for (int d = 0; d < 3; ++d) f[3 * i + d] += s[d];
+  }
+}
+
+}  // namespace jetgroove::fdem

@@ -1,0 +1,59 @@
+// Contact forces of a detected pair list: per-pair force slots (8 nodes x 3) for gather
+// assembly, per-pair friction history carried across detections while a pair persists, and
+// the node -> slot incidence the solver gathers through.
+#pragma once
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "fdem/fracture/contact_potential.hpp"
+
+namespace jetgroove::fdem {
+
+struct ContactTotals {
+  int32_t touching = 0;     // pairs in contact
+  int32_t slipping = 0;     // pairs at the Coulomb limit
+  double dissipated = 0.0;  // friction work of this evaluation [J]
+};
+
+class ContactForces {
+public:
+  // tet_nodes: [4T] node ids (copied); n_nodes: N.
+  ContactForces(std::span<const int32_t> tet_nodes, int32_t n_nodes, ContactLaw law);
+
+  // Adopts a new sorted pair list [2P] (ContactDetector::pairs()); friction history of pairs
+  // present in the previous list is kept, new pairs start at zero. Rebuilds the incidence.
+  // Allocates only when the list grew beyond its previous capacity.
+  void set_pairs(std::span<const int32_t> pairs);
+  // Evaluates every pair at positions x [3N] [m] and velocities v [3N] [m/s] over the step
+  // dt [s] into the slots. Parallel over pairs, no allocation.
+  ContactTotals compute(std::span<const double> x, std::span<const double> v, double dt);
+  // f [3N] += contact force of every node [N], summed over its slots in increasing slot order
+  // (independent of the thread count).
+  void gather(std::span<double> f) const;
+
+  int32_t pair_count() const { return static_cast<int32_t>(pairs_.size() / 2); }
+  const std::vector<int32_t>& pairs() const { return pairs_; }  // [2P]
+  // [24P] slot s = 8 p + k, k < 4 the corners of tet pairs[2p], k >= 4 of pairs[2p+1] [N]
+  const std::vector<double>& slots() const { return slots_; }
+  const std::vector<double>& friction_history() const { return ft_; }  // [3P] on tet a [N]
+  // Node -> slot lists (CSR over N nodes, slot ids increasing within a node).
+  const std::vector<int32_t>& incidence_offset() const { return inc_off_; }  // [N+1]
+  const std::vector<int32_t>& incidence_slot() const { return inc_slot_; }  // [8P]
+  const ContactLaw& law() const { return law_; }
+
+private:
+  void build_incidence();
+
+  std::vector<int32_t> tet_nodes_;
+  int32_t n_nodes_;
+  ContactLaw law_;
+  std::vector<int32_t> pairs_, old_pairs_;
+  std::vector<double> ft_, old_ft_;  // [3P]
+  std::vector<double> slots_;        // [24P]
+  std::vector<double> diss_;         // [P] friction work per pair [J]
+  std::vector<uint8_t> state_;       // [P] bit 0 touching, bit 1 slipping
+  std::vector<int32_t> inc_off_, inc_slot_, cursor_;
+};
+
+}  // namespace jetgroove::fdem

@@ -1,0 +1,267 @@
+// Distributed-potential contact kernel: clipping of each tet's faces by the other tet's four
+// centroid-face sub-tets, exact quadrature of the linear potential times the linear shape
+// functions on the clipped polygons (see contact_potential.hpp).
+#include "fdem/fracture/contact_potential.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace jetgroove::fdem {
+namespace {
+
+// Local faces, face k opposite corner k (same table as fdem/topology.hpp, kept local to stay
+// independent of the solver library).
+constexpr int kFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+constexpr int kMaxPoly = 12;  // a triangle clipped by 4 planes has at most 7 vertices
+
+// Affine map from a point to its barycentric coordinates in a tet.
+struct Bary {
+  double o[3];
+  double m[3][3];  // lambda_{1,2,3} = m (p - o)
+  bool ok;
+};
+
+Bary make_bary(const double x[12]) {
+  Bary b{};
+  double e[3][3];
+  for (int c = 0; c < 3; ++c)
+    for (int d = 0; d < 3; ++d) e[d][c] = x[3 * (c + 1) + d] - x[d];  // columns = edges
+  for (int d = 0; d < 3; ++d) b.o[d] = x[d];
+  const double det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+                     e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+                     e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+  b.ok = std::abs(det) > 0.0 && std::isfinite(det);
+  if (!b.ok) return b;
+  const double inv = 1.0 / det;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) {
+      const int r1 = (c + 1) % 3, r2 = (c + 2) % 3, c1 = (r + 1) % 3, c2 = (r + 2) % 3;
+      b.m[r][c] = (e[r1][c1] * e[r2][c2] - e[r1][c2] * e[r2][c1]) * inv;  // adjugate / det
+    }
+  return b;
+}
+
+void bary(const Bary& b, const double p[3], double l[4]) {
+  const double d[3] = {p[0] - b.o[0], p[1] - b.o[1], p[2] - b.o[2]};
+  for (int r = 0; r < 3; ++r) l[r + 1] = b.m[r][0] * d[0] + b.m[r][1] * d[1] + b.m[r][2] * d[2];
+  l[0] = 1.0 - l[1] - l[2] - l[3];
+}
+
+// A polygon vertex with everything affine in position: the point, its barycentric coordinates
+// in the tet whose face is integrated (ls) and in the tet whose potential is used (lp).
+struct Vtx {
+  double p[3], ls[4], lp[4];
+};
+
+Vtx lerp(const Vtx& a, const Vtx& b, double t) {
+  Vtx r;
+  for (int d = 0; d < 3; ++d) r.p[d] = a.p[d] + t * (b.p[d] - a.p[d]);
+  for (int d = 0; d < 4; ++d) {
+    r.ls[d] = a.ls[d] + t * (b.ls[d] - a.ls[d]);
+    r.lp[d] = a.lp[d] + t * (b.lp[d] - a.lp[d]);
+  }
+  return r;
+}
+
+// Keeps the part of the polygon where lp[pos] - lp[neg] >= 0 (neg < 0: lp[pos] >= 0).
+int clip(const Vtx* in, int n, Vtx* out, int pos, int neg) {
+  int m = 0;
+  for (int i = 0; i < n; ++i) {
+    const Vtx& a = in[i];
+    const Vtx& b = in[(i + 1) % n];
+    const double ga = a.lp[pos] - (neg >= 0 ? a.lp[neg] : 0.0);
+    const double gb = b.lp[pos] - (neg >= 0 ? b.lp[neg] : 0.0);
+    if (ga >= 0.0) out[m++] = a;
+    if ((ga >= 0.0) != (gb >= 0.0) && m < kMaxPoly) out[m++] = lerp(a, b, ga / (ga - gb));
+  }
+  return m;
+}
+
+// Running sums of one direction (faces of S inside the potential of P).
+struct Acc {
+  double area = 0.0;    // [m2]
+  double weight = 0.0;  // sum of |traction sample| [N]
+  double* pt_s;         // [4] weighted barycentrics in S
+  double* pt_p;         // [4] weighted barycentrics in P
+};
+
+void integrate_triangle(const Vtx& a, const Vtx& b, const Vtx& c, int s, double penalty,
+                        const double n[3], double* fs, double* fp, Acc& acc) {
+  const double e1[3] = {b.p[0] - a.p[0], b.p[1] - a.p[1], b.p[2] - a.p[2]};
+  const double e2[3] = {c.p[0] - a.p[0], c.p[1] - a.p[1], c.p[2] - a.p[2]};
+  const double cr[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                        e1[0] * e2[1] - e1[1] * e2[0]};
+  const double area = 0.5 * std::sqrt(cr[0] * cr[0] + cr[1] * cr[1] + cr[2] * cr[2]);
+  if (!(area > 0.0)) return;
+  acc.area += area;
+  // Edge-midpoint rule: exact for the quadratic product phi_P * shape function.
+  const Vtx q[3] = {lerp(a, b, 0.5), lerp(b, c, 0.5), lerp(c, a, 0.5)};
+  for (const Vtx& v : q) {
+    const double t = penalty * 4.0 * std::max(v.lp[s], 0.0) * area / 3.0;  // [N]
+    if (t == 0.0) continue;
+    const double F[3] = {-t * n[0], -t * n[1], -t * n[2]};  // pressure pushes S back inward
+    for (int k = 0; k < 4; ++k)
+      for (int d = 0; d < 3; ++d) {
+        fs[3 * k + d] += v.ls[k] * F[d];
+        fp[3 * k + d] -= v.lp[k] * F[d];
+      }
+    acc.weight += t;
+    for (int k = 0; k < 4; ++k) {
+      acc.pt_s[k] += t * v.ls[k];
+      acc.pt_p[k] += t * v.lp[k];
+    }
+  }
+}
+
+// Outward unit normal of face k of tet x.
+void face_normal(const double x[12], int k, double n[3]) {
+  const int* f = kFace[k];
+  const double* a = &x[3 * f[0]];
+  const double e1[3] = {x[3 * f[1]] - a[0], x[3 * f[1] + 1] - a[1], x[3 * f[1] + 2] - a[2]};
+  const double e2[3] = {x[3 * f[2]] - a[0], x[3 * f[2] + 1] - a[1], x[3 * f[2] + 2] - a[2]};
+  double c[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                 e1[0] * e2[1] - e1[1] * e2[0]};
+  const double len = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+  const double* o = &x[3 * k];
+  const double side = (o[0] - a[0]) * c[0] + (o[1] - a[1]) * c[1] + (o[2] - a[2]) * c[2];
+  const double s = (side > 0.0 ? -1.0 : 1.0) / len;
+  for (int d = 0; d < 3; ++d) n[d] = c[d] * s;
+}
+
+// Faces of S against the potential of P: force = -p * integral of phi_P n_S over S's surface
+// inside P, one traction sample acting on S and (opposite) on P at the same point.
+void surface_in_potential(const double xs[12], const Bary& bp,
+                          double penalty, double* fs, double* fp, Acc& acc) {
+  Vtx poly[kMaxPoly], tmp[kMaxPoly];
+  for (int k = 0; k < 4; ++k) {
+    Vtx tri[3];
+    for (int i = 0; i < 3; ++i) {
+      const int c = kFace[k][i];
+      for (int d = 0; d < 3; ++d) tri[i].p[d] = xs[3 * c + d];
+      for (int d = 0; d < 4; ++d) tri[i].ls[d] = d == c ? 1.0 : 0.0;
+      bary(bp, tri[i].p, tri[i].lp);
+    }
+    bool outside = false;  // all three corners beyond one face plane of P
+    for (int m = 0; m < 4 && !outside; ++m)
+      outside = tri[0].lp[m] < 0.0 && tri[1].lp[m] < 0.0 && tri[2].lp[m] < 0.0;
+    if (outside) continue;
+    double n[3];
+    face_normal(xs, k, n);
+    for (int s = 0; s < 4; ++s) {  // sub-tet s of P: lambda_s >= 0 and lambda_s <= lambda_j
+      std::copy(tri, tri + 3, poly);
+      int np = clip(poly, 3, tmp, s, -1);
+      for (int j = 0; j < 4 && np >= 3; ++j) {
+        if (j == s) continue;
+        np = clip(tmp, np, poly, j, s);
+        std::copy(poly, poly + np, tmp);
+      }
+      for (int i = 1; i + 1 < np; ++i)
+        integrate_triangle(tmp[0], tmp[i], tmp[i + 1], s, penalty, n, fs, fp, acc);
+    }
+  }
+}
+
+bool boxes_apart(const double xa[12], const double xb[12]) {
+  for (int d = 0; d < 3; ++d) {
+    double alo = xa[d], ahi = xa[d], blo = xb[d], bhi = xb[d];
+    for (int c = 1; c < 4; ++c) {
+      alo = std::min(alo, xa[3 * c + d]);
+      ahi = std::max(ahi, xa[3 * c + d]);
+      blo = std::min(blo, xb[3 * c + d]);
+      bhi = std::max(bhi, xb[3 * c + d]);
+    }
+    if (ahi < blo || bhi < alo) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+PotentialContact potential_contact(const double xa[12], const double xb[12], double penalty,
+                                   double f[24]) {
+  PotentialContact r;
+  std::fill(f, f + 24, 0.0);
+  if (boxes_apart(xa, xb)) return r;
+  const Bary ba = make_bary(xa), bb = make_bary(xb);
+  if (!ba.ok || !bb.ok) return r;  // a collapsed tet has no potential
+  double pa[4] = {0, 0, 0, 0}, pb[4] = {0, 0, 0, 0};
+  Acc ab{0.0, 0.0, pa, pb}, ba_acc{0.0, 0.0, pb, pa};
+  surface_in_potential(xa, bb, penalty, f, f + 12, ab);
+  surface_in_potential(xb, ba, penalty, f + 12, f, ba_acc);
+  const double w = ab.weight + ba_acc.weight;
+  if (!(w > 0.0)) return r;
+  r.touching = true;
+  r.area = 0.5 * (ab.area + ba_acc.area);
+  for (int k = 0; k < 4; ++k) {
+    r.point_a[k] = pa[k] / w;
+    r.point_b[k] = pb[k] / w;
+    for (int d = 0; d < 3; ++d) r.force[d] += f[3 * k + d];
+  }
+  return r;
+}
+
+double coulomb_friction(const double n[3], double normal_force, const double du[3], double kt,
+                        double mu, double ft[3], bool* slipping) {
+  const double old2 = ft[0] * ft[0] + ft[1] * ft[1] + ft[2] * ft[2];
+  const double fn = ft[0] * n[0] + ft[1] * n[1] + ft[2] * n[2];
+  for (int d = 0; d < 3; ++d) ft[d] -= fn * n[d];
+  const double new2 = ft[0] * ft[0] + ft[1] * ft[1] + ft[2] * ft[2];
+  if (new2 > 0.0) {  // rotate the history with the tangent plane, keeping its magnitude
+    const double s = std::sqrt(old2 / new2);
+    for (int d = 0; d < 3; ++d) ft[d] *= s;
+  }
+  const double dn = du[0] * n[0] + du[1] * n[1] + du[2] * n[2];
+  for (int d = 0; d < 3; ++d) ft[d] -= kt * (du[d] - dn * n[d]);
+  const double mag = std::sqrt(ft[0] * ft[0] + ft[1] * ft[1] + ft[2] * ft[2]);
+  const double cap = mu * std::max(normal_force, 0.0);
+  *slipping = mag > cap;
+  if (!*slipping) return 0.0;
+  const double s = mag > 0.0 ? cap / mag : 0.0;
+  for (int d = 0; d < 3; ++d) ft[d] *= s;
+  // The trial force exceeded the cap by (mag - cap): that part of the increment was slip.
+  return kt > 0.0 ? cap * (mag - cap) / kt : 0.0;
+}
+
+double tet_edge_mean(const double xt[12]) {
+  double sum = 0.0;
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j) {
+      const double dx = xt[3 * j] - xt[3 * i], dy = xt[3 * j + 1] - xt[3 * i + 1],
+                   dz = xt[3 * j + 2] - xt[3 * i + 2];
+      sum += std::sqrt(dx * dx + dy * dy + dz * dz);
+    }
+  return sum / 6.0;
+}
+
+PairEval contact_pair(const double xa[12], const double xb[12], const double va[12],
+                      const double vb[12], double dt, const ContactLaw& law, double ft[3],
+                      double f[24]) {
+  PairEval ev;
+  const PotentialContact pc = potential_contact(xa, xb, law.normal_penalty, f);
+  if (!pc.touching) {
+    ft[0] = ft[1] = ft[2] = 0.0;
+    return ev;
+  }
+  const double nf = std::sqrt(pc.force[0] * pc.force[0] + pc.force[1] * pc.force[1] +
+                              pc.force[2] * pc.force[2]);
+  ev.touching = true;
+  ev.area = pc.area;
+  ev.normal_force = nf;
+  if (!(nf > 0.0)) return ev;
+  const double n[3] = {pc.force[0] / nf, pc.force[1] / nf, pc.force[2] / nf};
+  double du[3] = {0, 0, 0};
+  for (int k = 0; k < 4; ++k)
+    for (int d = 0; d < 3; ++d) du[d] += (pc.point_a[k] * va[3 * k + d] - pc.point_b[k] * vb[3 * k + d]) * dt;
+  const double h = 0.5 * (tet_edge_mean(xa) + tet_edge_mean(xb));
+  const double kt = law.tangential_penalty * pc.area / h;
+  ev.dissipated = coulomb_friction(n, nf, du, kt, law.friction, ft, &ev.slipping);
+  for (int k = 0; k < 4; ++k)
+    for (int d = 0; d < 3; ++d) {
+      f[3 * k + d] += pc.point_a[k] * ft[d];
+      f[12 + 3 * k + d] -= pc.point_b[k] * ft[d];
+    }
+  ev.tangential_force = std::sqrt(ft[0] * ft[0] + ft[1] * ft[1] + ft[2] * ft[2]);
+  return ev;
+}
+
+}  // namespace jetgroove::fdem

@@ -1,0 +1,88 @@
+// The wetted surface: the faces the water touches. Starts from seed faces (the top), grows
+// incrementally (BFS from the changes only) through broken-joint faces reachable across shared
+// reference edges and through faces uncovered by removed fragments; wetted faces stay wetted.
+#pragma once
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace jetgroove::fdem {
+
+// Every face water could touch, in one table: faces [0, F) are the external boundary faces
+// (the solver's boundary face ids), face F + 2 j + s is side s of joint j (s = 0 on tet A,
+// s = 1 on tet B). Node order is outward for the face's own tet, so traction -p n uses it.
+struct SurfaceFaces {
+  int32_t n_boundary = 0;        // F
+  std::vector<int32_t> nodes;    // [3NF] node ids, outward ordered w.r.t. tet
+  std::vector<int32_t> tet;      // [NF] the tet the face belongs to
+  std::vector<int32_t> joint;    // [NF] joint id, -1 for boundary faces
+  std::vector<int32_t> adj_off;  // [NF+1] face -> faces sharing an edge of the reference mesh
+  std::vector<int32_t> adj;      // neighbours, increasing per face
+  int32_t count() const { return static_cast<int32_t>(tet.size()); }
+  int32_t joint_face(int32_t j, int s) const { return n_boundary + 2 * j + s; }
+};
+
+// face_nodes [3F] outward, face_tet [F]; joint_nodes [6J] (0-2 on tet A ordered with the
+// normal from A to B, 3+i coincident with i), joint_tets [2J]; node_origin [N] reference mesh
+// node of each node (edges are shared in the reference mesh; empty = node ids themselves).
+SurfaceFaces build_surface_faces(std::span<const int32_t> face_nodes,
+                                 std::span<const int32_t> face_tet,
+                                 std::span<const int32_t> joint_nodes,
+                                 std::span<const int32_t> joint_tets,
+                                 std::span<const int32_t> node_origin);
+
+class WettedSurface {
+public:
+  // n_tets: T; aperture_threshold: a broken joint's faces are wettable only when its opening
+  // exceeds it [m] (<= 0: any broken joint).
+  WettedSurface(SurfaceFaces faces, int32_t n_tets, double aperture_threshold);
+
+  // Wets the seed faces (e.g. the top boundary faces) and what they reach.
+  void seed(std::span<const int32_t> faces);
+  // Incremental update from the joints that broke and the tets removed since the last call.
+  // aperture: [J] current joint openings [m] (needed only with a threshold). A removed tet that
+  // carried a wetted face floods its void: the faces it uncovers are wetted. Returns the number
+  // of faces wetted by this call.
+  int32_t update(std::span<const int32_t> newly_broken, std::span<const int32_t> newly_removed,
+                 std::span<const double> aperture);
+
+  const SurfaceFaces& faces() const { return f_; }
+  const std::vector<uint8_t>& wetted() const { return wet_; }  // [NF] (ever wetted)
+  bool active(int32_t face) const { return !removed_[f_.tet[face]]; }
+  // Wetted faces whose tet is still present, increasing.
+  void active_wetted_faces(std::vector<int32_t>& out) const;
+  // [T] 1 = the tet carries an active wetted face.
+  void wetted_tets(std::vector<uint8_t>& out) const;
+
+private:
+  bool eligible(int32_t face, std::span<const double> aperture) const;
+  bool blocked(int32_t face) const;
+  bool near_wet(int32_t face) const;
+  void wet(int32_t face);
+  void flood(int32_t tet);
+  void drain(std::span<const double> aperture);
+
+  SurfaceFaces f_;
+  double threshold_;
+  std::vector<uint8_t> wet_, broken_, removed_, flooded_;  // [NF], [J], [T], [T]
+  std::vector<int32_t> tet_face_off_, tet_face_;           // tet -> its faces in the table
+  std::vector<int32_t> queue_, void_queue_, pending_;      // BFS frontiers, blocked faces
+  int32_t wetted_now_ = 0;
+};
+
+// Opening of every joint: mean over its node pairs of the gap along face A's normal [m].
+// joint_nodes [6J], x [3N] [m], aperture [J] out.
+void joint_apertures(std::span<const int32_t> joint_nodes, std::span<const double> x,
+                     std::span<double> aperture);
+
+// Pressure on listed faces, 3-point rule (barycentric 2/3, 1/6, 1/6; weights 1/3). xq: [9 per
+// listed face] quadrature points at x [m] (for the caller's pressure field); f: [9 per listed
+// face] forces on the face's 3 nodes [N] from pressure p [3 per listed face] [Pa] as traction
+// -p n on the current face.
+void face_quadrature_points(const SurfaceFaces& s, std::span<const int32_t> faces,
+                            std::span<const double> x, std::span<double> xq);
+void face_pressure_forces(const SurfaceFaces& s, std::span<const int32_t> faces,
+                          std::span<const double> x, std::span<const double> p,
+                          std::span<double> f);
+
+}  // namespace jetgroove::fdem

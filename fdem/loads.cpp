@@ -1,0 +1,81 @@
+// Pressure loads (see loads.hpp).
+#include "fdem/loads.hpp"
+
+#include <algorithm>
+
+namespace jetgroove::fdem {
+
+double TimeFunction::operator()(double time) const {
+  if (t.empty()) return 1.0;
+  if (time <= t.front()) return f.front();
+  if (time >= t.back()) return f.back();
+  const auto it = std::upper_bound(t.begin(), t.end(), time);
+  const size_t i = static_cast<size_t>(it - t.begin());
+  const double w = (time - t[i - 1]) / (t[i] - t[i - 1]);
+  return f[i - 1] + w * (f[i] - f[i - 1]);
+}
+
+void PressureLoad::prepare() {
+  if (field) {
+    qp_xyz.assign(9 * faces.size(), 0.0);
+    qp_p.assign(3 * faces.size(), 0.0);
+  }
+}
+
+namespace {
+
+// Half cross product of the current face edges: area-weighted outward normal A n [m2].
+inline void area_normal(const double* x, const int32_t* fn, double an[3]) {
+  const double* p0 = x + 3 * fn[0];
+  const double* p1 = x + 3 * fn[1];
+  const double* p2 = x + 3 * fn[2];
+  const double e1[3] = {p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]};
+  const double e2[3] = {p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2]};
+  an[0] = 0.5 * (e1[1] * e2[2] - e1[2] * e2[1]);
+  an[1] = 0.5 * (e1[2] * e2[0] - e1[0] * e2[2]);
+  an[2] = 0.5 * (e1[0] * e2[1] - e1[1] * e2[0]);
+}
+
+void field_points(const Topology& topo, const double* x, PressureLoad& l, int64_t pmin) {
+  const int64_t nf = static_cast<int64_t>(l.faces.size());
+#pragma omp parallel for schedule(static) if (nf >= pmin)
+  for (int64_t i = 0; i < nf; ++i) {
+    const int32_t* fn = &topo.face_nodes[3 * l.faces[i]];
+    for (int q = 0; q < 3; ++q)
+      for (int k = 0; k < 3; ++k)
+        l.qp_xyz[9 * i + 3 * q + k] = kFaceQuadBary[q][0] * x[3 * fn[0] + k] +
+                                      kFaceQuadBary[q][1] * x[3 * fn[1] + k] +
+                                      kFaceQuadBary[q][2] * x[3 * fn[2] + k];
+  }
+}
+
+}  // namespace
+
+void pressure_forces(const Topology& topo, const double* x, double t,
+                     std::vector<PressureLoad>& loads, double* f_face, int64_t pmin) {
+  for (const auto& l : loads)
+    for (int32_t f : l.faces)
+      for (int i = 0; i < 9; ++i) f_face[9 * f + i] = 0.0;
+  for (auto& l : loads) {
+    const double s = l.scale(t);
+    const int64_t nf = static_cast<int64_t>(l.faces.size());
+    if (l.field) {
+      field_points(topo, x, l, pmin);
+      l.field(l.qp_xyz.data(), 3 * l.faces.size(), t, l.qp_p.data());
+    }
+#pragma omp parallel for schedule(static) if (nf >= pmin)
+    for (int64_t i = 0; i < nf; ++i) {
+      const int32_t f = l.faces[i];
+      double an[3];
+      area_normal(x, &topo.face_nodes[3 * f], an);
+      for (int a = 0; a < 3; ++a) {
+        double w = 0.0;  // sum_q p_q N_a(q) / 3
+        for (int q = 0; q < 3; ++q)
+          w += (l.field ? l.qp_p[3 * i + q] : l.pressure) * kFaceQuadBary[q][a] / 3.0;
+        for (int k = 0; k < 3; ++k) f_face[9 * f + 3 * a + k] -= s * w * an[k];
+      }
+    }
+  }
+}
+
+}  // namespace jetgroove::fdem

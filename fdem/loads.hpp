@@ -1,0 +1,48 @@
+// Surface pressure loads on boundary face sets: uniform with a time function, or from a
+// field such as the coupling's JetLoad, integrated with a 3-point rule per triangle on the
+// current (deformed) faces, traction -p n along the current outward normal.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "fdem/topology.hpp"
+
+namespace jetgroove::fdem {
+
+// Piecewise-linear factor f(t) [-] through (t_i, f_i), constant beyond the ends; empty = 1.
+struct TimeFunction {
+  std::vector<double> t;  // [s] strictly increasing
+  std::vector<double> f;  // [-]
+  double operator()(double time) const;
+};
+
+// Absolute pressure at n points: xyz interleaved [3n] [m], time [s], p_out[n] [Pa].
+using PressureField = std::function<void(const double* xyz, std::size_t n, double t, double* p)>;
+
+struct PressureLoad {
+  std::string name;
+  std::vector<int32_t> faces;  // boundary face ids (Topology::face_nodes rows)
+  double pressure = 0.0;       // [Pa] uniform value, used when field is empty
+  TimeFunction scale;          // multiplies the uniform value or the field [-]
+  PressureField field;         // optional spatial field
+  // Scratch for the field evaluation, sized once by prepare(): no allocation per step.
+  std::vector<double> qp_xyz;  // [9 faces] quadrature points [m]
+  std::vector<double> qp_p;    // [3 faces] pressures [Pa]
+  void prepare();
+};
+
+// Barycentric coordinates of the 3-point (degree-2) triangle rule, weights 1/3.
+constexpr double kFaceQuadBary[3][3] = {
+    {2.0 / 3.0, 1.0 / 6.0, 1.0 / 6.0}, {1.0 / 6.0, 2.0 / 3.0, 1.0 / 6.0},
+    {1.0 / 6.0, 1.0 / 6.0, 2.0 / 3.0}};
+
+// Recomputes the face forces f_face [9F] (forces ON the 3 face nodes [N]) of every loaded
+// face at positions x [3N] [m] and time t [s]. Unloaded faces keep zero.
+// Loads with fewer than parallel_min faces run serially.
+void pressure_forces(const Topology& topo, const double* x, double t,
+                     std::vector<PressureLoad>& loads, double* f_face, int64_t parallel_min = 0);
+
+}  // namespace jetgroove::fdem

@@ -1,0 +1,220 @@
+// gmsh-based mesh generation and reading, and the tet quality check.
+#include "fdem/mesh.hpp"
+
+#include <gmsh.h>
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <unordered_map>
+
+#include "common/error.hpp"
+#include "common/log.hpp"
+
+namespace jetgroove::fdem {
+
+using common::cat;
+
+bool Box3::contains(const double* p, double tol) const {
+  for (int d = 0; d < 3; ++d)
+    if (p[d] < lo[d] - tol || p[d] > hi[d] + tol) return false;
+  return true;
+}
+
+namespace {
+
+// gmsh holds global state: one session at a time, always finalized.
+std::mutex& gmsh_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+class GmshSession {
+public:
+  GmshSession() {
+    gmsh::initialize(0, nullptr, false);
+    gmsh::option::setNumber("General.Terminal", 0);
+    gmsh::option::setNumber("General.Verbosity", 1);
+    gmsh::option::setNumber("General.NumThreads", 1);  // reproducible meshes
+  }
+  ~GmshSession() { gmsh::finalize(); }
+  GmshSession(const GmshSession&) = delete;
+  GmshSession& operator=(const GmshSession&) = delete;
+};
+
+// Extracts the tets of the current gmsh model (renumbered nodes 0..N-1, orientation fixed
+// to positive volume only if gmsh gave them all negative, which it never should).
+TetMesh extract_tets() {
+  std::vector<std::size_t> node_tags;
+  std::vector<double> coord, param;
+  gmsh::model::mesh::getNodes(node_tags, coord, param, -1, -1, false, false);
+  std::unordered_map<std::size_t, int32_t> index;
+  index.reserve(node_tags.size());
+  TetMesh m;
+  m.x = coord;
+  for (std::size_t i = 0; i < node_tags.size(); ++i) index[node_tags[i]] = static_cast<int32_t>(i);
+
+  std::vector<std::pair<int, int>> vols;
+  gmsh::model::getEntities(vols, 3);
+  // physical tag of each volume entity
+  std::unordered_map<int, int> phys_of;
+  std::vector<std::pair<int, int>> groups;
+  gmsh::model::getPhysicalGroups(groups, 3);
+  for (auto& g : groups) {
+    std::vector<int> ents;
+    gmsh::model::getEntitiesForPhysicalGroup(3, g.second, ents);
+    for (int e : ents) phys_of[e] = g.second;
+  }
+  for (auto& v : vols) {
+    std::vector<std::size_t> etags, enodes;
+    gmsh::model::mesh::getElementsByType(4, etags, enodes, v.second);
+    const int tag = phys_of.count(v.second) ? phys_of[v.second] : 0;
+    for (std::size_t k = 0; k < enodes.size(); ++k) m.tets.push_back(index.at(enodes[k]));
+    m.tet_tag.insert(m.tet_tag.end(), etags.size(), tag);
+  }
+  return m;
+}
+
+void set_mesh_options() {
+  gmsh::option::setNumber("Mesh.Algorithm3D", 1);  // Delaunay
+  gmsh::option::setNumber("Mesh.Optimize", 1);
+  gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
+  gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
+  gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
+}
+
+void require_positive(double v, const char* what) {
+  if (!(v > 0.0) || !std::isfinite(v))
+    throw common::ConfigError(cat("fdem mesh: ", what, " must be a positive length [m], got ", v));
+}
+
+}  // namespace
+
+TetMesh generate_box_mesh(const BoxMeshSpec& s) {
+  require_positive(s.h_coarse, "h_coarse");
+  const auto& d = s.domain;
+  for (int k = 0; k < 3; ++k) require_positive(d.hi[k] - d.lo[k], "domain extent");
+  std::lock_guard<std::mutex> lock(gmsh_mutex());
+  GmshSession session;
+  gmsh::model::add("box");
+  gmsh::model::occ::addBox(d.lo[0], d.lo[1], d.lo[2], d.hi[0] - d.lo[0], d.hi[1] - d.lo[1],
+                           d.hi[2] - d.lo[2]);
+  gmsh::model::occ::synchronize();
+  set_mesh_options();
+  const auto& r = s.refined;
+  const bool refine = r.hi[0] > r.lo[0] && r.hi[1] > r.lo[1] && r.hi[2] > r.lo[2];
+  if (refine) {
+    require_positive(s.h_fine, "h_fine");
+    const int f = gmsh::model::mesh::field::add("Box");
+    gmsh::model::mesh::field::setNumber(f, "VIn", s.h_fine);
+    gmsh::model::mesh::field::setNumber(f, "VOut", s.h_coarse);
+    const char* keys[6] = {"XMin", "YMin", "ZMin", "XMax", "YMax", "ZMax"};
+    for (int k = 0; k < 3; ++k) {
+      gmsh::model::mesh::field::setNumber(f, keys[k], r.lo[k]);
+      gmsh::model::mesh::field::setNumber(f, keys[k + 3], r.hi[k]);
+    }
+    gmsh::model::mesh::field::setNumber(f, "Thickness", s.transition);
+    gmsh::model::mesh::field::setAsBackgroundMesh(f);
+  } else {
+    gmsh::option::setNumber("Mesh.MeshSizeMin", s.h_coarse);
+    gmsh::option::setNumber("Mesh.MeshSizeMax", s.h_coarse);
+  }
+  gmsh::model::mesh::generate(3);
+  TetMesh m = extract_tets();
+  common::log_info("fdem") << "gmsh box mesh: " << m.node_count() << " nodes, " << m.tet_count()
+                           << " tets";
+  return m;
+}
+
+TetMesh generate_disc_mesh(const DiscMeshSpec& s) {
+  require_positive(s.radius, "disc radius");
+  require_positive(s.thickness, "disc thickness");
+  require_positive(s.h, "disc element size");
+  std::lock_guard<std::mutex> lock(gmsh_mutex());
+  GmshSession session;
+  gmsh::model::add("disc");
+  gmsh::model::occ::addCylinder(0, 0, 0, 0, 0, s.thickness, s.radius);
+  gmsh::model::occ::synchronize();
+  set_mesh_options();
+  gmsh::option::setNumber("Mesh.MeshSizeMin", s.h);
+  gmsh::option::setNumber("Mesh.MeshSizeMax", s.h);
+  gmsh::model::mesh::generate(3);
+  TetMesh m = extract_tets();
+  common::log_info("fdem") << "gmsh disc mesh: " << m.node_count() << " nodes, "
+                           << m.tet_count() << " tets";
+  return m;
+}
+
+TetMesh read_msh(const std::filesystem::path& file) {
+  if (!std::filesystem::exists(file))
+    throw common::IoError(cat(file.string(), ": mesh file not found"));
+  std::lock_guard<std::mutex> lock(gmsh_mutex());
+  GmshSession session;
+  try {
+    gmsh::open(file.string());
+  } catch (const std::exception& e) {
+    throw common::IoError(cat(file.string(), ": gmsh cannot read it: ", e.what()));
+  } catch (...) {
+    throw common::IoError(cat(file.string(), ": gmsh cannot read it"));
+  }
+  TetMesh m = extract_tets();
+  if (m.tet_count() == 0)
+    throw common::IoError(cat(file.string(), ": no 4-node tetrahedra (gmsh type 4) found"));
+  return m;
+}
+
+double tet_quality(const double* p0, const double* p1, const double* p2, const double* p3) {
+  double e[3][3];
+  for (int k = 0; k < 3; ++k) {
+    e[0][k] = p1[k] - p0[k];
+    e[1][k] = p2[k] - p0[k];
+    e[2][k] = p3[k] - p0[k];
+  }
+  const double vol = (e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+                      e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+                      e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0])) /
+                     6.0;
+  const double* p[4] = {p0, p1, p2, p3};
+  double l2 = 0.0;
+  for (int a = 0; a < 4; ++a)
+    for (int b = a + 1; b < 4; ++b)
+      for (int k = 0; k < 3; ++k) l2 += (p[a][k] - p[b][k]) * (p[a][k] - p[b][k]);
+  const double lrms = std::sqrt(l2 / 6.0);
+  if (lrms <= 0.0) return 0.0;
+  return 6.0 * std::sqrt(2.0) * vol / (lrms * lrms * lrms);
+}
+
+QualityReport mesh_quality(const TetMesh& m, double threshold) {
+  QualityReport r;
+  double sum = 0.0;
+  for (int32_t t = 0; t < m.tet_count(); ++t) {
+    const int32_t* n = &m.tets[4 * t];
+    const double q = tet_quality(&m.x[3 * n[0]], &m.x[3 * n[1]], &m.x[3 * n[2]], &m.x[3 * n[3]]);
+    sum += q;
+    if (q < r.min_quality || r.worst_tet < 0) {
+      r.min_quality = q;
+      r.worst_tet = t;
+    }
+    if (q < threshold) ++r.below_threshold;
+    if (q <= 0.0) ++r.inverted;
+  }
+  r.mean_quality = m.tet_count() > 0 ? sum / m.tet_count() : 0.0;
+  return r;
+}
+
+void check_mesh_quality(const TetMesh& m, double threshold, const std::string& where) {
+  const QualityReport r = mesh_quality(m, threshold);
+  if (r.below_threshold > 0) {
+    const int32_t* n = &m.tets[4 * r.worst_tet];
+    throw common::ConfigError(
+        cat(where, ": ", r.below_threshold, " of ", m.tet_count(),
+            " tetrahedra have quality below the threshold ", threshold, " (", r.inverted,
+            " inverted or degenerate); worst is tet ", r.worst_tet, " with quality ",
+            r.min_quality, " at (", m.x[3 * n[0]], ", ", m.x[3 * n[0] + 1], ", ",
+            m.x[3 * n[0] + 2], ") m; remesh or lower fdem.mesh.min_quality"));
+  }
+  common::log_info("fdem") << where << ": mesh quality min " << r.min_quality << ", mean "
+                           << r.mean_quality << " over " << m.tet_count() << " tets";
+}
+
+}  // namespace jetgroove::fdem

@@ -1,0 +1,54 @@
+// Model completion helpers (see model.hpp).
+#include "fdem/model.hpp"
+
+#include <cmath>
+
+#include "common/error.hpp"
+#include "common/log.hpp"
+
+namespace jetgroove::fdem {
+
+void finish_model(Model& m) {
+  const int32_t nt = m.topo.tet_count(), nj = m.topo.joint_count();
+  const int32_t nn = m.topo.n_nodes;
+  if (m.laws.empty()) throw common::InternalError("fdem model: no tet material");
+  if (m.tet_material.empty()) m.tet_material.assign(nt, 0);
+  if (m.tet_grain.empty()) m.tet_grain.assign(nt, -1);
+  if (m.damping_ratio.empty()) m.damping_ratio.assign(m.laws.size(), 0.0);
+  if (m.joint_prop.empty()) m.joint_prop.assign(nj, 0);
+  if (m.fixed.empty()) m.fixed.assign(nn, 0);
+  if (static_cast<int32_t>(m.tet_material.size()) != nt ||
+      static_cast<int32_t>(m.joint_prop.size()) != nj ||
+      static_cast<int32_t>(m.fixed.size()) != nn || m.damping_ratio.size() != m.laws.size())
+    throw common::InternalError("fdem model: array sizes do not match the topology");
+  if (nj > 0 && m.joint_props.empty())
+    throw common::InternalError("fdem model: joints but no joint material");
+  for (int32_t t = 0; t < nt; ++t)
+    if (m.tet_material[t] < 0 || m.tet_material[t] >= static_cast<int32_t>(m.laws.size()))
+      throw common::InternalError("fdem model: tet material index out of range");
+  m.geom = make_tet_geometry(m.topo);
+  m.mass.assign(nn, 0.0);
+  for (int32_t t = 0; t < nt; ++t) {
+    const double mq = 0.25 * m.laws[m.tet_material[t]].rho * m.geom.volume[t];
+    for (int c = 0; c < 4; ++c) m.mass[m.topo.tet_nodes[4 * t + c]] += mq;
+  }
+  m.joint_h.resize(nj);
+  for (int32_t j = 0; j < nj; ++j)
+    m.joint_h[j] = 0.5 * (m.geom.h[m.topo.joint_tets[2 * j]] + m.geom.h[m.topo.joint_tets[2 * j + 1]]);
+  for (auto& l : m.loads) l.prepare();
+}
+
+std::vector<double> viscous_coefficients(const Model& m) {
+  bool any = false;
+  for (double xi : m.damping_ratio) any = any || xi > 0.0;
+  if (!any) return {};
+  std::vector<double> eta(m.topo.tet_count());
+  for (int32_t t = 0; t < m.topo.tet_count(); ++t) {
+    const int32_t k = m.tet_material[t];
+    const TetLaw& l = m.laws[k];
+    eta[t] = m.damping_ratio[k] * 2.0 * m.geom.h[t] * std::sqrt(l.young * l.rho);
+  }
+  return eta;
+}
+
+}  // namespace jetgroove::fdem

@@ -1,0 +1,47 @@
+// Node update: gathers each node's force slots in a fixed order (no atomics, so the result
+// does not depend on the thread count), adds gravity, integrates the explicit scheme
+// v += a dt, x += v dt with optional mass-proportional damping, and books the work done.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "fdem/topology.hpp"
+
+namespace jetgroove::fdem {
+
+// Fixed-component flags per node: bit k set = component k held (velocity zero).
+constexpr uint8_t kFixX = 1, kFixY = 2, kFixZ = 4, kFixAll = 7;
+
+struct NodeKernelView {
+  int32_t n_nodes = 0;
+  const Incidence* tet_inc = nullptr;
+  const Incidence* joint_inc = nullptr;
+  const Incidence* face_inc = nullptr;
+  const double* f_tet = nullptr;    // [12T] tet corner forces [N]
+  const double* f_joint = nullptr;  // [18J] joint node forces [N]
+  const double* f_face = nullptr;   // [9F] pressure forces on face nodes [N]
+  const double* mass = nullptr;     // [N] lumped mass [kg]
+  const uint8_t* fixed = nullptr;   // [N] kFix* flags
+  double gravity[3] = {0, 0, 0};    // [m/s2]
+  double mass_damping = 0.0;        // c [1/s]: damping force -c m v
+  double* x = nullptr;              // [3N] in/out positions [m]
+  double* v = nullptr;              // [3N] in/out velocities (t-dt/2 -> t+dt/2) [m/s]
+  double* w_ext = nullptr;          // [N] in/out: += work of loads and gravity [J]
+  double* w_damp = nullptr;         // [N] in/out: += work dissipated by mass damping [J]
+  double* dw_ext = nullptr;         // [N] out if non-null: this step's increment of w_ext [J]
+  double* dw_damp = nullptr;        // [N] out if non-null: this step's increment of w_damp [J]
+  int32_t parallel_min = 0;         // run serially below this many nodes
+};
+
+// Work uses the mid-step velocity (v_old + v_new) / 2, which makes the kinetic energy
+// telescope exactly in the audit.
+void node_update(const NodeKernelView& k, double dt);
+
+// Deterministic sums: fixed blocks independent of the thread count, blocks added in order.
+// scratch holds the block sums; it grows once and is reused (no allocation in steady state).
+double sum_fixed_order(const double* a, int64_t n, std::vector<double>& scratch);
+// sum_i 0.5 m_i |v_i|^2 [J], same fixed order.
+double kinetic_energy(const double* mass, const double* v, int32_t n_nodes,
+                      std::vector<double>& scratch);
+
+}  // namespace jetgroove::fdem

@@ -1,0 +1,35 @@
+// fdem output: VTK XML .vtu + .pvd series for ParaView (tets with displacement, velocity,
+// stress, von Mises, material, grain, damage; joints as a surface mesh with their state) and
+// the energy/counters CSV.
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "fdem/simulation.hpp"
+
+namespace jetgroove::fdem {
+
+class OutputSeries {
+public:
+  // Files go to dir: <prefix>_NNNNN.vtu, <prefix>_joints_NNNNN.vtu, <prefix>.pvd,
+  // <prefix>_joints.pvd.
+  OutputSeries(std::filesystem::path dir, std::string prefix);
+  void write(const Simulation& sim);
+  int frames() const { return static_cast<int>(times_.size()); }
+  std::vector<std::string> files() const;  // relative to dir
+
+private:
+  void write_pvd(const std::string& name, const std::string& stem) const;
+  std::filesystem::path dir_;
+  std::string prefix_;
+  std::vector<double> times_;
+};
+
+// Writes one line per audit: time, step, energies [J], residual, broken/softening joints.
+void write_energy_csv(const std::filesystem::path& file, const std::vector<EnergyAudit>& audits);
+
+// von Mises equivalent of a stress stored xx yy zz xy yz xz [Pa].
+double von_mises(const double* s6);
+
+}  // namespace jetgroove::fdem

@@ -1,0 +1,232 @@
+// The `fdem:` block declarations and parser (see settings.hpp).
+#include "fdem/settings.hpp"
+
+#include <algorithm>
+
+#include "fdem/joints/joint_element.hpp"
+
+namespace jetgroove::fdem {
+
+using common::KeySpec;
+
+namespace {
+
+KeySpec mesh_schema() {
+  return KeySpec::map(
+      "mesh", "tetrahedral mesh",
+      {KeySpec::choice("source", {"box", "disc", "file"}, "generate a box or disc with gmsh, or read a .msh"),
+       KeySpec::string("file", "gmsh .msh file (source: file), relative to the case file").optional(),
+       KeySpec::number_list("domain", "m", "box [xmin, ymin, zmin, xmax, ymax, zmax]; the rock surface is z = zmax = 0 for a jet").length(6).optional(),
+       KeySpec::number("h_coarse", "m", "element size outside the refined zone (box)").positive().optional(),
+       KeySpec::number_list("refined", "m", "refined box [xmin, ymin, zmin, xmax, ymax, zmax]").length(6).optional(),
+       KeySpec::number("h_fine", "m", "element size in the refined box").positive().optional(),
+       KeySpec::number("transition", "m", "width of the size transition around the refined box").non_negative().def("0"),
+       KeySpec::number("disc_radius", "m", "disc radius (source: disc)").positive().optional(),
+       KeySpec::number("disc_thickness", "m", "disc thickness (source: disc)").positive().optional(),
+       KeySpec::number("disc_h", "m", "disc element size (source: disc)").positive().optional(),
+       KeySpec::number("min_quality", "", "reject tets whose shape quality 6 sqrt(2) V / l_rms^3 is below this").min(0.0, true).max(1.0).def("0.05"),
+       KeySpec::number_list("fracturable", "m", "box [xmin, ymin, zmin, xmax, ymax, zmax] of the fracturable zone (tets by centroid); absent = everything").length(6).optional()});
+}
+
+KeySpec material_schema() {
+  return KeySpec::map(
+      "material", "homogeneous rock (tetrahedra)",
+      {KeySpec::number("density", "kg/m3", "density rho").positive(),
+       KeySpec::number("youngs_modulus", "Pa", "Young's modulus E").positive(),
+       KeySpec::number("poisson_ratio", "", "Poisson's ratio nu").min(-1.0, true).max(0.5, true),
+       KeySpec::number("damping_ratio", "", "Munjiza viscous damping as a fraction of 2 h sqrt(E rho)").fraction().def("0")});
+}
+
+KeySpec joints_schema() {
+  return KeySpec::map(
+      "joints", "joint law of the homogeneous rock (docs/fdem.md, Joint law)",
+      {KeySpec::boolean("enabled", "joints in the fracturable zone (false: pure continuum)").def("true"),
+       KeySpec::number("tensile_strength", "Pa", "tensile strength T").positive(),
+       KeySpec::number("cohesion", "Pa", "cohesion c").positive(),
+       KeySpec::number("tan_phi", "", "friction coefficient tan(phi)").non_negative(),
+       KeySpec::number("g_ic", "N/m", "mode I fracture energy").positive(),
+       KeySpec::number("g_iic", "N/m", "mode II fracture energy").positive(),
+       KeySpec::number("normal_penalty_factor", "", "p_n / E: compliance ~E/p per interface vs step ~sqrt(E/p)").positive().def("10"),
+       KeySpec::number("tangential_penalty_factor", "", "p_t / E").positive().def("10")});
+}
+
+KeySpec time_schema() {
+  return KeySpec::map(
+      "time", "time integration",
+      {KeySpec::number("end_time", "s", "simulated time of the loading phase").positive(),
+       KeySpec::number("safety_factor", "", "multiplies the stable step estimate").positive().def("1"),
+       KeySpec::integer("audit_interval", "steps between energy audits").min(1).def("100"),
+       KeySpec::number("audit_tolerance", "", "stop if |energy residual| exceeds this fraction of the energy scale").positive().def("0.02"),
+       KeySpec::number("mass_damping", "1/s", "mass-proportional damping during loading").non_negative().def("0"),
+       KeySpec::number("thermo_interval", "s", "wall time between thermo lines").positive().def("10")});
+}
+
+KeySpec equilibrium_schema() {
+  return KeySpec::map(
+      "equilibrium", "damped phase under confinement, gravity and Pb before the jet",
+      {KeySpec::boolean("enabled", "run the phase").def("true"),
+       KeySpec::number("damping", "1/s", "mass damping; 0 = critical for the model's fundamental mode").non_negative().def("0"),
+       KeySpec::number("ke_tolerance", "", "stop when KE < this x stored elastic energy").positive().def("1e-6"),
+       KeySpec::number("min_time", "s", "minimum damped time").non_negative().def("0"),
+       KeySpec::number("max_time", "s", "fail if not reached after this damped time").positive().def("1e-3")})
+      .def("{}");
+}
+
+KeySpec loads_schema() {
+  const auto& faces = face_set_names();
+  return KeySpec::map(
+      "loads", "loads and constraints; face sets are the bounding-box planes",
+      {KeySpec::number_list("gravity", "m/s2", "gravity vector").length(3).def("[0, 0, -9.81]"),
+       KeySpec::map_list("constraints", "fixed displacement components on face sets",
+                         {KeySpec::choice("faces", faces, "face set"),
+                          KeySpec::string("components", "subset of xyz held fixed").def("xyz")}),
+       KeySpec::number_list("confinement", "Pa", "[sigma_x, sigma_y, sigma_z], compression positive, on xmin/xmax, ymin/ymax, zmin").length(3).optional(),
+       KeySpec::boolean("jet", "apply Pb + the jet increment of coupling/boundary_table.h5 on zmax"),
+       KeySpec::map_list("pressures", "extra uniform pressures",
+                         {KeySpec::choice("faces", faces, "face set"),
+                          KeySpec::number("pressure", "Pa", "pressure, compression positive"),
+                          KeySpec::number_list("times", "s", "time function abscissae").optional(),
+                          KeySpec::number_list("factors", "", "time function values").optional()})
+           .optional()});
+}
+
+KeySpec output_schema() {
+  return KeySpec::map("output", "result files",
+                      {KeySpec::number("vtu_interval", "s", "simulated time between .vtu frames (0 = first and last)").non_negative().def("0"),
+                       KeySpec::string("prefix", "file name prefix").def("fdem")})
+      .def("{}");
+}
+
+Box3 box_of(const std::vector<double>& v) {
+  Box3 b;
+  for (int k = 0; k < 3; ++k) {
+    b.lo[k] = v[k];
+    b.hi[k] = v[k + 3];
+  }
+  return b;
+}
+
+void check_box(const common::ConfigView& v, const char* key) {
+  if (!v.has(key)) return;
+  const auto& b = v.numbers(key);
+  for (int k = 0; k < 3; ++k)
+    if (!(b[k + 3] > b[k])) v.fail(key, "expected [xmin, ymin, zmin, xmax, ymax, zmax] with max > min");
+}
+
+MeshSettings parse_mesh(const common::ConfigView& v) {
+  MeshSettings m;
+  const std::string& src = v.string("source");
+  m.min_quality = v.number("min_quality");
+  check_box(v, "domain");
+  check_box(v, "refined");
+  check_box(v, "fracturable");
+  if (v.has("fracturable")) {
+    m.has_fracturable_box = true;
+    m.fracturable = box_of(v.numbers("fracturable"));
+  }
+  auto need = [&](const char* key) {
+    if (!v.has(key)) v.fail("source", std::string("source ") + src + " needs mesh." + key);
+  };
+  if (src == "box") {
+    m.source = MeshSource::Box;
+    need("domain");
+    need("h_coarse");
+    m.box.domain = box_of(v.numbers("domain"));
+    m.box.h_coarse = v.number("h_coarse");
+    m.box.transition = v.number("transition");
+    if (v.has("refined")) {
+      need("h_fine");
+      m.box.refined = box_of(v.numbers("refined"));
+      m.box.h_fine = v.number("h_fine");
+    }
+  } else if (src == "disc") {
+    m.source = MeshSource::Disc;
+    need("disc_radius");
+    need("disc_thickness");
+    need("disc_h");
+    m.disc = {v.number("disc_radius"), v.number("disc_thickness"), v.number("disc_h")};
+  } else {
+    m.source = MeshSource::File;
+    need("file");
+    m.file = v.string("file");
+    const std::filesystem::path base = v.loc("file").file;
+    if (m.file.is_relative() && !base.empty()) m.file = base.parent_path() / m.file;
+  }
+  return m;
+}
+
+LoadSettings parse_loads(const common::ConfigView& v) {
+  LoadSettings l;
+  const auto& g = v.numbers("gravity");
+  std::copy(g.begin(), g.end(), l.gravity.begin());
+  for (const auto& c : v.maps("constraints")) {
+    const std::string& comp = c.string("components");
+    if (comp.empty() || comp.find_first_not_of("xyz") != std::string::npos)
+      c.fail("components", "expected a non-empty subset of \"xyz\"");
+    l.constraints.push_back({c.string("faces"), comp});
+  }
+  if (v.has("confinement")) {
+    l.has_confinement = true;
+    const auto& s = v.numbers("confinement");
+    std::copy(s.begin(), s.end(), l.confinement.begin());
+  }
+  l.jet = v.boolean("jet");
+  if (v.has("pressures"))
+    for (const auto& p : v.maps("pressures")) {
+      PressureSettings ps{p.string("faces"), p.number("pressure"), {}, {}};
+      if (p.has("times") != p.has("factors")) p.fail("times", "times and factors go together");
+      if (p.has("times")) {
+        ps.times = p.numbers("times");
+        ps.factors = p.numbers("factors");
+        if (ps.times.size() != ps.factors.size() || ps.times.empty())
+          p.fail("factors", "expected as many factors as times");
+        for (size_t i = 1; i < ps.times.size(); ++i)
+          if (!(ps.times[i] > ps.times[i - 1])) p.fail("times", "expected strictly increasing times");
+      }
+      l.pressures.push_back(ps);
+    }
+  return l;
+}
+
+}  // namespace
+
+KeySpec fdem_schema() {
+  return KeySpec::map("fdem", "FDEM solid stage (docs/fdem.md)",
+                      {mesh_schema(), material_schema(), joints_schema(), time_schema(),
+                       equilibrium_schema(), loads_schema(), output_schema()});
+}
+
+FdemSettings parse_fdem_settings(const common::ConfigView& v) {
+  FdemSettings s;
+  s.mesh = parse_mesh(v.map("mesh"));
+  const auto mat = v.map("material");
+  s.material = {mat.number("density"), mat.number("youngs_modulus"), mat.number("poisson_ratio"),
+                mat.number("damping_ratio")};
+  const auto j = v.map("joints");
+  s.jointed = j.boolean("enabled");
+  s.joints = {j.number("tensile_strength"), j.number("cohesion"), j.number("tan_phi"),
+              j.number("g_ic"), j.number("g_iic"), j.number("normal_penalty_factor"),
+              j.number("tangential_penalty_factor")};
+  if (s.joints.cohesion <= s.joints.tensile_strength * s.joints.tan_phi)
+    j.fail("cohesion", "expected c > T tan(phi) so that the shear strength at the tension "
+                       "cut-off stays positive");
+  const auto t = v.map("time");
+  s.end_time = t.number("end_time");
+  s.solver.safety_factor = t.number("safety_factor");
+  s.solver.audit_interval = static_cast<int>(t.integer("audit_interval"));
+  s.solver.audit_tolerance = t.number("audit_tolerance");
+  s.solver.mass_damping = t.number("mass_damping");
+  s.solver.thermo_interval = t.number("thermo_interval");
+  const auto e = v.map("equilibrium");
+  s.equilibrium = {e.boolean("enabled"), e.number("damping"), e.number("ke_tolerance"),
+                   e.number("max_time"), e.number("min_time")};
+  s.loads = parse_loads(v.map("loads"));
+  if (s.loads.jet && s.mesh.source == MeshSource::Box && s.mesh.box.domain.hi[2] != 0.0)
+    v.map("mesh").fail("domain", "with loads.jet the rock surface must be at z = zmax = 0 "
+                                 "(the boundary table's frame)");
+  const auto o = v.map("output");
+  s.output = {o.number("vtu_interval"), o.string("prefix")};
+  return s;
+}
+
+}  // namespace jetgroove::fdem

@@ -1,0 +1,91 @@
+// The `fdem:` case block: its key declarations (fdem_schema) and the plain settings struct a
+// validated block converts into (parse_fdem_settings). Units SI, as declared per key.
+#pragma once
+#include <array>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "common/config.hpp"
+#include "fdem/mesh.hpp"
+#include "fdem/simulation.hpp"
+
+namespace jetgroove::fdem {
+
+enum class MeshSource { Box, Disc, File };
+
+// Face sets are named by the planes of the mesh bounding box.
+inline const std::vector<std::string>& face_set_names() {
+  static const std::vector<std::string> n{"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"};
+  return n;
+}
+
+struct MeshSettings {
+  MeshSource source = MeshSource::Box;
+  BoxMeshSpec box;          // source Box
+  DiscMeshSpec disc;        // source Disc
+  std::filesystem::path file;  // source File
+  double min_quality = 0.05;   // reject tets below this shape quality [-]
+  bool has_fracturable_box = false;
+  Box3 fracturable;         // tets with centroid inside are fracturable, others continuum [m]
+};
+
+struct MaterialSettings {
+  double density = 0.0;        // [kg/m3]
+  double youngs_modulus = 0.0; // [Pa]
+  double poisson_ratio = 0.0;  // [-]
+  double damping_ratio = 0.0;  // Munjiza viscous damping, fraction of 2 h sqrt(E rho) [-]
+};
+
+struct JointSettings {
+  double tensile_strength = 0.0;  // [Pa]
+  double cohesion = 0.0;          // [Pa]
+  double tan_phi = 0.0;           // [-]
+  double g_ic = 0.0, g_iic = 0.0; // [N/m]
+  double normal_penalty_factor = 10.0;      // p_n / E [-]
+  double tangential_penalty_factor = 10.0;  // p_t / E [-]
+};
+
+struct Constraint {
+  std::string faces;      // face set name
+  std::string components; // subset of "xyz"
+};
+
+struct PressureSettings {
+  std::string faces;            // face set name
+  double pressure = 0.0;        // [Pa], compressive positive
+  std::vector<double> times;    // [s] time function abscissae (empty: constant)
+  std::vector<double> factors;  // [-]
+};
+
+struct LoadSettings {
+  std::array<double, 3> gravity{0.0, 0.0, -9.81};  // [m/s2]
+  std::vector<Constraint> constraints;
+  bool has_confinement = false;
+  std::array<double, 3> confinement{0, 0, 0};  // sigma_x, sigma_y, sigma_z [Pa], compression +
+  bool jet = false;             // Pb + jet increment from the boundary table on zmax
+  std::vector<PressureSettings> pressures;
+};
+
+struct OutputSettings {
+  double vtu_interval = 0.0;    // [s] between .vtu frames (0 = first and last only)
+  std::string prefix = "fdem";
+};
+
+struct FdemSettings {
+  MeshSettings mesh;
+  MaterialSettings material;
+  bool jointed = true;  // false: no joints anywhere (pure continuum)
+  JointSettings joints;
+  double end_time = 0.0;  // [s] simulated time of the loading phase
+  SolverSettings solver;
+  EquilibriumSettings equilibrium;
+  LoadSettings loads;
+  OutputSettings output;
+};
+
+common::KeySpec fdem_schema();
+// Converts a validated `fdem` block; cross-field problems throw a located ConfigError.
+FdemSettings parse_fdem_settings(const common::ConfigView& fdem);
+
+}  // namespace jetgroove::fdem

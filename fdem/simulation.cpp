@@ -1,0 +1,334 @@
+// Explicit FDEM time integration and energy audit (see simulation.hpp).
+#include "fdem/simulation.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "common/error.hpp"
+#include "common/log.hpp"
+#include "common/progress.hpp"
+#include "fdem/joint_kernel.hpp"
+#include "fdem/node_kernel.hpp"
+#include "fdem/tet_kernel.hpp"
+
+namespace jetgroove::fdem {
+
+using common::cat;
+
+Simulation::Simulation(Model model, SolverSettings settings)
+    : m_(std::move(model)), s_(settings) {
+  if (m_.geom.volume.empty()) finish_model(m_);
+  dt_ = estimate_time_step(m_, s_.safety_factor);
+  common::log_info("fdem") << "time step: " << dt_.describe();
+  mass_damping_ = s_.mass_damping;
+  eta_ = viscous_coefficients(m_);
+  const size_t nn = m_.topo.n_nodes, nt = m_.topo.tet_count(), nj = m_.topo.joint_count();
+  x_ = m_.topo.x0;
+  v_.assign(3 * nn, 0.0);
+  f_tet_.assign(12 * nt, 0.0);
+  f_joint_.assign(18 * nj, 0.0);
+  f_face_.assign(9 * static_cast<size_t>(m_.topo.face_count()), 0.0);
+  jstate_.assign(kJointPoints * nj, kIntactJointPoint);
+  w_ext_.assign(nn, 0.0);
+  w_damp_.assign(nn, 0.0);
+  dw_ext_.assign(nn, 0.0);
+  dw_damp_.assign(nn, 0.0);
+  visc_.assign(nt, 0.0);
+  e_tet_.assign(nt, 0.0);
+  diss_.assign(nj, 0.0);
+  e_joint_.assign(nj, 0.0);
+  wall_start_ = last_thermo_ = omp_get_wtime();
+}
+
+void Simulation::set_dt(double dt) {
+  common::log_warn("fdem") << "time step overridden: " << dt << " s = " << dt / dt_.dt
+                           << " x the estimate";
+  dt_.dt = dt;
+}
+
+void Simulation::compute_forces(bool energies) {
+  double t0 = omp_get_wtime();
+  TetKernelView tk;
+  tk.n_tets = m_.topo.tet_count();
+  tk.tet_nodes = m_.topo.tet_nodes.data();
+  tk.dm_inv = m_.geom.dm_inv.data();
+  tk.volume = m_.geom.volume.data();
+  tk.material = m_.tet_material.data();
+  tk.laws = m_.laws.data();
+  tk.eta = eta_.empty() ? nullptr : eta_.data();
+  tk.x = x_.data();
+  tk.v = v_.data();
+  tk.f_slot = f_tet_.data();
+  tk.visc_work = visc_.data();
+  tk.energy = energies ? e_tet_.data() : nullptr;
+  tk.parallel_min = s_.parallel_min;
+  tet_forces(tk, dt_.dt);
+  double t1 = omp_get_wtime();
+  times_.tets += t1 - t0;
+  if (m_.topo.joint_count() > 0) {
+    JointKernelView jk;
+    jk.n_joints = m_.topo.joint_count();
+    jk.joint_nodes = m_.topo.joint_nodes.data();
+    jk.h = m_.joint_h.data();
+    jk.prop = m_.joint_prop.data();
+    jk.props = m_.joint_props.data();
+    jk.x = x_.data();
+    jk.state = jstate_.data();
+    jk.f_slot = f_joint_.data();
+    jk.dissipated = diss_.data();
+    jk.energy = energies ? e_joint_.data() : nullptr;
+    jk.parallel_min = s_.parallel_min;
+    joint_forces_all(jk);
+  }
+  double t2 = omp_get_wtime();
+  times_.joints += t2 - t1;
+  pressure_forces(m_.topo, x_.data(), frozen_time_ ? 0.0 : t_, m_.loads, f_face_.data(),
+                  s_.parallel_min);
+  times_.loads += omp_get_wtime() - t2;
+}
+
+void Simulation::update_nodes(bool audit_step) {
+  const double t0 = omp_get_wtime();
+  NodeKernelView nk;
+  nk.n_nodes = m_.topo.n_nodes;
+  nk.tet_inc = &m_.topo.tet_inc;
+  nk.joint_inc = &m_.topo.joint_inc;
+  nk.face_inc = &m_.topo.face_inc;
+  nk.f_tet = f_tet_.data();
+  nk.f_joint = m_.topo.joint_count() > 0 ? f_joint_.data() : nullptr;
+  nk.f_face = f_face_.data();
+  nk.mass = m_.mass.data();
+  nk.fixed = m_.fixed.data();
+  for (int d = 0; d < 3; ++d) nk.gravity[d] = m_.gravity[d];
+  nk.mass_damping = mass_damping_;
+  nk.x = x_.data();
+  nk.v = v_.data();
+  nk.w_ext = w_ext_.data();
+  nk.w_damp = w_damp_.data();
+  nk.dw_ext = audit_step ? dw_ext_.data() : nullptr;
+  nk.dw_damp = audit_step ? dw_damp_.data() : nullptr;
+  nk.parallel_min = s_.parallel_min;
+  node_update(nk, dt_.dt);
+  times_.nodes += omp_get_wtime() - t0;
+}
+
+void Simulation::step() {
+  const bool audit_step = s_.audit_interval > 0 && (step_ + 1) % s_.audit_interval == 0;
+  compute_forces(audit_step);
+  double ke_minus = 0.0;
+  if (audit_step) ke_minus = kinetic_energy(m_.mass.data(), v_.data(), m_.topo.n_nodes, scratch_);
+  update_nodes(audit_step);
+  ++step_;
+  if (!frozen_time_) t_ += dt_.dt;
+  if (audit_step) {
+    const double t0 = omp_get_wtime();
+    audits_.push_back(make_audit(ke_minus));
+    check_audit(audits_.back());
+    times_.audit += omp_get_wtime() - t0;
+  }
+}
+
+// The audit sits at the integer step n whose forces were just computed: energies at x_n,
+// kinetic energy as the mean of the half steps around n, works up to n (half of step n's
+// increment), so the kinetic terms telescope exactly and the residual measures the
+// quadrature of the internal work only.
+EnergyAudit Simulation::make_audit(double ke_minus) {
+  EnergyAudit a;
+  a.time = t_ - (frozen_time_ ? 0.0 : 0.5 * dt_.dt);
+  a.step = step_;
+  const int64_t nn = m_.topo.n_nodes;
+  const double ke_plus = kinetic_energy(m_.mass.data(), v_.data(), m_.topo.n_nodes, scratch_);
+  a.kinetic = 0.5 * (ke_minus + ke_plus);
+  a.external = sum_fixed_order(w_ext_.data(), nn, scratch_) -
+               0.5 * sum_fixed_order(dw_ext_.data(), nn, scratch_);
+  const double mdamp = sum_fixed_order(w_damp_.data(), nn, scratch_) -
+                       0.5 * sum_fixed_order(dw_damp_.data(), nn, scratch_);
+  a.damping = mdamp + sum_fixed_order(visc_.data(), m_.topo.tet_count(), scratch_);
+  a.elastic = sum_fixed_order(e_tet_.data(), m_.topo.tet_count(), scratch_);
+  a.joint_elastic = sum_fixed_order(e_joint_.data(), m_.topo.joint_count(), scratch_);
+  a.fracture = sum_fixed_order(diss_.data(), m_.topo.joint_count(), scratch_);
+  const double stored = a.kinetic + a.elastic + a.joint_elastic + a.fracture + a.damping;
+  a.residual = a.external - stored;
+  energy_scale_ = std::max({energy_scale_, std::abs(a.external), stored});
+  a.relative = energy_scale_ > 0.0 ? std::abs(a.residual) / energy_scale_ : 0.0;
+  count_joints(a);
+  return a;
+}
+
+void Simulation::count_joints(EnergyAudit& a) const {
+  int32_t broken = 0, soft = 0;
+  for (int32_t j = 0; j < m_.topo.joint_count(); ++j) {
+    int nb = 0, ns = 0;
+    for (int g = 0; g < kJointPoints; ++g) {
+      const JointStatus s = jstate_[kJointPoints * j + g].status;
+      nb += s == JointStatus::Broken;
+      ns += s == JointStatus::Softening;
+    }
+    broken += nb == kJointPoints;
+    soft += (ns > 0 || nb > 0) && nb < kJointPoints;
+  }
+  a.broken_joints = broken;
+  a.softening_joints = soft;
+}
+
+void Simulation::check_audit(const EnergyAudit& a) const {
+  const double vals[] = {a.external, a.kinetic,  a.elastic, a.joint_elastic,
+                         a.fracture, a.damping, a.residual};
+  const char* names[] = {"external work", "kinetic energy", "strain energy", "joint elastic energy",
+                         "fracture energy", "damping energy", "residual"};
+  for (int i = 0; i < 7; ++i)
+    if (!std::isfinite(vals[i]))
+      throw common::NumericsError(
+          cat("fdem: energy audit at step ", a.step, ", t = ", a.time, " s: ", names[i],
+              " is not finite; the run is unstable (", dt_.describe(),
+              "); lower fdem.time.safety_factor"));
+  if (a.relative > s_.audit_tolerance)
+    throw common::NumericsError(
+        cat("fdem: energy audit at step ", a.step, ", t = ", a.time, " s: residual ",
+            a.residual, " J is ", 100.0 * a.relative, " % of the energy scale ", energy_scale_,
+            " J, above the tolerance ", 100.0 * s_.audit_tolerance, " % (external ", a.external,
+            ", kinetic ", a.kinetic, ", strain ", a.elastic, ", joint ", a.joint_elastic,
+            ", fracture ", a.fracture, ", damping ", a.damping, " J; ", dt_.describe(),
+            "); the time step is probably too large"));
+}
+
+EnergyAudit Simulation::audit_now() {
+  // Evaluate energies at the current positions without advancing: forces are recomputed
+  // (pure function of x, v) but the joint history must not change, so save and restore it.
+  std::vector<JointPointState> saved = jstate_;
+  std::vector<double> saved_diss = diss_, saved_visc = visc_;
+  compute_forces(true);
+  jstate_ = std::move(saved);
+  diss_ = std::move(saved_diss);
+  visc_ = std::move(saved_visc);
+  std::fill(dw_ext_.begin(), dw_ext_.end(), 0.0);
+  std::fill(dw_damp_.begin(), dw_damp_.end(), 0.0);
+  const double ke = kinetic_energy(m_.mass.data(), v_.data(), m_.topo.n_nodes, scratch_);
+  EnergyAudit a = make_audit(ke);
+  a.time = t_;
+  return a;
+}
+
+double Simulation::default_equilibrium_damping() const {
+  // Critical damping of the fundamental mode of a column of the model's largest extent L:
+  // omega_1 ~ pi c / (2 L), c = sqrt(E / rho) of the stiffest material.
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  for (int32_t i = 0; i < m_.topo.n_nodes; ++i)
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = std::min(lo[d], m_.topo.x0[3 * i + d]);
+      hi[d] = std::max(hi[d], m_.topo.x0[3 * i + d]);
+    }
+  const double len = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+  double c = 0.0;
+  for (const auto& l : m_.laws) c = std::max(c, std::sqrt(l.young / l.rho));
+  return 2.0 * (M_PI * c / (2.0 * len));
+}
+
+int64_t Simulation::equilibrate(const EquilibriumSettings& eq) {
+  if (!eq.enabled) return 0;
+  frozen_time_ = true;
+  const double saved = mass_damping_;
+  mass_damping_ = eq.damping > 0.0 ? eq.damping : default_equilibrium_damping();
+  common::log_info("fdem") << "equilibrium phase: mass damping " << mass_damping_
+                           << " 1/s, stop at KE < " << eq.ke_tolerance << " x stored energy";
+  const int64_t start = step_;
+  double tau = 0.0;
+  const int check = std::max(1, s_.audit_interval);
+  while (true) {
+    step();
+    tau += dt_.dt;
+    if (step_ % check != 0 || audits_.empty()) continue;
+    const double ke = kinetic_energy(m_.mass.data(), v_.data(), m_.topo.n_nodes, scratch_);
+    const EnergyAudit& a = audits_.back();
+    const double stored = a.elastic + a.joint_elastic;
+    if (tau >= eq.min_time && ke <= eq.ke_tolerance * stored) break;
+    if (eq.max_time > 0.0 && tau > eq.max_time)
+      throw common::NumericsError(cat("fdem: equilibrium not reached after ", tau,
+                                      " s of damped time (KE ", ke, " J, stored ", stored,
+                                      " J); raise fdem.equilibrium.max_time or the damping"));
+  }
+  std::fill(v_.begin(), v_.end(), 0.0);
+  mass_damping_ = saved;
+  frozen_time_ = false;
+  common::log_info("fdem") << "equilibrium reached after " << step_ - start << " steps ("
+                           << tau << " s damped time)";
+  return step_ - start;
+}
+
+void Simulation::run(double end_time, const std::function<void(const Simulation&)>& observer,
+                     int observer_interval) {
+  const double steps = std::max(0.0, (end_time - t_) / dt_.dt);
+  if (s_.audit_interval > 0)
+    audits_.reserve(audits_.size() + static_cast<size_t>(steps / s_.audit_interval) + 4);
+  while (t_ < end_time - 1e-12 * dt_.dt) {
+    step();
+    if (observer && observer_interval > 0 && step_ % observer_interval == 0) observer(*this);
+    const double now = omp_get_wtime();
+    if (now - last_thermo_ >= s_.thermo_interval) {
+      last_thermo_ = now;
+      common::log_info("fdem") << thermo_line();
+    }
+  }
+}
+
+std::string Simulation::thermo_line() const {
+  char buf[256];
+  const EnergyAudit* a = audits_.empty() ? nullptr : &audits_.back();
+  std::snprintf(buf, sizeof buf,
+                "t %.4e s  dt %.3e s  step %lld  KE %.4e J  broken %d  softening %d  "
+                "fragments -  depth -  residual %.2e  wall %.1f s",
+                t_, dt_.dt, static_cast<long long>(step_), a ? a->kinetic : 0.0,
+                a ? a->broken_joints : 0, a ? a->softening_joints : 0, a ? a->relative : 0.0,
+                omp_get_wtime() - wall_start_);
+  return buf;
+}
+
+std::string Simulation::timing_table() const {
+  const double total = times_.tets + times_.joints + times_.loads + times_.nodes +
+                       times_.audit + times_.output;
+  const std::pair<const char*, double> rows[] = {
+      {"tets", times_.tets},   {"joints", times_.joints}, {"loads", times_.loads},
+      {"nodes", times_.nodes}, {"audit", times_.audit},   {"output", times_.output}};
+  std::string out = "kernel      wall [s]   share   per step [us]\n";
+  char buf[128];
+  for (const auto& r : rows) {
+    std::snprintf(buf, sizeof buf, "%-10s %9.3f %6.1f %%  %12.2f\n", r.first, r.second,
+                  total > 0 ? 100.0 * r.second / total : 0.0,
+                  step_ > 0 ? 1e6 * r.second / static_cast<double>(step_) : 0.0);
+    out += buf;
+  }
+  std::snprintf(buf, sizeof buf, "%-10s %9.3f  (%lld steps, %.3e tet updates/s)\n", "total",
+                total, static_cast<long long>(step_),
+                total > 0 ? static_cast<double>(step_) * m_.topo.tet_count() / total : 0.0);
+  out += buf;
+  return out;
+}
+
+std::vector<double> Simulation::tet_stress() const {
+  TetKernelView tk;
+  tk.n_tets = m_.topo.tet_count();
+  tk.tet_nodes = m_.topo.tet_nodes.data();
+  tk.dm_inv = m_.geom.dm_inv.data();
+  tk.material = m_.tet_material.data();
+  tk.laws = m_.laws.data();
+  tk.x = x_.data();
+  tk.parallel_min = s_.parallel_min;
+  std::vector<double> s(6 * static_cast<size_t>(tk.n_tets));
+  tet_cauchy_stress(tk, s.data());
+  return s;
+}
+
+std::vector<double> Simulation::joint_damage() const {
+  std::vector<double> d(m_.topo.joint_count(), 0.0);
+  for (int32_t j = 0; j < m_.topo.joint_count(); ++j) {
+    double s = 0.0;
+    for (int g = 0; g < kJointPoints; ++g) s += jstate_[kJointPoints * j + g].damage;
+    d[j] = s / kJointPoints;
+  }
+  return d;
+}
+
+}  // namespace jetgroove::fdem

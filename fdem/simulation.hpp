@@ -1,0 +1,115 @@
+// Explicit FDEM time integration: owns the state arrays (x, v, force slots, joint history,
+// energy books), sequences the kernels of a step, the damped equilibrium phase and the
+// energy audit. Kernels take the arrays they need; this class only orders them.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "fdem/model.hpp"
+#include "fdem/time_step.hpp"
+
+namespace jetgroove::fdem {
+
+struct SolverSettings {
+  double safety_factor = 1.0;      // multiplies the stable-step estimate [-]
+  int audit_interval = 100;        // steps between energy audits
+  double audit_tolerance = 0.02;   // stop if |residual| > tol * energy scale [-]
+  double mass_damping = 0.0;       // mass-proportional damping in the loading phase [1/s]
+  double thermo_interval = 10.0;   // wall seconds between thermo lines [s]
+  // Kernels over fewer items run serially: a fork/join costs more than a tiny loop, and on
+  // a loaded machine far more. The result is the same either way (gather assembly).
+  int32_t parallel_min = 2048;
+};
+
+struct EquilibriumSettings {
+  bool enabled = false;
+  double damping = 0.0;         // mass-proportional damping c [1/s]; 0 = from the mesh
+  double ke_tolerance = 1e-6;   // stop when KE < tol * (strain + joint elastic energy) [-]
+  double max_time = 0.0;        // [s] give up (NumericsError) after this simulated time
+  double min_time = 0.0;        // [s] do not stop before
+};
+
+// One energy audit (all [J]). residual = external - (kinetic + elastic + joint_elastic +
+// fracture + damping); relative = |residual| / largest energy scale seen so far.
+struct EnergyAudit {
+  double time = 0.0;  // [s]
+  int64_t step = 0;
+  double external = 0.0, kinetic = 0.0, elastic = 0.0, joint_elastic = 0.0;
+  double fracture = 0.0, damping = 0.0, residual = 0.0, relative = 0.0;
+  int32_t broken_joints = 0, softening_joints = 0;
+};
+
+// Wall time per kernel [s].
+struct KernelTimes {
+  double tets = 0, joints = 0, loads = 0, nodes = 0, audit = 0, output = 0;
+};
+
+class Simulation {
+public:
+  Simulation(Model model, SolverSettings settings);
+
+  // Damped phase at t = 0 under the loads' t = 0 values (confinement, gravity, Pb) until the
+  // kinetic energy falls below the tolerance; velocities are then zeroed. Returns its steps.
+  int64_t equilibrate(const EquilibriumSettings& eq);
+  // Steps until time >= end_time; calls observer every observer_interval steps (0 = never).
+  void run(double end_time, const std::function<void(const Simulation&)>& observer = {},
+           int observer_interval = 0);
+  void step();  // one explicit step (audits when the step count hits the interval)
+  EnergyAudit audit_now();  // full audit at the current state (between steps)
+
+  const Model& model() const { return m_; }
+  const TimeStepEstimate& time_step() const { return dt_; }
+  double dt() const { return dt_.dt; }
+  double time() const { return t_; }
+  int64_t step_count() const { return step_; }
+  const std::vector<double>& x() const { return x_; }  // [3N] [m]
+  const std::vector<double>& v() const { return v_; }  // [3N] [m/s]
+  const std::vector<JointPointState>& joint_state() const { return jstate_; }
+  const std::vector<EnergyAudit>& audits() const { return audits_; }
+  const KernelTimes& kernel_times() const { return times_; }
+  std::string timing_table() const;
+  std::string thermo_line() const;
+  // Cauchy stress per tet, xx yy zz xy yz xz [Pa] (6T).
+  std::vector<double> tet_stress() const;
+  // Per-joint damage: mean softening progress D of its points [-] (J).
+  std::vector<double> joint_damage() const;
+  // Overrides the time step (tests of the stability guard); logs the ratio to the estimate.
+  void set_dt(double dt);
+  // Sets mass damping for the following steps [1/s].
+  void set_mass_damping(double c) { mass_damping_ = c; }
+
+private:
+  void compute_forces(bool energies);
+  void update_nodes(bool audit_step);
+  EnergyAudit make_audit(double ke_minus);
+  void check_audit(const EnergyAudit& a) const;
+  void count_joints(EnergyAudit& a) const;
+  double default_equilibrium_damping() const;
+
+  Model m_;
+  SolverSettings s_;
+  TimeStepEstimate dt_;
+  double t_ = 0.0;
+  int64_t step_ = 0;
+  double mass_damping_ = 0.0;
+  bool frozen_time_ = false;  // equilibrium phase: loads evaluated at t = 0
+  std::vector<double> eta_;
+  // state
+  std::vector<double> x_, v_;                      // [3N]
+  std::vector<double> f_tet_, f_joint_, f_face_;   // [12T], [18J], [9F]
+  std::vector<JointPointState> jstate_;            // [3J]
+  // energy books
+  std::vector<double> w_ext_, w_damp_, dw_ext_, dw_damp_;  // [N]
+  std::vector<double> visc_, e_tet_;               // [T]
+  std::vector<double> diss_, e_joint_;             // [J]
+  std::vector<double> scratch_;
+  double energy_scale_ = 0.0;
+  std::vector<EnergyAudit> audits_;
+  KernelTimes times_;
+  double wall_start_ = 0.0, last_thermo_ = 0.0;
+};
+
+}  // namespace jetgroove::fdem

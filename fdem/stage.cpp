@@ -1,0 +1,73 @@
+// The fdem stage (see stage.hpp).
+#include "fdem/stage.hpp"
+
+#include <gmsh.h>
+#include <vtkVersion.h>
+
+#include <memory>
+
+#include "common/error.hpp"
+#include "common/files.hpp"
+#include "common/log.hpp"
+#include "common/manifest.hpp"
+#include "coupling/table/jet_load.hpp"
+#include "fdem/model_builder.hpp"
+#include "fdem/settings.hpp"
+
+namespace jetgroove::fdem {
+
+namespace {
+
+common::Manifest make_manifest(const common::StageContext& ctx, const FdemSettings& s,
+                               const std::filesystem::path& table) {
+  common::Manifest man;
+  man.stage = "fdem";
+  man.config_yaml = ctx.config->resolved_yaml();
+  for (const auto& d : ctx.config->defaults_used())
+    if (d.rfind("fdem.", 0) == 0) man.defaults_used.push_back(d);
+  if (s.loads.jet) man.input_hashes["boundary_table.h5"] = common::sha256_file(table);
+  if (s.mesh.source == MeshSource::File)
+    man.input_hashes[s.mesh.file.filename().string()] = common::sha256_file(s.mesh.file);
+  man.versions = common::base_versions();
+  man.versions["vtk"] = vtkVersion::GetVTKVersion();
+  man.versions["gmsh"] = GMSH_API_VERSION;
+  return man;
+}
+
+}  // namespace
+
+void run_stage(const common::StageContext& ctx) {
+  if (!ctx.config) throw common::InternalError("fdem stage: no configuration");
+  const FdemSettings s = parse_fdem_settings(ctx.config->root().map("fdem"));
+  const std::filesystem::path out = ctx.stage_dir("fdem");
+  const std::filesystem::path table = ctx.stage_dir("coupling") / "boundary_table.h5";
+  std::unique_ptr<coupling::JetLoad> jet;
+  if (s.loads.jet) jet = std::make_unique<coupling::JetLoad>(coupling::JetLoad::open(table));
+  common::Manifest man = make_manifest(ctx, s, table);
+  if (!ctx.force) {
+    const auto old = common::Manifest::read(out);
+    if (old && old->cache_key() == man.cache_key()) {
+      common::log_info("fdem") << "up to date (" << out.string() << "/manifest.yaml); skipped";
+      return;
+    }
+  }
+  PressureField field;
+  if (jet) {
+    const coupling::JetLoad* jl = jet.get();
+    field = [jl](const double* xyz, std::size_t n, double t, double* p) {
+      jl->pressure_batch(xyz, n, t, p);
+    };
+  }
+  const TetMesh mesh = make_mesh(s.mesh);
+  RunResult r = run_model(s, build_model(s, mesh, field), out);
+  man.timings_s["total"] = r.wall_s;
+  for (const auto& f : r.outputs) man.outputs[f] = f;
+  man.notes["time_step"] = r.time_step.describe();
+  man.notes["steps"] = std::to_string(r.steps);
+  man.notes["equilibrium_steps"] = std::to_string(r.equilibrium_steps);
+  man.notes["max_relative_energy_residual"] = common::cat(r.max_relative_residual);
+  man.notes["broken_joints"] = std::to_string(r.final_audit.broken_joints);
+  man.write(out);
+}
+
+}  // namespace jetgroove::fdem

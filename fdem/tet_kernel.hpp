@@ -1,0 +1,58 @@
+// Constant-strain tetrahedron kernels: reference geometry, St Venant-Kirchhoff forces with
+// finite rotation (F from current and reference edge vectors, so rigid rotations give zero
+// stress), optional Munjiza viscous damping, strain energy and Cauchy stress for output.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "fdem/topology.hpp"
+
+namespace jetgroove::fdem {
+
+// One elastic material (a row of the tet material table).
+struct TetLaw {
+  double rho = 0.0;     // density [kg/m3]
+  double young = 0.0;   // E [Pa]
+  double poisson = 0.0; // nu [-]
+  double lambda = 0.0;  // Lame lambda [Pa]
+  double mu = 0.0;      // shear modulus [Pa]
+};
+TetLaw make_tet_law(double rho, double young, double poisson);
+
+// Reference-configuration data per tet, precomputed once.
+struct TetGeometry {
+  std::vector<double> dm_inv;  // [9T] inverse of Dm = [X1-X0 | X2-X0 | X3-X0], row-major [1/m]
+  std::vector<double> volume;  // [T] reference volume [m3]
+  std::vector<double> h;       // [T] mean edge length [m]
+};
+// Throws NumericsError if a tet has non-positive volume.
+TetGeometry make_tet_geometry(const Topology& topo);
+
+// Arrays the force kernel reads and writes (a view; nothing is owned).
+struct TetKernelView {
+  int32_t n_tets = 0;
+  const int32_t* tet_nodes = nullptr;  // [4T]
+  const double* dm_inv = nullptr;      // [9T] [1/m]
+  const double* volume = nullptr;      // [T] [m3]
+  const int32_t* material = nullptr;   // [T] row of laws
+  const TetLaw* laws = nullptr;
+  const double* eta = nullptr;         // [T] viscous damping coefficient [Pa s]; null = none
+  const double* x = nullptr;           // [3N] current positions [m]
+  const double* v = nullptr;           // [3N] velocities (at t - dt/2) [m/s]
+  double* f_slot = nullptr;            // [12T] out: forces ON the 4 corners [N]
+  double* visc_work = nullptr;         // [T] in/out: += viscous dissipation this step [J]
+  double* energy = nullptr;            // [T] out if non-null: strain energy now [J]
+  int32_t parallel_min = 0;            // run serially below this many tets (OpenMP overhead)
+};
+
+// Writes every tet's corner forces (elastic + viscous) into f_slot; OpenMP over tets.
+void tet_forces(const TetKernelView& k, double dt);
+
+// Cauchy stress per tet, symmetric, stored xx yy zz xy yz xz [Pa], tension positive.
+void tet_cauchy_stress(const TetKernelView& k, double* stress6);
+
+// Deformation gradient of one tet (row-major 3x3) [-].
+void tet_deformation_gradient(const double* x, const int32_t* nodes, const double* dm_inv,
+                              double F[9]);
+
+}  // namespace jetgroove::fdem

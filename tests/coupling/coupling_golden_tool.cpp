@@ -1,0 +1,42 @@
+// Maintenance tool for the committed coupling test data (not a test):
+//   coupling_golden_tool profiles OUT.h5      write the synthetic benchmark profiles
+//   coupling_golden_tool golden REFERENCE_DIR  rerun REFERENCE_DIR/case.yaml on
+//       tests/data/coupling/benchmark_profiles.h5 and rewrite REFERENCE_DIR/golden
+//       (what `jetgroove regress RUN REFERENCE --update-golden` does after `jetgroove run`).
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include <unistd.h>
+
+#include "cfd/profiles/pressure_profiles.hpp"
+#include "common/error.hpp"
+#include "coupling/regression.hpp"
+#include "coupling_fixture.hpp"
+
+int main(int argc, char** argv) {
+  namespace fs = std::filesystem;
+  using namespace jetgroove;
+  try {
+    const std::string cmd = argc == 3 ? argv[1] : "";
+    if (cmd == "profiles") {
+      cfd::write_profiles(argv[2], coupling::testing::benchmark_profiles());
+      return 0;
+    }
+    if (cmd == "golden") {
+      const fs::path ref = argv[2];
+      const fs::path run = fs::temp_directory_path() / ("jetgroove_golden_run_" + std::to_string(::getpid()));
+      fs::remove_all(run);
+      coupling::testing::run_coupling_case(ref / "case.yaml",
+                                           "tests/data/coupling/benchmark_profiles.h5", run);
+      std::fputs(coupling::regress(run, ref, true).text().c_str(), stdout);
+      fs::remove_all(run);
+      return 0;
+    }
+    std::fputs("usage: coupling_golden_tool profiles OUT.h5 | golden REFERENCE_DIR\n", stderr);
+    return 1;
+  } catch (const common::Error& e) {
+    std::fprintf(stderr, "coupling_golden_tool: %s: %s\n", e.kind(), e.what());
+    return int(e.exit_code());
+  }
+}

@@ -1,0 +1,110 @@
+// Elastic block under a quadratic surface load (issue 5, acceptance 3): centre deflection
+// against the half-space value (4/3)(1 - nu^2) p0 a / E corrected for the finite depth, for a
+// continuum and a fully jointed block, and convergence of the continuum with refinement.
+#include "fdem/model_builder.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+namespace jetgroove::fdem {
+namespace {
+
+constexpr double kE = 50e9, kNu = 0.25, kRho = 2600.0, kP0 = 20e6, kA = 1e-3;
+
+double load(double r) { return r < kA ? kP0 * (1.0 - r * r / (kA * kA)) : 0.0; }
+
+// Half-space vertical displacement on the axis at depth z under the load (Boussinesq point
+// load w = P (1 + nu) / (2 pi E R) [2 (1 - nu) + z^2 / R^2] integrated over the load disc).
+double halfspace_w(double z) {
+  const int n = 2000;
+  double w = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double r = (i + 0.5) * kA / n, R = std::sqrt(r * r + z * z);
+    const double dP = load(r) * 2.0 * M_PI * r * kA / n;
+    w += dP * (1.0 + kNu) / (2.0 * M_PI * kE * R) * (2.0 * (1.0 - kNu) + z * z / (R * R));
+  }
+  return w;
+}
+
+// Quarter block [0, L] x [0, L] x [-L, 0]: symmetry rollers on xmin and ymin, base fixed.
+FdemSettings block_settings(double len, double h_fine, double h_coarse, bool jointed, double pen_factor) {
+  FdemSettings s;
+  s.mesh.source = MeshSource::Box;
+  s.mesh.box.domain = {{0, 0, -len}, {len, len, 0}};
+  s.mesh.box.refined = {{0, 0, -1.5 * kA}, {1.5 * kA, 1.5 * kA, 0}};
+  s.mesh.box.h_fine = h_fine;
+  s.mesh.box.h_coarse = h_coarse;
+  s.mesh.box.transition = 2.0 * kA;
+  s.material = {kRho, kE, kNu, 0.0};
+  s.jointed = jointed;
+  s.joints = {1e12, 2e12, 0.5, 1e6, 1e6, pen_factor, pen_factor};  // unbreakable: elastic test
+  s.end_time = 1e-12;
+  s.solver.safety_factor = 2.0;
+  s.solver.audit_interval = 200;
+  s.solver.audit_tolerance = 0.05;
+  s.equilibrium = {true, 0.0, 1e-7, 1.0, 0.0};
+  s.loads.gravity = {0, 0, 0};
+  s.loads.constraints = {{"xmin", "x"}, {"ymin", "y"}, {"zmin", "xyz"}};
+  s.loads.jet = true;
+  return s;
+}
+
+struct Deflection {
+  double w = 0.0;  // centre deflection (downward positive) [m]
+  int32_t tets = 0;
+};
+
+Deflection centre_deflection(const FdemSettings& s) {
+  const TetMesh mesh = make_mesh(s.mesh);
+  PressureField field = [](const double* xyz, std::size_t n, double, double* p) {
+    for (std::size_t i = 0; i < n; ++i) p[i] = load(std::hypot(xyz[3 * i], xyz[3 * i + 1]));
+  };
+  Deflection d;
+  d.tets = mesh.tet_count();
+  run_model(s, build_model(s, mesh, field), {}, [&](const Simulation& sim) {
+    const Topology& t = sim.model().topo;
+    double sum = 0;
+    int n = 0;
+    for (int32_t i = 0; i < t.n_nodes; ++i)
+      if (std::hypot(t.x0[3 * i], t.x0[3 * i + 1]) < 1e-12 && std::abs(t.x0[3 * i + 2]) < 1e-12) {
+        sum += t.x0[3 * i + 2] - sim.x()[3 * i + 2];
+        ++n;
+      }
+    ASSERT_GT(n, 0);
+    d.w = sum / n;
+  });
+  return d;
+}
+
+double reference(double depth) { return (4.0 / 3.0) * (1 - kNu * kNu) * kP0 * kA / kE - halfspace_w(depth); }
+
+TEST(ElasticBlock, ContinuumCentreDeflectionMatchesHalfSpaceAndConverges) {
+  const double len = 6 * kA, ref = reference(len), w0 = (4.0 / 3.0) * (1 - kNu * kNu) * kP0 * kA / kE;
+  double err_prev = 1e9;
+  for (double hf : {kA / 2.0, kA / 4.0, kA / 6.0}) {
+    const Deflection d = centre_deflection(block_settings(len, hf, 2 * kA, false, 10.0));
+    const double err = std::abs(d.w / ref - 1.0);
+    std::printf("continuum block h_fine = a/%.0f (%d tets): w = %.4e m, half-space %.4e m, "
+                "depth-corrected %.4e m, error %.2f %%\n", kA / hf, d.tets, d.w, w0, ref, 100 * err);
+    EXPECT_LT(err, err_prev) << "must converge with refinement";
+    err_prev = err;
+  }
+  EXPECT_LT(err_prev, 0.05);
+}
+
+// Fully jointed: every interior face carries a joint of penalty p = 100 E. The joints add an
+// interface compliance of order E / p per element layer (docs/fdem.md), which the 5 % band
+// absorbs at this penalty.
+TEST(ElasticBlock, JointedCentreDeflectionMatchesHalfSpace) {
+  const double len = 6 * kA, ref = reference(len);
+  const Deflection d = centre_deflection(block_settings(len, kA / 4.0, 2 * kA, true, 100.0));
+  const double err = d.w / ref - 1.0;
+  std::printf("jointed block h_fine = a/4 (%d tets), p = 100 E: w = %.4e m, depth-corrected "
+              "half-space %.4e m, error %+.2f %%\n", d.tets, d.w, ref, 100 * err);
+  EXPECT_LT(std::abs(err), 0.05);
+}
+
+}  // namespace
+}  // namespace jetgroove::fdem

@@ -1,0 +1,192 @@
+// Integrator tests: bar wave speed with and without joints (acceptance 2), energy audit over a
+// loading-unloading run with cracking and the too-large-dt guard (acceptance 5), and bitwise
+// identical results for 1 and 2 OpenMP threads (acceptance 6).
+#include "fdem/simulation.hpp"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+#include "common/error.hpp"
+#include "fdem/node_kernel.hpp"
+#include "fdem_test_util.hpp"
+
+namespace jetgroove::fdem {
+namespace {
+
+constexpr double kE = 50e9, kRho = 2500.0;
+
+// Bar along x, [0, L] x [0, w] x [0, w], cubes of size w / 2.
+Model bar(int nx, double len, double w, bool jointed, const JointProps& jp) {
+  TetMesh mesh = testing::structured_box(nx, 2, 2, len, w, w);
+  Model m;
+  m.topo = build_topology(mesh, std::vector<uint8_t>(mesh.tet_count(), jointed ? 0 : 1));
+  m.laws = {make_tet_law(kRho, kE, 0.0)};
+  m.joint_props = {jp};
+  return m;
+}
+
+PressureLoad end_load(const Model& m, double x, double p, TimeFunction tf) {
+  PressureLoad l;
+  l.name = "end";
+  l.faces = faces_on_plane(m.topo, 0, x, 1e-9);
+  l.pressure = p;
+  l.scale = std::move(tf);
+  return l;
+}
+
+// Mean x-velocity of the nodes in the plane x = xs.
+double station_velocity(const Simulation& s, double xs) {
+  double sum = 0;
+  int n = 0;
+  for (int32_t i = 0; i < s.model().topo.n_nodes; ++i)
+    if (std::abs(s.model().topo.x0[3 * i] - xs) < 1e-9) {
+      sum += s.v()[3 * i];
+      ++n;
+    }
+  return sum / n;
+}
+
+// Step load at x = 0; times at which the mean velocity at x1 and x2 first reaches half the
+// 1D plateau p / (rho c); returns the measured speed (x2 - x1) / (t2 - t1).
+double measured_speed(Model m, double len, double c_expected) {
+  const double p = 1e6;
+  m.loads.push_back(end_load(m, 0.0, p, TimeFunction{{0.0, 1e-12}, {1.0, 1.0}}));
+  SolverSettings ss;
+  ss.audit_interval = 50;
+  Simulation sim(std::move(m), ss);
+  const double x1 = 0.25 * len, x2 = 0.75 * len, vhalf = 0.5 * p / (kRho * c_expected);
+  double t1 = -1, t2 = -1;
+  auto obs = [&](const Simulation& s) {
+    if (t1 < 0 && station_velocity(s, x1) >= vhalf) t1 = s.time();
+    if (t2 < 0 && station_velocity(s, x2) >= vhalf) t2 = s.time();
+  };
+  sim.run(1.1 * len / c_expected, obs, 1);
+  EXPECT_GT(t1, 0);
+  EXPECT_GT(t2, 0);
+  return (x2 - x1) / (t2 - t1);
+}
+
+// Uniform-stress (Reuss) estimate of the bar modulus with joint compliance: each joint of
+// area A, normal n and stiffness per area p / h adds A h (n_x^4 / p_n + n_x^2 (1 - n_x^2) / p_t)
+// / V to the axial compliance.
+double jointed_bar_modulus(const Model& m) {
+  const Topology& t = m.topo;
+  double vol = 0, comp = 0;
+  for (double v : m.geom.volume) vol += v;
+  for (int32_t j = 0; j < t.joint_count(); ++j) {
+    const double* a = &t.x0[3 * t.joint_nodes[6 * j]];
+    const double* b = &t.x0[3 * t.joint_nodes[6 * j + 1]];
+    const double* c = &t.x0[3 * t.joint_nodes[6 * j + 2]];
+    const double e1[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    const double e2[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const double cr[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                          e1[0] * e2[1] - e1[1] * e2[0]};
+    const double a2 = std::sqrt(cr[0] * cr[0] + cr[1] * cr[1] + cr[2] * cr[2]);
+    const double nx2 = cr[0] * cr[0] / (a2 * a2);
+    const JointProps& p = m.joint_props[0];
+    comp += 0.5 * a2 * m.joint_h[j] * (nx2 * nx2 / p.normal_penalty + nx2 * (1 - nx2) / p.tangential_penalty);
+  }
+  return 1.0 / (1.0 / kE + comp / vol);
+}
+
+const JointProps kStrong{1e12, 1e12, 1.0, 1e6, 1e6, 2.0 * kE, 2.0 * kE};
+
+TEST(Simulation, BarWaveSpeedWithoutJoints) {
+  const double len = 0.4, c0 = std::sqrt(kE / kRho);
+  const double c = measured_speed(bar(40, len, 0.02, false, kStrong), len, c0);
+  std::printf("bar wave speed without joints: measured %.2f m/s, sqrt(E/rho) %.2f m/s (%+.2f %%)\n",
+              c, c0, 100.0 * (c / c0 - 1.0));
+  // 2 %: acceptance 2; the lumped-mass front disperses but its half-amplitude point travels
+  // at the long-wave speed sqrt(E/rho) (nu = 0 makes bar and P-wave speeds equal).
+  EXPECT_NEAR(c / c0, 1.0, 0.02) << "measured " << c << " m/s, expected " << c0;
+}
+
+TEST(Simulation, BarWaveSlowDownWithJointsMatchesPenaltyCompliance) {
+  const double len = 0.4, c0 = std::sqrt(kE / kRho);
+  Model m = bar(40, len, 0.02, true, kStrong);
+  finish_model(m);
+  const double e_eff = jointed_bar_modulus(m);
+  const double c_est = std::sqrt(e_eff / kRho);
+  const double c = measured_speed(std::move(m), len, c_est);
+  const double slow_est = 1.0 - c_est / c0, slow = 1.0 - c / c0;
+  std::printf("jointed bar: c %.2f m/s, estimate %.2f m/s, slow-down %.4f vs estimate %.4f "
+              "(ratio %.3f)\n", c, c_est, slow, slow_est, slow / slow_est);
+  // 20 %: acceptance 2 (the Reuss estimate assumes uniform stress across the joints).
+  EXPECT_NEAR(slow / slow_est, 1.0, 0.2)
+      << "slow-down measured " << slow << ", estimated " << slow_est << " (c " << c
+      << " m/s, estimate " << c_est << ")";
+}
+
+// Jointed bar fixed at x = 0 and pulled at x = L by a suction ramped up past the tensile
+// strength and back to zero: joints crack, the audit must close.
+Model cracking_bar(double damping_ratio) {
+  const JointProps weak{2e6, 4e6, 0.6, 20.0, 60.0, 10.0 * kE, 10.0 * kE};
+  Model m = bar(12, 0.12, 0.02, true, weak);
+  m.damping_ratio = {damping_ratio};
+  finish_model(m);
+  for (int32_t n : nodes_of_faces(m.topo, faces_on_plane(m.topo, 0, 0.0, 1e-9))) m.fixed[n] = kFixAll;
+  m.loads.push_back(end_load(m, 0.12, -3e6, TimeFunction{{0, 2e-4, 4e-4}, {0, 1, 0}}));
+  m.loads.back().prepare();
+  return m;
+}
+
+TEST(Simulation, EnergyAuditClosesOverLoadingUnloadingWithCracking) {
+  SolverSettings ss;
+  ss.audit_interval = 20;
+  ss.audit_tolerance = 0.05;  // the run must not stop; the assertion below is the 1 % target
+  Simulation sim(cracking_bar(0.05), ss);
+  sim.run(5e-4);
+  const EnergyAudit& a = sim.audits().back();
+  EXPECT_GT(a.broken_joints + a.softening_joints, 0) << "the load must crack the bar";
+  EXPECT_GT(a.fracture, 0.0);
+  double worst = 0, wmax = 0;
+  for (const auto& e : sim.audits()) {
+    worst = std::max(worst, std::abs(e.residual));
+    wmax = std::max(wmax, std::abs(e.external));
+  }
+  std::printf("audit: %zu audits, max |residual| / input work = %.3e, fracture %.3e J, broken "
+              "%d, softening %d, input work %.3e J\n", sim.audits().size(), worst / wmax,
+              a.fracture, a.broken_joints, a.softening_joints, wmax);
+  EXPECT_LT(worst / wmax, 0.01) << "max |residual| " << worst << " J, input work " << wmax;
+}
+
+TEST(Simulation, TooLargeTimeStepIsCaught) {
+  SolverSettings ss;
+  ss.audit_interval = 20;
+  Simulation sim(cracking_bar(0.0), ss);
+  sim.set_dt(30.0 * sim.dt());
+  EXPECT_THROW(sim.run(5e-4), common::NumericsError);
+}
+
+TEST(Simulation, BitwiseIdenticalForOneAndTwoThreads) {
+  std::vector<double> x[2], v[2];
+  std::vector<double> d[2], r[2];
+  for (int k = 0; k < 2; ++k) {
+    omp_set_num_threads(k + 1);
+    SolverSettings ss;
+    ss.audit_interval = 20;
+    ss.audit_tolerance = 1.0;
+    ss.parallel_min = 0;  // really split the small test model between the threads
+    Simulation sim(cracking_bar(0.05), ss);
+    sim.run(2e-4);
+    EXPECT_GT(sim.audits().back().softening_joints + sim.audits().back().broken_joints, 0);
+    x[k] = sim.x();
+    v[k] = sim.v();
+    d[k] = sim.joint_damage();
+    for (const auto& a : sim.audits()) r[k].push_back(a.residual);
+  }
+  omp_set_num_threads(2);
+  ASSERT_EQ(x[0].size(), x[1].size());
+  EXPECT_EQ(std::memcmp(x[0].data(), x[1].data(), x[0].size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(v[0].data(), v[1].data(), v[0].size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(d[0].data(), d[1].data(), d[0].size() * sizeof(double)), 0);
+  ASSERT_EQ(r[0].size(), r[1].size());
+  EXPECT_EQ(std::memcmp(r[0].data(), r[1].data(), r[0].size() * sizeof(double)), 0);
+}
+
+}  // namespace
+}  // namespace jetgroove::fdem

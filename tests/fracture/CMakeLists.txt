@@ -1,0 +1,5 @@
+# Tests of fdem_fracture (contact, fragments, wetted surface, crater metrics), label fracture.
+foreach(name contact_detector contact_potential contact_forces fragments wetted_surface crater_metrics)
+  jetgroove_add_test(NAME fracture_${name}_test SOURCES ${name}_test.cpp LIBS fdem_fracture
+                     LABELS fracture)
+endforeach()
