@@ -1,5 +1,5 @@
 # pipelines: the command-line front end and the stage runner. Depends on every stage; no physics.
-add_library(pipelines STATIC args.cpp case_file.cpp cli.cpp runner.cpp stages.cpp sweep.cpp report_document.cpp)
+add_library(pipelines STATIC args.cpp case_file.cpp cli.cpp runner.cpp stages.cpp sweep.cpp report_document.cpp report_stage.cpp)
 target_link_libraries(pipelines PUBLIC common bench cfd coupling)
 jetgroove_target_defaults(pipelines)
 

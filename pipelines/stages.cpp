@@ -4,6 +4,7 @@
 #include "cfd/cfd_stage.hpp"
 #include "common/error.hpp"
 #include "coupling/coupling_stage.hpp"
+#include "pipelines/report_stage.hpp"
 #include "common/log.hpp"
 
 namespace jetgroove::pipelines {
@@ -18,7 +19,7 @@ const std::vector<Stage>& stages() {
        {"fdem", "granite"}, {"coupling/boundary_table.h5"}, {"granite.material_file"}, "crater.yaml", false, nullptr},
       {"report", "report.md / report.html with plots",
        {"case"}, {"cfd/manifest.yaml", "coupling/manifest.yaml", "fdem/manifest.yaml"}, {}, "report.html", false,
-       nullptr},
+       run_report},
   };
   return s;
 }

@@ -1,0 +1,210 @@
+// Report sections: nozzle setting, CFD profiles, fits and decay, pressure maps, crater
+// metrics and history, energy audit, wall time per stage.
+#include "pipelines/report_stage.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+#include <fstream>
+#include <sstream>
+
+#include "cfd/profiles/pressure_profiles.hpp"
+#include "common/files.hpp"
+#include "common/log.hpp"
+#include "common/manifest.hpp"
+#include "common/nozzle.hpp"
+#include "common/plot.hpp"
+#include "pipelines/report_document.hpp"
+
+namespace jetgroove::pipelines {
+
+namespace fs = std::filesystem;
+using common::cat;
+
+namespace {
+
+std::string num(double v, int precision = 4) {
+  std::ostringstream os;
+  os.precision(precision);
+  os << v;
+  return os.str();
+}
+
+// Rows of a small CSV with a header line.
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+  int column(const std::string& name) const {
+    for (size_t i = 0; i < header.size(); ++i)
+      if (header[i] == name) return int(i);
+    return -1;
+  }
+};
+
+Csv read_csv(const fs::path& p) {
+  Csv c;
+  std::ifstream in(p);
+  std::string line;
+  if (!std::getline(in, line)) return c;
+  std::stringstream hs(line);
+  for (std::string h; std::getline(hs, h, ',');) c.header.push_back(h);
+  while (std::getline(in, line)) {
+    std::stringstream ls(line);
+    std::vector<double> row;
+    for (std::string v; std::getline(ls, v, ',');) row.push_back(std::strtod(v.c_str(), nullptr));
+    if (row.size() == c.header.size()) c.rows.push_back(row);
+  }
+  return c;
+}
+
+void nozzle_section(ReportDocument& doc, const common::StageContext& ctx) {
+  const auto n = common::parse_nozzle(ctx.config->root());
+  doc.heading("Nozzle setting");
+  doc.table({"quantity", "value"},
+            {{"nozzle diameter d", num(n.diameter * 1e3) + " mm"},
+             {"bore length", num(n.bore_length * 1e3) + " mm"},
+             {"chamber pressure Pc", num(n.chamber_pressure / 1e6) + " MPa"},
+             {"back pressure Pb", num(n.back_pressure / 1e6) + " MPa"},
+             {"driving pressure dP = Pc - Pb", num(n.driving_pressure() / 1e6) + " MPa"},
+             {"ideal jet speed sqrt(2 dP / rho)", num(n.ideal_velocity()) + " m/s"},
+             {"fluid density / viscosity", num(n.density) + " kg/m3 / " + num(n.viscosity) + " Pa s"}});
+}
+
+void cfd_section(ReportDocument& doc, const fs::path& run) {
+  doc.heading("CFD impingement profiles");
+  const fs::path h5 = run / "cfd" / "pressure_profiles.h5";
+  if (!fs::exists(h5)) return doc.paragraph("No CFD profiles in this run.");
+  const cfd::ProfileSet set = cfd::read_profiles(h5);
+  const double pb = set.nozzle.back_pressure, dp = set.nozzle.driving_pressure();
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& p : set.profiles)
+    rows.push_back({num(p.standoff * 1e3), num((p.p.front() - pb) / 1e6), num((p.p.front() - pb) / dp, 3),
+                    num(p.force), std::isfinite(p.momentum_flux) ? num(p.momentum_flux) : "-",
+                    p.mesh_level.empty() ? "-" : p.mesh_level + " (" + std::to_string(p.cell_count) + ")",
+                    p.converged ? "yes" : "no"});
+  doc.paragraph(cat("Source: ", set.source, "."));
+  doc.table({"standoff [mm]", "p(0) - Pb [MPa]", "/ dP", "force [N]", "jet momentum flux [N]", "mesh (cells)",
+             "converged"},
+            rows);
+  for (int i = 0;; ++i) {
+    char name[64];
+    std::snprintf(name, sizeof name, "profile_s%03d.png", i);
+    const fs::path png = run / "coupling" / "plots" / name;
+    if (!fs::exists(png)) break;
+    doc.image(png, cat("Wall pressure and fitted shapes at standoff ", num(set.profiles[i].standoff * 1e3), " mm"));
+  }
+}
+
+void coupling_section(ReportDocument& doc, const fs::path& run) {
+  doc.heading("Jet load: fits, standoff decay, pressure map");
+  const fs::path dir = run / "coupling";
+  const Csv fits = read_csv(dir / "fits.csv");
+  if (!fits.header.empty()) {
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& r : fits.rows) {
+      std::vector<std::string> cells;
+      for (double v : r) cells.push_back(num(v));
+      rows.push_back(cells);
+    }
+    doc.table(fits.header, rows);
+  }
+  for (const char* f : {"decay.png", "width.png"})
+    if (fs::exists(dir / "plots" / f))
+      doc.image(dir / "plots" / f, std::string(f) == "decay.png" ? "Stagnation increment p0(s) and the decay fit"
+                                                                  : "Profile width against standoff");
+  if (fs::exists(dir / "maps"))
+    for (const auto& e : fs::directory_iterator(dir / "maps"))
+      if (e.path().extension() == ".png") doc.image(e.path(), "Pressure map " + e.path().stem().string());
+}
+
+void crater_history_plot(const fs::path& csv_path, const fs::path& png) {
+  const Csv c = read_csv(csv_path);
+  const int t = c.column("time_s");
+  if (t < 0 || c.rows.empty()) return;
+  common::PlotSpec spec{"Crater growth", "time [ms]", "depth, width [mm]", false, false, {}};
+  for (const char* col : {"max_depth_m", "width_m"}) {
+    const int k = c.column(col);
+    if (k < 0) continue;
+    common::PlotSeries s{col, {}, {}, "-"};
+    for (const auto& r : c.rows) s.x.push_back(r[t] * 1e3), s.y.push_back(r[k] * 1e3);
+    spec.series.push_back(s);
+  }
+  if (!spec.series.empty()) common::plot_png(png, spec);
+}
+
+void fdem_section(ReportDocument& doc, const fs::path& run, const fs::path& out) {
+  doc.heading("Crater");
+  const fs::path dir = run / "fdem";
+  if (fs::exists(dir / "crater.yaml")) {
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& kv : YAML::LoadFile((dir / "crater.yaml").string()))
+      if (kv.second.IsScalar()) rows.push_back({kv.first.as<std::string>(), kv.second.as<std::string>()});
+    doc.table({"metric", "value"}, rows);
+  } else {
+    doc.paragraph("No crater metrics in this run.");
+  }
+  if (fs::exists(dir / "crater.csv")) {
+    crater_history_plot(dir / "crater.csv", out / "crater_history.png");
+    if (fs::exists(out / "crater_history.png")) doc.image(out / "crater_history.png", "Crater depth and width vs time");
+  }
+  for (const char* f : {"crater_section.png", "depth_profile.png", "microstructure.png"})
+    if (fs::exists(dir / f)) doc.image(dir / f, fs::path(f).stem().string());
+  const Csv e = read_csv(dir / "energy.csv");
+  const int rel = e.column("relative");
+  if (rel >= 0 && !e.rows.empty()) {
+    double worst = 0;
+    for (const auto& r : e.rows) worst = std::max(worst, std::fabs(r[rel]));
+    std::vector<std::vector<std::string>> rows;
+    for (size_t k = 0; k < e.header.size(); ++k) rows.push_back({e.header[k], num(e.rows.back()[k])});
+    doc.paragraph(cat("Energy audit: ", e.rows.size(), " audits, largest relative residual ", num(worst, 3),
+                      "; the last audit:"));
+    doc.table({"quantity", "value"}, rows);
+  }
+}
+
+void timing_section(ReportDocument& doc, const fs::path& run) {
+  doc.heading("Wall time per stage");
+  std::vector<std::vector<std::string>> rows;
+  for (const char* stage : {"cfd", "coupling", "fdem"}) {
+    const auto m = common::Manifest::read(run / stage);
+    if (!m) continue;
+    double total = 0;
+    std::string parts;
+    for (const auto& [k, v] : m->timings_s) total += v, parts += (parts.empty() ? "" : ", ") + k + " " + num(v, 3) + " s";
+    rows.push_back({stage, num(total, 4), parts});
+  }
+  doc.table({"stage", "wall time [s]", "phases"}, rows);
+}
+
+}  // namespace
+
+void run_report(const common::StageContext& ctx) {
+  const fs::path out = ctx.stage_dir("report");
+  fs::create_directories(out);
+  const auto root = ctx.config->root();
+  ReportDocument doc("jetgroove report: " + ctx.case_name);
+  const std::time_t now = std::time(nullptr);
+  char date[32];
+  std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
+  doc.paragraph(cat(root.map("case").string("description"), ". Generated ", date, " by jetgroove ",
+                    JETGROOVE_VERSION, " (git ", common::base_versions().at("git_revision"), ") from ",
+                    ctx.case_file.string(), "."));
+  nozzle_section(doc, ctx);
+  cfd_section(doc, ctx.run_dir);
+  coupling_section(doc, ctx.run_dir);
+  fdem_section(doc, ctx.run_dir, out);
+  timing_section(doc, ctx.run_dir);
+  common::write_file_atomic(out / "report.md", doc.markdown(out));
+  common::write_file_atomic(out / "report.html", doc.html());
+  common::Manifest m;
+  m.stage = "report";
+  m.config_yaml = ctx.config->resolved_yaml("case");
+  m.versions = common::base_versions();
+  m.outputs = {{"markdown", "report.md"}, {"html", "report.html"}};
+  m.write(out);
+  common::log_info("report") << "wrote " << (out / "report.html").string();
+}
+
+}  // namespace jetgroove::pipelines
