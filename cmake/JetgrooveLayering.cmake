@@ -8,7 +8,7 @@ set(JETGROOVE_ALLOWED_coupling common coupling_table pressure_profiles)
 set(JETGROOVE_ALLOWED_fdem_joints common)
 set(JETGROOVE_ALLOWED_fdem_fracture common)
 set(JETGROOVE_ALLOWED_fdem_granite common fdem_joints)
-set(JETGROOVE_ALLOWED_fdem common coupling_table fdem_joints)
+set(JETGROOVE_ALLOWED_fdem common coupling_table fdem_joints fdem_granite fdem_fracture)
 set(JETGROOVE_LAYERED_TARGETS common coupling_table pressure_profiles cfd coupling fdem_joints fdem_granite fdem_fracture fdem)
 
 function(jetgroove_check_layering)

@@ -20,6 +20,11 @@ std::string quote(const std::string& s) {
 }
 }  // namespace
 
+std::string python3() {
+  // Debian's interpreter carries python3-matplotlib; a python3 earlier on PATH (pyenv) may not.
+  return std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+}
+
 void plot_png(const std::filesystem::path& png, const PlotSpec& spec) {
   // Data file: header lines "#key=value", then "series,label,style" and "x,y" rows.
   std::ostringstream os;
@@ -33,7 +38,7 @@ void plot_png(const std::filesystem::path& png, const PlotSpec& spec) {
   AtomicPath out(png);
   const auto data = out.tmp().string() + ".csv";
   write_file_atomic(data, os.str());
-  const std::string cmd = cat("python3 ", quote(std::string(JETGROOVE_SOURCE_DIR) + "/common/plot/plot.py"), " ",
+  const std::string cmd = cat(python3(), " ", quote(std::string(JETGROOVE_SOURCE_DIR) + "/common/plot/plot.py"), " ",
                               quote(data), " ", quote(out.tmp().string()), " 2>&1");
   const int rc = std::system(cmd.c_str());
   std::filesystem::remove(data);

@@ -19,6 +19,9 @@ struct PlotSpec {
   std::vector<PlotSeries> series;
 };
 
+// The Python interpreter that has matplotlib (Debian's /usr/bin/python3 when present).
+std::string python3();
+
 // Writes `png` atomically; throws ExternalToolError if python3/matplotlib fails.
 void plot_png(const std::filesystem::path& png, const PlotSpec& spec);
 

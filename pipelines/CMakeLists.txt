@@ -1,6 +1,6 @@
 # pipelines: the command-line front end and the stage runner. Depends on every stage; no physics.
 add_library(pipelines STATIC args.cpp case_file.cpp cli.cpp runner.cpp stages.cpp sweep.cpp report_document.cpp report_stage.cpp)
-target_link_libraries(pipelines PUBLIC common bench cfd coupling)
+target_link_libraries(pipelines PUBLIC common bench cfd coupling fdem)
 jetgroove_target_defaults(pipelines)
 
 add_executable(jetgroove main.cpp)

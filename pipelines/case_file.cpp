@@ -6,6 +6,7 @@
 #include "cfd/cfd_settings.hpp"
 #include "common/nozzle.hpp"
 #include "coupling/coupling_settings.hpp"
+#include "fdem/settings.hpp"
 
 namespace jetgroove::pipelines {
 
@@ -21,6 +22,7 @@ common::KeySpec case_schema() {
   root.add(common::fluid_schema());
   root.add(cfd::cfd_schema());
   root.add(coupling::coupling_schema());
+  root.add(fdem::fdem_schema());
   return root;
 }
 
@@ -43,6 +45,7 @@ CaseFile load_case(const std::string& arg) {
   const common::NozzleSetting nozzle = common::parse_nozzle(root);
   cfd::parse_cfd_settings(root.map("cfd"));
   coupling::parse_coupling_settings(root.map("coupling"), nozzle);
+  fdem::parse_fdem_settings(root.map("fdem"));
   return c;
 }
 

@@ -32,13 +32,15 @@ std::vector<const Stage*> selected(const RunOptions& o) {
 }
 
 // Value of a dotted key if present and a string, else "".
-std::string string_at(const common::ConfigView& root, const std::string& dotted) {
-  const auto dot = dotted.find('.');
-  const std::string block = dotted.substr(0, dot), key = dotted.substr(dot + 1);
-  if (!root.self().members.count(block) || !root.has(block)) return "";
-  const auto b = root.map(block);
-  if (!b.self().members.count(key) || !b.has(key)) return "";
-  return b.value(key).text;
+std::string string_at(const common::Value& root, const std::string& dotted) {
+  const common::Value* v = &root;
+  std::stringstream ss(dotted);
+  for (std::string part; std::getline(ss, part, '.');) {
+    const auto it = v->members.find(part);
+    if (it == v->members.end() || !it->second.present) return "";
+    v = &it->second;
+  }
+  return v->kind == common::KeyKind::String ? v->text : "";
 }
 
 // What decides a stage's result: its case blocks, upstream files and referenced files.
@@ -51,7 +53,7 @@ std::string stage_inputs(const Stage& s, const common::StageContext& ctx) {
     os << in << " " << (fs::exists(p) ? common::sha256_file(p) : "missing") << "\n";
   }
   for (const auto& k : s.file_keys) {
-    const std::string v = string_at(ctx.config->root(), k);
+    const std::string v = string_at(ctx.config->root().self(), k);
     if (!v.empty()) os << k << " " << common::sha256_file(ctx.input_path(v)) << "\n";
   }
   return os.str();

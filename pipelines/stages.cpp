@@ -4,6 +4,7 @@
 #include "cfd/cfd_stage.hpp"
 #include "common/error.hpp"
 #include "coupling/coupling_stage.hpp"
+#include "fdem/stage.hpp"
 #include "pipelines/report_stage.hpp"
 #include "common/log.hpp"
 
@@ -16,7 +17,7 @@ const std::vector<Stage>& stages() {
       {"coupling", "profile fits, standoff decay, time/path -> boundary_table.h5",
        {"nozzle", "fluid", "coupling"}, {"cfd/pressure_profiles.h5"}, {}, "boundary_table.h5", true, coupling::run_stage},
       {"fdem", "FDEM granite model under the jet -> crater metrics",
-       {"fdem", "granite"}, {"coupling/boundary_table.h5"}, {"granite.material_file"}, "crater.yaml", false, nullptr},
+       {"fdem"}, {"coupling/boundary_table.h5"}, {"fdem.mesh.file"}, "manifest.yaml", false, fdem::run_stage},
       {"report", "report.md / report.html with plots",
        {"case"}, {"cfd/manifest.yaml", "coupling/manifest.yaml", "fdem/manifest.yaml"}, {}, "report.html", false,
        run_report},

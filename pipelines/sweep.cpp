@@ -13,6 +13,7 @@
 #include "common/log.hpp"
 #include "common/plot.hpp"
 #include "pipelines/case_file.hpp"
+#include "pipelines/stages.hpp"
 
 namespace jetgroove::pipelines {
 
@@ -156,17 +157,17 @@ void emit_snakemake(const Sweep& s, const fs::path& dir, const std::string& bin)
      << "`, or with a cluster profile.\nJG = \"" << fs::absolute(bin).string() << "\"\nRUNS = \""
      << fs::absolute(s.runs_dir).string() << "\"\nCASES = {\n";
   for (const auto& v : s.variants) os << "    \"" << v.name << "\": \"" << fs::absolute(v.case_file).string() << "\",\n";
-  os << "}\n\nrule all:\n    input: expand(RUNS + \"/" << s.name << "/{v}/report/report.md\", v=CASES)\n\n";
-  const char* stages[][3] = {{"cfd", "cfd/pressure_profiles.h5", ""},
-                             {"coupling", "coupling/boundary_table.h5", "cfd/pressure_profiles.h5"},
-                             {"fdem", "fdem/crater.yaml", "coupling/boundary_table.h5"},
-                             {"report", "report/report.md", "fdem/crater.yaml"}};
-  for (const auto& st : stages) {
-    os << "rule " << st[0] << ":\n";
-    if (st[2][0]) os << "    input: RUNS + \"/" << s.name << "/{v}/" << st[2] << "\"\n";
-    os << "    output: RUNS + \"/" << s.name << "/{v}/" << st[1] << "\"\n"
+  os << "}\n\nrule all:\n    input: expand(RUNS + \"/" << s.name << "/{v}/" << stages().back().name << "/"
+     << stages().back().output << "\", v=CASES)\n\n";
+  std::string previous;  // each rule's input is the previous stage's main output
+  for (const auto& st : stages()) {
+    const std::string output = st.name + "/" + st.output;
+    os << "rule " << st.name << ":\n";
+    if (!previous.empty()) os << "    input: RUNS + \"/" << s.name << "/{v}/" << previous << "\"\n";
+    os << "    output: RUNS + \"/" << s.name << "/{v}/" << output << "\"\n"
        << "    params: case=lambda w: CASES[w.v]\n"
-       << "    shell: \"{JG} run {params.case} --only " << st[0] << " --jobs 1 --runs-dir {RUNS}\"\n\n";
+       << "    shell: \"{JG} run {params.case} --only " << st.name << " --jobs 1 --runs-dir {RUNS}\"\n\n";
+    previous = output;
   }
   common::write_file_atomic(dir / "Snakefile", os.str());
   common::log_info("sweep") << "wrote " << (dir / "Snakefile").string();

@@ -1,5 +1,5 @@
 # Sidobre granite: calibrated mineral, grain-boundary, flaw (microcrack) and Macro properties
-# (docs/fdem.md "Granite"; values exactly as in the calibrated table of ../../../shared/PHYSICS.md
+# (docs/fdem.md "Granite"; the values are exactly those of the calibrated table, PHYSICS.md
 # section 4). Schema: fdem/granite/material_library.hpp (material_schema()).
 rock: Sidobre granite
 # The table has no rows for a boundary between two grains of the same mineral. Our choice:

@@ -17,7 +17,7 @@ ALLOWED = {
     "fdem/joints": {"common", "fdem/joints"},
     "fdem/fracture": {"common", "fdem/fracture"},
     "fdem/granite": {"common", "fdem/granite", "fdem/joints"},
-    "fdem": {"common", "fdem", "fdem/joints", "coupling/table"},
+    "fdem": {"common", "fdem", "fdem/joints", "fdem/granite", "fdem/fracture", "coupling/table"},
 }
 MODULES = sorted(ALLOWED, key=len, reverse=True)
 
