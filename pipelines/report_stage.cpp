@@ -152,7 +152,7 @@ void fdem_section(ReportDocument& doc, const fs::path& run, const fs::path& out)
   for (const char* f : {"crater_section.png", "depth_profile.png", "microstructure.png"})
     if (fs::exists(dir / f)) doc.image(dir / f, fs::path(f).stem().string());
   const Csv e = read_csv(dir / "energy.csv");
-  const int rel = e.column("relative");
+  const int rel = e.column("relative_residual");
   if (rel >= 0 && !e.rows.empty()) {
     double worst = 0;
     for (const auto& r : e.rows) worst = std::max(worst, std::fabs(r[rel]));

@@ -19,7 +19,7 @@ cfd:
 
 coupling:
   standoff: 3 mm
-  shape: quadratic
+  shape: quadratic_force
   path: {kind: fixed}
 
 fdem:

@@ -1,3 +1,6 @@
 jetgroove_add_test(NAME pipelines_check_test SOURCES check_test.cpp LIBS pipelines LABELS "pipelines;config")
 target_compile_definitions(pipelines_check_test PRIVATE JETGROOVE_BINARY="$<TARGET_FILE:jetgroove>")
 add_dependencies(pipelines_check_test jetgroove)
+jetgroove_add_test(NAME pipelines_end_to_end_test SOURCES end_to_end_test.cpp LIBS common LABELS pipelines)
+target_compile_definitions(pipelines_end_to_end_test PRIVATE JETGROOVE_BINARY="$<TARGET_FILE:jetgroove>")
+add_dependencies(pipelines_end_to_end_test jetgroove)

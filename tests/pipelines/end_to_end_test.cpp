@@ -1,0 +1,119 @@
+// The whole chain on the tiny case (imported profiles, small block): every stage's outputs,
+// the report, stage skipping on a rerun, and a swapped CFD profile reaching the table.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <yaml-cpp/yaml.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "common/files.hpp"
+
+namespace fs = std::filesystem;
+using namespace jetgroove;
+
+namespace {
+
+struct Outcome {
+  int status;
+  std::string output;
+};
+
+Outcome run_binary(const std::string& args) {
+  const std::string cmd = std::string(JETGROOVE_BINARY) + " " + args + " 2>&1";
+  std::FILE* p = ::popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 512> buf{};
+  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
+  const int rc = ::pclose(p);
+  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, out};
+}
+
+// Each test runs in its own process (gtest_discover_tests), possibly concurrently: each uses
+// its own runs directory.
+fs::path fresh_runs(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("jetgroove_e2e_" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+void expect_stage_outputs(const fs::path& run) {
+  for (const char* f : {"cfd/pressure_profiles.h5", "coupling/boundary_table.h5", "fdem/energy.csv",
+                        "fdem/fdem.pvd", "report/report.md", "report/report.html"})
+    EXPECT_TRUE(fs::exists(run / f)) << f;
+  for (const char* stage : {"cfd", "coupling", "fdem", "report"}) {
+    const YAML::Node m = YAML::LoadFile((run / stage / "manifest.yaml").string());
+    EXPECT_EQ(m["stage"].as<std::string>(), stage);
+    EXPECT_EQ(m["status"].as<std::string>(), "complete");
+    EXPECT_FALSE(m["versions"]["git_revision"].as<std::string>().empty());
+  }
+}
+
+// Every image of report.md exists; every <img> of report.html is an embedded PNG.
+void expect_report_images(const fs::path& dir) {
+  const std::string md = common::read_file(dir / "report.md");
+  int images = 0;
+  for (size_t at = md.find("]("); at != std::string::npos; at = md.find("](", at + 2), ++images) {
+    const std::string ref = md.substr(at + 2, md.find(')', at) - at - 2);
+    EXPECT_TRUE(fs::exists(dir / ref)) << ref;
+  }
+  EXPECT_GE(images, 3);  // profile fits per standoff, decay, width
+  const std::string html = common::read_file(dir / "report.html");
+  int embedded = 0;
+  for (size_t at = html.find("<img"); at != std::string::npos; at = html.find("<img", at + 4), ++embedded) {
+    const size_t src = html.find("src=\"", at) + 5;
+    EXPECT_EQ(html.compare(src, 22, "data:image/png;base64,"), 0) << "not self-contained";
+    EXPECT_GT(html.find('"', src) - src, 1000u);
+  }
+  EXPECT_EQ(embedded, images);
+}
+
+}  // namespace
+
+TEST(EndToEnd, TinyCaseThroughEveryStageThenSkipsOnRerun) {
+  const fs::path runs = fresh_runs("tiny");
+  const Outcome first = run_binary("run tests/pipelines/tiny --runs-dir " + runs.string());
+  ASSERT_EQ(first.status, 0) << first.output;
+  expect_stage_outputs(runs / "tiny");
+  expect_report_images(runs / "tiny" / "report");
+  const Outcome again = run_binary("run tests/pipelines/tiny --runs-dir " + runs.string());
+  ASSERT_EQ(again.status, 0) << again.output;
+  for (const char* stage : {"cfd", "coupling", "fdem", "report"})
+    EXPECT_NE(again.output.find(std::string("stage ") + stage + ": inputs unchanged, skipped"), std::string::npos)
+        << again.output;
+}
+
+TEST(EndToEnd, SwappedProfileChangesTheTableWithoutOpenFoam) {
+  const fs::path kRuns = fresh_runs("swap");
+  const Outcome base = run_binary("run tests/pipelines/tiny --only cfd --runs-dir " + kRuns.string());
+  ASSERT_EQ(base.status, 0) << base.output;
+  ASSERT_EQ(run_binary("run tests/pipelines/tiny --only coupling --runs-dir " + kRuns.string()).status, 0);
+  // Same case, profile pressures scaled by 0.9 above Pb: a different boundary table.
+  const fs::path dir = kRuns / "swap-case";
+  fs::create_directories(dir);
+  std::ifstream in("tests/data/pipelines/benchmark_profiles_3_4mm.csv");
+  std::ofstream out(dir / "profiles.csv");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#' || line[0] == 's') {
+      out << line << "\n";
+      continue;
+    }
+    const auto c2 = line.rfind(',');
+    const double p = std::stod(line.substr(c2 + 1));
+    out << line.substr(0, c2 + 1) << 20.0 + 0.9 * (p - 20.0) << "\n";
+  }
+  out.close();
+  std::string text = common::read_file("tests/pipelines/tiny/case.yaml");
+  text.replace(text.find("../../data/pipelines/benchmark_profiles_3_4mm.csv"), 50, "profiles.csv");
+  text.replace(text.find("  description:"), 0, "  name: swap\n");
+  common::write_file_atomic(dir / "case.yaml", text);
+  const Outcome o = run_binary("run " + (dir / "case.yaml").string() + " --runs-dir " + kRuns.string());
+  ASSERT_EQ(o.status, 0) << o.output;
+  EXPECT_EQ(o.output.find("simpleFoam"), std::string::npos);
+  EXPECT_EQ(o.output.find("blockMesh"), std::string::npos);
+  EXPECT_NE(common::sha256_file(kRuns / "swap" / "coupling" / "boundary_table.h5"),
+            common::sha256_file(kRuns / "tiny" / "coupling" / "boundary_table.h5"));
+}
