@@ -1,10 +1,48 @@
 case:
-  description: broken on purpose
+  description: CI end-to-end case on imported benchmark-nozzle profiles
+
 nozzle:
   diameter: 1 MPa
   bore_length: 2 mm
   chamber_pressure: 240 MPa
   back_pressure: 20 MPa
+
 fluid:
   density: 1007 kg/m3
   viscosity: 1.0e-3 Pa.s
+
+cfd:
+  source: import
+  import_file: ../data/pipelines/benchmark_profiles_3_4mm.csv
+
+coupling:
+  standoff: 3 mm
+  shape: quadratic_force
+  table: {nr: 41, ns: 21}
+  maps: {resolution: 21}
+  path: {kind: fixed}
+
+fdem:
+  mesh:
+    source: box
+    domain: [-2 mm, -2 mm, -2 mm, 2 mm, 2 mm, 0]
+    h_coarse: 1 mm
+  material:
+    density: 2630 kg/m3
+    youngs_modulus: 67.3 GPa
+    poisson_ratio: 0.27
+  joints:
+    tensile_strength: 8.9 MPa
+    cohesion: 22.9 MPa
+    tan_phi: 1.08
+    g_ic: 0.1 N/m
+    g_iic: 1 N/m
+  time:
+    end_time: 2 us
+  equilibrium:
+    max_time: 20 us
+  loads:
+    constraints:
+      - faces: zmin
+    confinement: [20 MPa, 20 MPa, 20 MPa]
+    jet: true
