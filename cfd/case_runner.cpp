@@ -129,7 +129,8 @@ namespace {
 class SolverWatch {
 public:
   SolverWatch(const fs::path& case_dir, const common::NozzleSetting& n, const CfdSettings& s, const CaseProgressFn& progress)
-      : log_(case_dir / "log.simpleFoam"), probe_(case_dir / "postProcessing" / "stagnation" / "0" / "p"), s_(s),
+      : log_(case_dir / "log.simpleFoam"), probe_(case_dir / "postProcessing" / "stagnation" / "0" / "p"),
+        force_(case_dir / "postProcessing" / "targetForce" / "0" / "surfaceFieldValue.dat"), s_(s),
         p_ref_(n.driving_pressure() / n.density), progress_(progress) {}
 
   void poll(int pid) {
@@ -150,22 +151,28 @@ public:
   void finish() { residuals.feed(log_.read_new()); }
 
   ResidualLog residuals;
+  std::vector<double> force_values;  // [m4/s2] area integral of kinematic p over the wedge patch
   std::string diverged;  // reason, "" if not
   bool stop_sent() const { return stop_sent_; }
 
 private:
-  void read_probe() {
-    std::istringstream in(pending_ + probe_.read_new());
-    pending_.clear();
+  // Appends the "iteration value" rows of a function-object file (comments skipped).
+  static void read_series(FileTail& file, std::string& pending, std::vector<double>& values) {
+    std::istringstream in(pending + file.read_new());
+    pending.clear();
     for (std::string l; std::getline(in, l);) {
       if (in.eof()) {  // incomplete last line: keep for the next poll
-        pending_ = l;
+        pending = l;
         break;
       }
       if (l.empty() || l[0] == '#') continue;
       double it = 0, v = 0;
-      if (std::sscanf(l.c_str(), "%lf %lf", &it, &v) == 2) probe_values_.push_back(v);
+      if (std::sscanf(l.c_str(), "%lf %lf", &it, &v) == 2) values.push_back(v);
     }
+  }
+  void read_probe() {
+    read_series(probe_, pending_probe_, probe_values_);
+    read_series(force_, pending_force_, force_values);
   }
 
   std::string divergence() const {
@@ -199,7 +206,14 @@ private:
     double lo = probe_values_.back(), hi = lo;
     for (std::size_t i = probe_values_.size() - w; i < probe_values_.size(); ++i)
       lo = std::min(lo, probe_values_[i]), hi = std::max(hi, probe_values_[i]);
-    return (hi - lo) <= s_.stagnation_tolerance * p_ref_;
+    if ((hi - lo) > s_.stagnation_tolerance * p_ref_) return false;
+    // Force: steady over the whole window (max - min), which a transient passing through
+    // an extremum cannot fake the way a comparison of two means can.
+    const std::size_t nf = force_values.size();
+    if (nf < static_cast<std::size_t>(w)) return false;
+    double flo = force_values.back(), fhi = flo;
+    for (std::size_t i = nf - w; i < nf; ++i) flo = std::min(flo, force_values[i]), fhi = std::max(fhi, force_values[i]);
+    return (fhi - flo) <= s_.force_tolerance * std::abs(force_values.back());
   }
 
   void report() {
@@ -212,11 +226,11 @@ private:
     progress_(cp);
   }
 
-  FileTail log_, probe_;
+  FileTail log_, probe_, force_;
   const CfdSettings& s_;
   double p_ref_;
   CaseProgressFn progress_;
-  std::string pending_;
+  std::string pending_probe_, pending_force_;
   std::vector<double> probe_values_;  // [m2/s2] kinematic stagnation pressure per iteration
   bool stop_sent_ = false;
 };
@@ -237,6 +251,9 @@ void run_solver(const fs::path& case_dir, const common::NozzleSetting& n, const 
   out.program_cpu_s["simpleFoam"] = r.cpu_s;
   out.residuals = watch.residuals;
   out.iterations = watch.residuals.last_iteration();
+  // Exact face-area force of the wedge patch, scaled to the full revolution [N].
+  if (!watch.force_values.empty())
+    out.patch_force = watch.force_values.back() * n.density * 360.0 / s.wedge_angle;
   const std::string log = spec.log.string();
   if (!watch.diverged.empty() || watch.residuals.saw_nan() || watch.residuals.saw_fatal()) {
     const int at = watch.residuals.trouble_line();
@@ -254,7 +271,8 @@ void run_solver(const fs::path& case_dir, const common::NozzleSetting& n, const 
     const std::string msg = cat("simpleFoam did not converge within ", s.iterations, " iterations in ", case_dir.string(),
                                 " (targets p ", s.residuals.p, ", U ", s.residuals.u, ", turbulence ", s.residuals.turbulence,
                                 " for ", s.converged_window, " iterations, stagnation probe steady to ",
-                                s.stagnation_tolerance, " dP/rho); ", log, ":\n", residual_excerpt(watch.residuals),
+                                s.stagnation_tolerance, " dP/rho, target force to ", s.force_tolerance, "); ", log,
+                                ":\n", residual_excerpt(watch.residuals),
                                 tail_file(log, 10));
     if (s.require_convergence) throw ExternalToolError(msg);
     common::log_warn("cfd") << msg;

@@ -27,6 +27,7 @@ struct CaseResult {
   std::map<std::string, double> program_wall_s;  // [s] per OpenFOAM program
   std::map<std::string, double> program_cpu_s;   // [s] user + system CPU per program
   int iterations = 0;                          // SIMPLE iterations run
+  double patch_force = 0;  // [N] sum of (p - Pb) A over the target faces (exact areas), full 2 pi
   std::string stop_reason;                     // "converged", "iteration limit"
 };
 

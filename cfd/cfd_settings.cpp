@@ -80,6 +80,9 @@ KeySpec cfd_schema() {
                        "largest change of the stagnation-point pressure over the window, relative to dP/rho")
            .positive()
            .def("1e-3"),
+       KeySpec::number("force_tolerance", "", "largest relative change (max - min) of the target force over the window")
+           .positive()
+           .def("1e-3"),
        KeySpec::boolean("require_convergence", "non-convergence within the iteration limit is an error")
            .def("true"),
        residual_schema(), relaxation_schema(),
@@ -133,6 +136,7 @@ CfdSettings parse_cfd_settings(const common::ConfigView& c) {
   s.iterations = static_cast<int>(c.integer("iterations"));
   s.converged_window = static_cast<int>(c.integer("converged_window"));
   s.stagnation_tolerance = c.number("stagnation_tolerance");
+  s.force_tolerance = c.number("force_tolerance");
   s.require_convergence = c.boolean("require_convergence");
   const common::ConfigView r = c.map("residual_targets"), x = c.map("relaxation");
   s.residuals = {r.number("p"), r.number("U"), r.number("turbulence")};
@@ -159,7 +163,7 @@ std::string settings_yaml(const CfdSettings& s) {
     << "}\nturbulence_model: " << s.turbulence_model << "\ninlet_intensity: " << s.inlet_intensity
     << "\nambient_intensity: " << s.ambient_intensity << "\niterations: " << s.iterations
     << "\nconverged_window: " << s.converged_window << "\nstagnation_tolerance: " << s.stagnation_tolerance
-    << "\nrequire_convergence: " << (s.require_convergence ? "true" : "false") << "\nresidual_targets: {p: " << s.residuals.p
+    << "\nforce_tolerance: " << s.force_tolerance << "\nrequire_convergence: " << (s.require_convergence ? "true" : "false") << "\nresidual_targets: {p: " << s.residuals.p
     << ", U: " << s.residuals.u << ", turbulence: " << s.residuals.turbulence << "}\nrelaxation: {p: "
     << s.relaxation.p << ", U: " << s.relaxation.u << ", turbulence: " << s.relaxation.turbulence
     << "}\nblowup_residual: " << s.blowup_residual << "\nopenfoam_dir: " << s.openfoam_dir

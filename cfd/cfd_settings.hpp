@@ -40,6 +40,8 @@ struct CfdSettings {
   int converged_window = 100;          // iterations in a row meeting the targets to stop
   double stagnation_tolerance = 1e-3;  // [-] max change of the stagnation probe over the
                                        //     window, relative to dP/rho
+  double force_tolerance = 1e-3;       // [-] max relative change (max - min) of the target
+                                       //     force over the window
   bool require_convergence = true;     // non-convergence is an error (else a warning + flag)
   ResidualTargets residuals;
   Relaxation relaxation;

@@ -17,6 +17,7 @@
 #include "common/files.hpp"
 #include "common/log.hpp"
 #include "common/manifest.hpp"
+#include "common/plot.hpp"
 #include "common/progress.hpp"
 
 namespace jetgroove::cfd {
@@ -181,13 +182,15 @@ std::vector<Slot> run_series(const common::NozzleSetting& n, const CfdSettings& 
 void write_summary(const fs::path& file, const common::NozzleSetting& n, const std::vector<Slot>& slots) {
   std::ostringstream o;
   o.precision(6);
-  o << "standoff [m],p0 - Pb [Pa],(p0 - Pb)/dP,force [N],momentum_flux [N],force/momentum_flux,cd,cv,"
+  o << "standoff [m],p0 - Pb [Pa],(p0 - Pb)/dP,force [N],momentum_flux [N],force/momentum_flux,"
+       "patch_force [N],patch_force/momentum_flux,cd,cv,"
        "exit_velocity [m/s],mass_flow [kg/s],cells,iterations,stop,wall_time [s],cpu_time [s]\n";
   for (const auto& sl : slots) {
     const Profile& p = sl.result.profile;
     const double p0 = p.p.front() - n.back_pressure;
     o << p.standoff << "," << p0 << "," << p0 / n.driving_pressure() << "," << p.force << "," << p.momentum_flux << ","
-      << p.force / p.momentum_flux << "," << p.cd << "," << p.cv << "," << p.exit_velocity << "," << p.mass_flow << ","
+      << p.force / p.momentum_flux << "," << sl.result.patch_force << "," << sl.result.patch_force / p.momentum_flux
+      << "," << p.cd << "," << p.cv << "," << p.exit_velocity << "," << p.mass_flow << ","
       << p.cell_count << "," << sl.result.iterations << "," << sl.result.stop_reason << "," << sl.wall_s << ","
       << [&] {
            double c = 0;
@@ -197,6 +200,25 @@ void write_summary(const fs::path& file, const common::NozzleSetting& n, const s
       << "\n";
   }
   common::write_file_atomic(file, o.str());
+}
+
+// profiles.png: (p - Pb)/dP over r/d per standoff. A missing matplotlib only warns.
+void plot_profiles(const fs::path& png, const ProfileSet& set) {
+  common::PlotSpec spec{"Target-wall pressure (" + set.source + ")", "r / d", "(p - Pb) / dP", false, false, {}};
+  const auto& n = set.nozzle;
+  for (const auto& pr : set.profiles) {
+    common::PlotSeries line{cat("s = ", pr.standoff * 1e3, " mm"), {}, {}, "-"};
+    for (std::size_t i = 0; i < pr.r.size() && pr.r[i] <= 4 * n.diameter; ++i) {
+      line.x.push_back(pr.r[i] / n.diameter);
+      line.y.push_back((pr.p[i] - n.back_pressure) / n.driving_pressure());
+    }
+    spec.series.push_back(line);
+  }
+  try {
+    common::plot_png(png, spec);
+  } catch (const common::ExternalToolError& e) {
+    common::log_warn("cfd") << "no plot: " << e.what();
+  }
 }
 
 }  // namespace
@@ -224,11 +246,13 @@ void run_cfd(const common::NozzleSetting& n, const CfdSettings& s, const fs::pat
       m.timings_s[name + ".cpu"] = cpu;
       m.outputs[name] = name + "/";
       m.notes[name] = cat(sl.result.iterations, " iterations, ", sl.result.stop_reason, ", ",
-                          sl.result.profile.cell_count, " cells");
+                          sl.result.profile.cell_count, " cells, patch force ", sl.result.patch_force, " N");
     }
     write_profiles(h5, set);
     write_summary(stage_dir / "summary.csv", n, slots);
+    plot_profiles(stage_dir / "profiles.png", set);
     m.outputs["summary"] = "summary.csv";
+    m.outputs["plot"] = "profiles.png";
     m.versions["openfoam"] = set.profiles.front().openfoam_version;
   }
   m.timings_s["total"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -77,14 +77,18 @@ PlotSpec width_plot(const CouplingResult& res) {
   spec.title = "width parameter vs standoff";
   spec.xlabel = "standoff s [mm]";
   spec.ylabel = cat(res.model.kind == ShapeKind::Quadratic ? "a" : "r_half", " [mm]");
-  PlotSeries pts{"fitted width per standoff", {}, {}, "o"}, law{"width law", {}, {}, "-"};
+  const WidthLaw& w = res.model.width;
+  char label[128];
+  std::snprintf(label, sizeof label, "w_core %.3f mm, m %.2f%s beyond x_c %.2f mm", w.w_core * 1e3,
+                w.m, w.m_fitted ? "" : " (n/2)", w.x_c * 1e3);
+  PlotSeries pts{"fitted width per standoff", {}, {}, "o"}, law{label, {}, {}, "-"};
   for (std::size_t i = 0; i < res.model.s_fit.size(); ++i) {
     pts.x.push_back(res.model.s_fit[i] * 1e3);
     pts.y.push_back(res.model.width_fit[i] * 1e3);
   }
   for (double s : s_range(res)) {
     law.x.push_back(s * 1e3);
-    law.y.push_back(res.model.width.width(s, res.model.decay) * 1e3);
+    law.y.push_back(res.model.width.width(s) * 1e3);
   }
   spec.series = {pts, law};
   return spec;

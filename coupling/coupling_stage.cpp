@@ -109,9 +109,9 @@ std::string fits_csv(const CouplingResult& res, const std::string& selected) {
 
 }  // namespace
 
-std::map<std::string, std::string> write_coupling_outputs(const CouplingResult& res,
-                                                          const CouplingSettings& s,
-                                                          const fs::path& out_dir) {
+std::map<std::string, std::string> write_coupling_outputs(
+    const CouplingResult& res, const CouplingSettings& s, const fs::path& out_dir,
+    std::map<std::string, std::string>* notes) {
   std::map<std::string, std::string> outputs;
   write_boundary_table(out_dir / "boundary_table.h5", res.table);
   outputs["boundary_table"] = "boundary_table.h5";
@@ -124,8 +124,13 @@ std::map<std::string, std::string> write_coupling_outputs(const CouplingResult& 
       write_map_vti(out_dir / name, res.maps[k]);
       outputs[name] = name;
     }
-  if (s.plots)
+  if (!s.plots) return outputs;
+  try {
     for (const auto& [name, rel] : write_coupling_plots(res, s, out_dir)) outputs[name] = rel;
+  } catch (const common::ExternalToolError& e) {
+    common::log_warn("coupling") << "plots not written: " << e.what();
+    if (notes) (*notes)["plots"] = cat("not written: ", e.what());
+  }
   return outputs;
 }
 
@@ -170,6 +175,18 @@ bool up_to_date(const common::Manifest& fresh, const fs::path& dir) {
   return true;
 }
 
+void add_notes(common::Manifest& m, const CouplingResult& res, const cfd::ProfileSet& set) {
+  const DecayFit& d = res.model.decay;
+  m.notes["profiles_source"] = set.source;
+  m.notes["decay"] = d.note.empty() ? "x_c and n fitted" : d.note;
+  m.notes["decay_law"] = cat("p_core = ", d.p_core, " Pa, x_c = ", d.x_c, " m, n = ", d.n);
+  const WidthLaw& w = res.model.width;
+  m.notes["width_law"] = cat("w_core = ", w.w_core, " m", w.w_fitted ? "" : " (single standoff)",
+                             ", m = ", w.m, w.m_fitted ? " (fitted)" : " (n/2: force-conserving)");
+  for (std::size_t i = 0; i < res.standoffs.size(); ++i)
+    m.notes[cat("table_force_error_s", i)] = cat(res.standoffs[i].table_force_error);
+}
+
 }  // namespace
 
 void run_stage(const common::StageContext& ctx) {
@@ -195,21 +212,15 @@ void run_stage(const common::StageContext& ctx) {
   res.table.provenance = m.input_hashes;
   res.table.provenance["coupling_config_sha256"] = common::sha256_hex(m.config_yaml);
   const auto t2 = clock::now();
-  m.outputs = write_coupling_outputs(res, s, out_dir);
+  m.outputs = write_coupling_outputs(res, s, out_dir, &m.notes);
   const auto t3 = clock::now();
-  const DecayFit& d = res.model.decay;
-  m.notes["profiles_source"] = set.source;
-  m.notes["decay"] = d.note.empty() ? "x_c and n fitted" : d.note;
-  m.notes["decay_law"] = cat("p_core = ", d.p_core, " Pa, x_c = ", d.x_c, " m, n = ", d.n);
-  m.notes["width_law"] = res.model.width.fitted ? "fitted (linear in s, force-conserving beyond)"
-                                                 : "held (single standoff)";
-  for (std::size_t i = 0; i < res.standoffs.size(); ++i)
-    m.notes[cat("table_force_error_s", i)] = cat(res.standoffs[i].table_force_error);
+  add_notes(m, res, set);
   using sec = std::chrono::duration<double>;
   m.timings_s["read"] = sec(t1 - t0).count();
   m.timings_s["fit_and_table"] = sec(t2 - t1).count();
   m.timings_s["write"] = sec(t3 - t2).count();
   m.write(out_dir);
+  const DecayFit& d = res.model.decay;
   common::log_info("coupling") << "wrote " << (out_dir / "boundary_table.h5").string() << " ("
                                << res.standoffs.size() << " standoffs, shape " << s.shape
                                << ", p_core " << d.p_core / 1e6 << " MPa, x_c " << d.x_c * 1e3

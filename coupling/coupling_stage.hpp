@@ -37,10 +37,12 @@ IncrementProfile increment_profile(const cfd::Profile& p, double back_pressure);
 CouplingResult compute_coupling(const cfd::ProfileSet& profiles, const CouplingSettings& s);
 
 // Writes boundary_table.h5, fits.csv, maps/*.vti and (if s.plots) plots/*.png into out_dir;
-// returns output name -> path relative to out_dir.
-std::map<std::string, std::string> write_coupling_outputs(const CouplingResult& result,
-                                                          const CouplingSettings& s,
-                                                          const std::filesystem::path& out_dir);
+// returns output name -> path relative to out_dir. Plots are diagnostics: if plotting fails
+// (no python3 with matplotlib) the stage warns, leaves them out and says why in
+// notes["plots"] instead of failing.
+std::map<std::string, std::string> write_coupling_outputs(
+    const CouplingResult& result, const CouplingSettings& s, const std::filesystem::path& out_dir,
+    std::map<std::string, std::string>* notes = nullptr);
 
 // common::base_versions() plus VTK and Eigen: recorded in manifests and golden sets.
 std::map<std::string, std::string> coupling_versions();

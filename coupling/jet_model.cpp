@@ -25,7 +25,7 @@ ShapeFit JetModel::at(double s) const {
   f.shape = shape;
   f.kind = kind;
   f.p0 = decay.p0(s);
-  f.width = width.width(s, decay);
+  f.width = width.width(s);
   f.exponent = exponent(s);
   return f;
 }
@@ -47,7 +47,7 @@ JetModel build_jet_model(const std::vector<double>& standoffs, const std::vector
     m.exponent_fit.push_back(f.exponent);
   }
   m.decay = fit_decay(standoffs, m.p0_fit, x_c_default, n_default);
-  m.width = fit_width_law(standoffs, m.width_fit);
+  m.width = fit_width_law(standoffs, m.width_fit, m.decay);
   return m;
 }
 

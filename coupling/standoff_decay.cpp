@@ -129,33 +129,29 @@ DecayFit fit_decay(const std::vector<double>& s, const std::vector<double>& p0,
   return d;
 }
 
-double WidthLaw::width(double s, const DecayFit& decay) const {
-  const double s_in = std::clamp(s, s_lo, s_hi);
-  const double w = w0 + w1 * (s_in - s_ref);
-  if (s <= s_hi) return w;
-  return w * std::sqrt(decay.p0(s_hi) / decay.p0(s));
-}
+double WidthLaw::width(double s) const { return s <= x_c ? w_core : w_core * std::pow(s / x_c, m); }
 
-WidthLaw fit_width_law(const std::vector<double>& s, const std::vector<double>& w) {
+WidthLaw fit_width_law(const std::vector<double>& s, const std::vector<double>& w,
+                       const DecayFit& decay) {
   if (s.empty() || s.size() != w.size())
     throw common::NumericsError(cat("width law: need one width per standoff, got ", s.size(),
                                     " and ", w.size()));
-  WidthLaw law;
-  law.s_lo = s.front();
-  law.s_hi = s.back();
-  double sm = 0, wm = 0;
-  for (std::size_t i = 0; i < s.size(); ++i) sm += s[i], wm += w[i];
-  sm /= double(s.size());
-  wm /= double(s.size());
-  law.s_ref = sm;
-  law.w0 = wm;
-  double sxx = 0, sxy = 0;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    sxx += (s[i] - sm) * (s[i] - sm);
-    sxy += (s[i] - sm) * (w[i] - wm);
+  std::vector<double> ln_w(w.size());
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    if (!(w[i] > 0))
+      throw common::NumericsError(cat("width law: width ", w[i], " m at standoff ", s[i],
+                                      " m is not positive"));
+    ln_w[i] = std::log(w[i]);
   }
-  law.fitted = s.size() >= 2;
-  if (law.fitted && sxx > 0) law.w1 = std::max(0.0, sxy / sxx);
+  // Same linear least squares as the peak law, with the growth exponent as -m.
+  const LogFit f = log_fit(s, ln_w, decay.x_c, -decay.n / 2.0);
+  WidthLaw law;
+  law.x_c = decay.x_c;
+  law.w_core = std::exp(f.ln_p_core);
+  law.m = -f.n;
+  law.w_fitted = s.size() >= 2;
+  law.m_fitted = f.n_determined;
+  law.rms_log = std::sqrt(f.ssr / double(s.size()));
   return law;
 }
 

@@ -26,21 +26,24 @@ struct DecayFit {
 DecayFit fit_decay(const std::vector<double>& s, const std::vector<double>& p0,
                    double x_c_default, double n_default);
 
-// Width law w(s) = w0 + w1 (s - s_ref) (w1 >= 0) inside the fitted range [s_lo, s_hi];
-// held at w(s_lo) below it; beyond s_hi the width grows so that the force p0(s) w(s)^2 is
-// kept: w(s) = w(s_hi) sqrt(p0(s_hi) / p0(s)) (momentum conservation of the free jet).
+// Width law with the same core as the peak law: w(s) = w_core for s <= x_c and
+// w_core (s / x_c)^m beyond. With m = n / 2 the force p0 w^2 stays constant beyond the core
+// (momentum conservation of the free jet), which is the default when no standoff lies
+// beyond the core.
 struct WidthLaw {
-  double w0 = 0;      // [m] width at s_ref
-  double w1 = 0;      // [-] dw/ds
-  double s_ref = 0;   // [m]
-  double s_lo = 0, s_hi = 0;  // [m] fitted standoff range
-  bool fitted = false;        // false: a single standoff, width held
+  double w_core = 0;     // [m] width inside the core
+  double x_c = 0;        // [m] core length (from the peak law)
+  double m = 1;          // [-] growth exponent beyond the core
+  bool w_fitted = false; // false: a single standoff, width held
+  bool m_fitted = false; // false: m = n / 2
+  double rms_log = 0;    // [-] RMS of ln(w data / w law)
 
-  double width(double s, const DecayFit& decay) const;  // [m]
+  double width(double s) const;  // [m] at standoff s [m]
 };
 
-// Least squares on (s_i, w_i); a negative slope is clamped to 0 (mean width held) because a
-// free jet does not narrow with distance.
-WidthLaw fit_width_law(const std::vector<double>& s, const std::vector<double>& w);
+// Least squares in ln w at the peak law's x_c: (ln w_core, m) where standoffs lie on both
+// sides of the core, ln w_core alone (m = decay.n / 2) otherwise.
+WidthLaw fit_width_law(const std::vector<double>& s, const std::vector<double>& w,
+                       const DecayFit& decay);
 
 }  // namespace jetgroove::coupling

@@ -1,12 +1,13 @@
 # fdem: the combined finite-discrete element solver (tets, joints, explicit integration,
-# loads, energy audit, output, the fdem stage). Depends on common, coupling_table, fdem_joints.
+# loads, energy audit, output, the fdem stage, the crater chain). Depends on common,
+# coupling_table, fdem_joints, fdem_fracture.
 if(NOT TARGET fdem_joints AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/joints/CMakeLists.txt)
   add_subdirectory(joints)
 endif()
 add_library(fdem STATIC
   mesh.cpp topology.cpp tet_kernel.cpp joint_kernel.cpp loads.cpp node_kernel.cpp model.cpp
-  time_step.cpp simulation.cpp output.cpp settings.cpp model_builder.cpp stage.cpp)
+  time_step.cpp simulation.cpp output.cpp settings.cpp model_builder.cpp stage.cpp crater.cpp)
 target_include_directories(fdem PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fdem PUBLIC common coupling_table fdem_joints Eigen3::Eigen OpenMP::OpenMP_CXX
+target_link_libraries(fdem PUBLIC common coupling_table fdem_joints fdem_fracture Eigen3::Eigen OpenMP::OpenMP_CXX
                       PRIVATE Gmsh::Gmsh VTK::IOXML VTK::CommonCore VTK::CommonDataModel)
 jetgroove_target_defaults(fdem)

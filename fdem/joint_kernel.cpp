@@ -6,6 +6,7 @@ namespace jetgroove::fdem {
 void joint_forces_all(const JointKernelView& k) {
 #pragma omp parallel for schedule(static) if (k.n_joints >= k.parallel_min)
   for (int32_t j = 0; j < k.n_joints; ++j) {
+    if (k.skip && k.skip[j]) continue;  // joint of a removed tet: slots zeroed at removal
     const int32_t* n = k.joint_nodes + 6 * j;
     double xl[18];
     for (int a = 0; a < 6; ++a)

@@ -19,6 +19,7 @@ struct JointKernelView {
   double* dissipated = nullptr;          // [J] in/out: += fracture energy dissipated [J]
   double* energy = nullptr;              // [J] out if non-null: joint elastic energy now [J]
   int32_t parallel_min = 0;              // run serially below this many joints
+  const uint8_t* skip = nullptr;         // [J] nonzero = off (a tet removed); null = none
 };
 
 void joint_forces_all(const JointKernelView& k);

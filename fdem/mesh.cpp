@@ -2,6 +2,7 @@
 #include "fdem/mesh.hpp"
 
 #include <gmsh.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -29,17 +30,24 @@ std::mutex& gmsh_mutex() {
   return m;
 }
 
+// gmsh's General.NumThreads calls omp_set_num_threads: restore the caller's setting after.
 class GmshSession {
 public:
-  GmshSession() {
+  GmshSession() : omp_threads_(omp_get_max_threads()) {
     gmsh::initialize(0, nullptr, false);
     gmsh::option::setNumber("General.Terminal", 0);
     gmsh::option::setNumber("General.Verbosity", 1);
     gmsh::option::setNumber("General.NumThreads", 1);  // reproducible meshes
   }
-  ~GmshSession() { gmsh::finalize(); }
+  ~GmshSession() {
+    gmsh::finalize();
+    omp_set_num_threads(omp_threads_);
+  }
   GmshSession(const GmshSession&) = delete;
   GmshSession& operator=(const GmshSession&) = delete;
+
+private:
+  int omp_threads_;
 };
 
 // Extracts the tets of the current gmsh model (renumbered nodes 0..N-1, orientation fixed
@@ -161,6 +169,51 @@ TetMesh read_msh(const std::filesystem::path& file) {
   if (m.tet_count() == 0)
     throw common::IoError(cat(file.string(), ": no 4-node tetrahedra (gmsh type 4) found"));
   return m;
+}
+
+namespace {
+
+// Interleaves the low 21 bits of x, y, z into a 63-bit Morton code.
+uint64_t spread3(uint64_t v) {
+  v &= 0x1fffff;
+  v = (v | v << 32) & 0x1f00000000ffffULL;
+  v = (v | v << 16) & 0x1f0000ff0000ffULL;
+  v = (v | v << 8) & 0x100f00f00f00f00fULL;
+  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+  v = (v | v << 2) & 0x1249249249249249ULL;
+  return v;
+}
+
+}  // namespace
+
+void sort_tets_spatially(TetMesh& m) {
+  const int32_t nt = m.tet_count();
+  if (nt == 0) return;
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  for (int32_t i = 0; i < m.node_count(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], m.x[3 * i + k]);
+      hi[k] = std::max(hi[k], m.x[3 * i + k]);
+    }
+  std::vector<std::pair<uint64_t, int32_t>> key(nt);
+  for (int32_t t = 0; t < nt; ++t) {
+    uint64_t code = 0;
+    for (int k = 0; k < 3; ++k) {
+      double c = 0.0;
+      for (int a = 0; a < 4; ++a) c += 0.25 * m.x[3 * m.tets[4 * t + a] + k];
+      const double u = hi[k] > lo[k] ? (c - lo[k]) / (hi[k] - lo[k]) : 0.0;
+      code |= spread3(static_cast<uint64_t>(u * 2097151.0)) << k;
+    }
+    key[t] = {code, t};
+  }
+  std::sort(key.begin(), key.end());
+  std::vector<int32_t> tets(m.tets.size()), tag(m.tet_tag.size());
+  for (int32_t t = 0; t < nt; ++t) {
+    for (int a = 0; a < 4; ++a) tets[4 * t + a] = m.tets[4 * key[t].second + a];
+    if (!tag.empty()) tag[t] = m.tet_tag[key[t].second];
+  }
+  m.tets.swap(tets);
+  m.tet_tag.swap(tag);
 }
 
 double tet_quality(const double* p0, const double* p1, const double* p2, const double* p3) {

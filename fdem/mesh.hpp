@@ -48,6 +48,11 @@ TetMesh generate_disc_mesh(const DiscMeshSpec& spec);
 // Reads the 4-node tetrahedra of a gmsh .msh file (any version gmsh reads). Throws IoError.
 TetMesh read_msh(const std::filesystem::path& file);
 
+// Reorders the tets along a Z-order (Morton) curve of their centroids, so that neighbouring
+// tets, and the joints and nodes built from them, are close in memory (the gather assembly
+// then reads its force slots with few cache misses).
+void sort_tets_spatially(TetMesh& mesh);
+
 // Shape quality of a tet: 6 sqrt(2) V / l_rms^3 (1 for the regular tet, 0 degenerate,
 // negative if inverted) [-].
 double tet_quality(const double* p0, const double* p1, const double* p2, const double* p3);

@@ -7,7 +7,9 @@
 #include <cmath>
 
 #include "common/error.hpp"
+#include "common/files.hpp"
 #include "common/log.hpp"
+#include "fdem/crater.hpp"
 #include "fdem/node_kernel.hpp"
 #include "fdem/output.hpp"
 
@@ -36,6 +38,7 @@ TetMesh make_mesh(const MeshSettings& s) {
     case MeshSource::File: m = read_msh(s.file); break;
   }
   check_mesh_quality(m, s.min_quality, "fdem.mesh");
+  sort_tets_spatially(m);
   return m;
 }
 
@@ -84,6 +87,25 @@ void add_loads(const FdemSettings& s, const PressureField& jet, Model& m) {
   }
 }
 
+// The joint law dissipates exactly G only below a critical joint length (docs/fdem.md, Joint
+// law); say how many joints exceed it at the most compressive confinement.
+void log_brittle_joints(const Model& m, const FdemSettings& s) {
+  double sn_min = 0.0;
+  if (s.loads.has_confinement)
+    for (double c : s.loads.confinement) sn_min = std::min(sn_min, -c);
+  const double crit = joint_critical_length(m.joint_props[0], sn_min);
+  int32_t over = 0;
+  double hmax = 0.0;
+  for (double h : m.joint_h) {
+    over += h > crit;
+    hmax = std::max(hmax, h);
+  }
+  auto line = over > 0 ? common::log_warn("fdem") : common::log_info("fdem");
+  line << "joint critical length " << crit << " m (exact fracture energy below it, at sigma_n >= "
+       << sn_min << " Pa); " << over << " of " << m.joint_h.size()
+       << " joints are longer (largest h " << hmax << " m) and behave brittle";
+}
+
 }  // namespace
 
 Model build_model(const FdemSettings& s, const TetMesh& mesh, const PressureField& jet) {
@@ -100,6 +122,7 @@ Model build_model(const FdemSettings& s, const TetMesh& mesh, const PressureFiel
   for (int d = 0; d < 3; ++d) m.gravity[d] = s.loads.gravity[d];
   add_loads(s, jet, m);
   finish_model(m);
+  if (s.jointed) log_brittle_joints(m, s);
   for (const auto& c : s.loads.constraints) {
     uint8_t mask = 0;
     for (char ch : c.components) mask |= static_cast<uint8_t>(1u << (ch - 'x'));
@@ -108,10 +131,46 @@ Model build_model(const FdemSettings& s, const TetMesh& mesh, const PressureFiel
   return m;
 }
 
+namespace {
+
+// Surface height and profile range from the mesh when the settings leave them open.
+CraterSettings resolve_crater(CraterSettings c, const Topology& topo) {
+  double zmax = -1e300, lo = 1e300, hi = -1e300;
+  const double dx = c.path_direction[0], dy = c.path_direction[1];
+  const double len = std::hypot(dx, dy);
+  for (int32_t i = 0; i < topo.n_nodes; ++i) {
+    const double* p = &topo.x0[3 * i];
+    zmax = std::max(zmax, p[2]);
+    const double s = len > 0 ? ((p[0] - c.path_origin[0]) * dx + (p[1] - c.path_origin[1]) * dy) / len : 0.0;
+    lo = std::min(lo, s);
+    hi = std::max(hi, s);
+  }
+  c.surface_z = zmax;
+  if (!(c.profile_end > c.profile_start)) {
+    c.profile_start = lo;
+    c.profile_end = hi;
+  }
+  return c;
+}
+
+// crater.csv rows (rewritten whole at each row, so an aborted run keeps its history).
+struct CraterLog {
+  std::filesystem::path file;
+  std::string text = crater_csv_header();
+  void add(const CraterRecord& r) {
+    text += crater_csv_row(r);
+    if (!file.empty()) common::write_file_atomic(file, text);
+  }
+};
+
+}  // namespace
+
 RunResult run_model(const FdemSettings& s, Model model, const std::filesystem::path& out_dir,
                     const std::function<void(const Simulation&)>& inspect) {
   const double w0 = omp_get_wtime();
+  const CraterSettings crater_settings = resolve_crater(s.crater, model.topo);
   Simulation sim(std::move(model), s.solver);
+  if (s.fracture_enabled) sim.enable_fracture(s.fracture, crater_settings, "jet");
   RunResult r;
   r.time_step = sim.time_step();
   r.equilibrium_steps = sim.equilibrate(s.equilibrium);
@@ -120,15 +179,48 @@ RunResult run_model(const FdemSettings& s, Model model, const std::filesystem::p
     out = std::make_unique<OutputSeries>(out_dir, s.output.prefix);
     out->write(sim);
   }
-  const int every = s.output.vtu_interval > 0.0
-                        ? std::max(1, static_cast<int>(std::lround(s.output.vtu_interval / sim.dt())))
-                        : 0;
-  sim.run(s.end_time, [&](const Simulation& x) { if (out) out->write(x); }, out ? every : 0);
+  auto write = [&](Simulation& x) {
+    const double t0 = omp_get_wtime();
+    out->write(x);
+    x.add_output_time(omp_get_wtime() - t0);
+  };
+  auto steps_of = [&](double interval) {
+    return interval > 0.0 ? std::max<int64_t>(1, std::lround(interval / sim.dt())) : 0;
+  };
+  const int64_t every = steps_of(s.output.vtu_interval), crater_every = steps_of(s.output.crater_interval);
+  CraterLog clog;
+  if (out) clog.file = out_dir / "crater.csv";
+  int32_t events = 0;
+  auto crater_row = [&]() {
+    if (Crater* c = sim.crater()) clog.add(c->record(sim.model(), sim.x(), sim.joint_state(), sim.time()));
+  };
+  crater_row();
+  sim.run(s.end_time, [&](const Simulation&) {
+    if (out && every > 0 && sim.step_count() % every == 0) write(sim);
+    if (Crater* c = sim.crater()) {
+      const bool removal = crater_every == 0 && c->removal_events() != events;
+      if (removal || (crater_every > 0 && sim.step_count() % crater_every == 0)) crater_row();
+      events = c->removal_events();
+    }
+  }, (out && every > 0) || sim.crater() ? 1 : 0);
+  crater_row();
   if (out) {
-    out->write(sim);
+    write(sim);
     write_energy_csv(out_dir / "energy.csv", sim.audits());
     r.outputs = out->files();
     r.outputs.push_back("energy.csv");
+    Crater* c = sim.crater();
+    const CraterRecord last = c ? c->record(sim.model(), sim.x(), sim.joint_state(), sim.time())
+                                : joint_record(sim.joint_state(), sim.time());
+    write_crater_outputs(out_dir, last, c ? c->removed_energy() : 0.0);
+    r.outputs.push_back("crater.yaml");
+    r.outputs.push_back("crater_profile.csv");
+    if (c) {
+      write_faces_vtp(out_dir / "crater_surface.vtp", c->wetted().faces(), c->active_faces(), sim.x(),
+                      c->wetted().wetted());
+      r.outputs.push_back("crater.csv");
+      r.outputs.push_back("crater_surface.vtp");
+    }
   }
   r.steps = sim.step_count();
   if (!sim.audits().empty()) r.final_audit = sim.audits().back();

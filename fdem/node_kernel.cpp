@@ -31,6 +31,7 @@ void node_update(const NodeKernelView& k, double dt) {
     gather(*k.tet_inc, k.f_tet, i, fi);
     if (k.f_joint) gather(*k.joint_inc, k.f_joint, i, fi);
     gather(*k.face_inc, k.f_face, i, fl);
+    if (k.f_wet) gather(*k.wet_inc, k.f_wet, i, fl);
     double wext = 0.0, wdamp = 0.0;
     const uint8_t fx = k.fixed[i];
     for (int d = 0; d < 3; ++d) {

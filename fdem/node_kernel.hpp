@@ -20,6 +20,8 @@ struct NodeKernelView {
   const double* f_tet = nullptr;    // [12T] tet corner forces [N]
   const double* f_joint = nullptr;  // [18J] joint node forces [N]
   const double* f_face = nullptr;   // [9F] pressure forces on face nodes [N]
+  const Incidence* wet_inc = nullptr;  // optional: wetted-surface slots (fracture chain)
+  const double* f_wet = nullptr;    // [9 NF] water pressure forces on face nodes [N]
   const double* mass = nullptr;     // [N] lumped mass [kg]
   const uint8_t* fixed = nullptr;   // [N] kFix* flags
   double gravity[3] = {0, 0, 0};    // [m/s2]

@@ -93,7 +93,8 @@ KeySpec loads_schema() {
 KeySpec output_schema() {
   return KeySpec::map("output", "result files",
                       {KeySpec::number("vtu_interval", "s", "simulated time between .vtu frames (0 = first and last)").non_negative().def("0"),
-                       KeySpec::string("prefix", "file name prefix").def("fdem")})
+                       KeySpec::string("prefix", "file name prefix").def("fdem"),
+                       KeySpec::number("crater_interval", "s", "simulated time between crater.csv rows (0 = a row at every fragment removal)").non_negative().def("0")})
       .def("{}");
 }
 
@@ -193,7 +194,8 @@ LoadSettings parse_loads(const common::ConfigView& v) {
 KeySpec fdem_schema() {
   return KeySpec::map("fdem", "FDEM solid stage (docs/fdem.md)",
                       {mesh_schema(), material_schema(), joints_schema(), time_schema(),
-                       equilibrium_schema(), loads_schema(), output_schema()});
+                       equilibrium_schema(), loads_schema(), output_schema(),
+                       fracture_schema().optional()});
 }
 
 FdemSettings parse_fdem_settings(const common::ConfigView& v) {
@@ -225,7 +227,15 @@ FdemSettings parse_fdem_settings(const common::ConfigView& v) {
     v.map("mesh").fail("domain", "with loads.jet the rock surface must be at z = zmax = 0 "
                                  "(the boundary table's frame)");
   const auto o = v.map("output");
-  s.output = {o.number("vtu_interval"), o.string("prefix")};
+  s.output = {o.number("vtu_interval"), o.string("prefix"), o.number("crater_interval")};
+  if (v.has("fracture")) {
+    s.fracture_enabled = true;
+    s.fracture = parse_fracture_settings(v.map("fracture"));
+    s.crater.profile_bins = s.fracture.profile_bins;
+    if (!s.loads.jet)
+      v.map("fracture").fail("removal_policy", "fdem.fracture needs loads.jet: the jet load is "
+                                               "the water on the wetted surface");
+  }
   return s;
 }
 

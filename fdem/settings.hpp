@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "common/config.hpp"
+#include "fdem/fracture/crater_metrics.hpp"
+#include "fdem/fracture/fracture_settings.hpp"
 #include "fdem/mesh.hpp"
 #include "fdem/simulation.hpp"
 
@@ -70,6 +72,7 @@ struct LoadSettings {
 struct OutputSettings {
   double vtu_interval = 0.0;    // [s] between .vtu frames (0 = first and last only)
   std::string prefix = "fdem";
+  double crater_interval = 0.0;  // [s] between crater.csv rows (0 = at every removal)
 };
 
 struct FdemSettings {
@@ -82,6 +85,12 @@ struct FdemSettings {
   EquilibriumSettings equilibrium;
   LoadSettings loads;
   OutputSettings output;
+  // Fracture-to-crater chain (`fdem.fracture`, docs/fdem.md "Crater"); off when absent.
+  bool fracture_enabled = false;
+  FractureSettings fracture;
+  // Jet path and profile for the crater metrics: the stage sets the path from the boundary
+  // table's jet axis; surface_z and an empty profile range are taken from the mesh.
+  CraterSettings crater;
 };
 
 common::KeySpec fdem_schema();

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "common/error.hpp"
 #include "common/log.hpp"
@@ -17,6 +18,12 @@
 namespace jetgroove::fdem {
 
 using common::cat;
+
+namespace {
+// Load clock of the equilibrium phase: just before t = 0, so loads take their initial values
+// (a jet that starts at t = 0 contributes Pb only, not a water-hammer spike).
+constexpr double kEquilibriumClock = -std::numeric_limits<double>::min();
+}  // namespace
 
 Simulation::Simulation(Model model, SolverSettings settings)
     : m_(std::move(model)), s_(settings) {
@@ -43,6 +50,29 @@ Simulation::Simulation(Model model, SolverSettings settings)
   wall_start_ = last_thermo_ = omp_get_wtime();
 }
 
+void Simulation::enable_fracture(const FractureSettings& fs, const CraterSettings& cs,
+                                 const std::string& water_load) {
+  if (step_ != 0) throw common::InternalError("Simulation::enable_fracture after the first step");
+  crater_ = std::make_unique<Crater>(m_, fs, cs, water_load);
+  // The water load left m_.loads: its face slots must not keep stale forces.
+  std::fill(f_face_.begin(), f_face_.end(), 0.0);
+}
+
+void Simulation::precut_joints(const std::vector<int32_t>& joints) {
+  for (int32_t j : joints) {
+    if (j < 0 || j >= m_.topo.joint_count())
+      throw common::InternalError(cat("Simulation::precut_joints: joint ", j, " out of range"));
+    for (int g = 0; g < kJointPoints; ++g)
+      jstate_[kJointPoints * j + g] = {1.0, 0.0, JointStatus::Broken, FailureMode::None};
+  }
+}
+
+void Simulation::refresh_crater() {
+  const double t0 = omp_get_wtime();
+  crater_->refresh(m_, CraterSolverArrays{x_, v_, f_tet_, f_joint_, f_face_, e_tet_, e_joint_, jstate_});
+  times_.fracture += omp_get_wtime() - t0;
+}
+
 void Simulation::set_dt(double dt) {
   common::log_warn("fdem") << "time step overridden: " << dt << " s = " << dt / dt_.dt
                            << " x the estimate";
@@ -65,6 +95,7 @@ void Simulation::compute_forces(bool energies) {
   tk.visc_work = visc_.data();
   tk.energy = energies ? e_tet_.data() : nullptr;
   tk.parallel_min = s_.parallel_min;
+  tk.skip = crater_ ? crater_->tet_skip() : nullptr;
   tet_forces(tk, dt_.dt);
   double t1 = omp_get_wtime();
   times_.tets += t1 - t0;
@@ -81,12 +112,15 @@ void Simulation::compute_forces(bool energies) {
     jk.dissipated = diss_.data();
     jk.energy = energies ? e_joint_.data() : nullptr;
     jk.parallel_min = s_.parallel_min;
+    jk.skip = crater_ ? crater_->joint_skip() : nullptr;
     joint_forces_all(jk);
   }
   double t2 = omp_get_wtime();
   times_.joints += t2 - t1;
-  pressure_forces(m_.topo, x_.data(), frozen_time_ ? 0.0 : t_, m_.loads, f_face_.data(),
-                  s_.parallel_min);
+  const double t_load = frozen_time_ ? kEquilibriumClock : t_;
+  pressure_forces(m_.topo, x_.data(), t_load, m_.loads, f_face_.data(),
+                  4 * static_cast<int64_t>(s_.parallel_min));
+  if (crater_) crater_->pressure_forces(x_.data(), t_load);
   times_.loads += omp_get_wtime() - t2;
 }
 
@@ -100,6 +134,10 @@ void Simulation::update_nodes(bool audit_step) {
   nk.f_tet = f_tet_.data();
   nk.f_joint = m_.topo.joint_count() > 0 ? f_joint_.data() : nullptr;
   nk.f_face = f_face_.data();
+  if (crater_) {
+    nk.wet_inc = &crater_->incidence();
+    nk.f_wet = crater_->slots();
+  }
   nk.mass = m_.mass.data();
   nk.fixed = m_.fixed.data();
   for (int d = 0; d < 3; ++d) nk.gravity[d] = m_.gravity[d];
@@ -110,14 +148,16 @@ void Simulation::update_nodes(bool audit_step) {
   nk.w_damp = w_damp_.data();
   nk.dw_ext = audit_step ? dw_ext_.data() : nullptr;
   nk.dw_damp = audit_step ? dw_damp_.data() : nullptr;
-  nk.parallel_min = s_.parallel_min;
+  nk.parallel_min = 4 * s_.parallel_min;
   node_update(nk, dt_.dt);
   times_.nodes += omp_get_wtime() - t0;
 }
 
 void Simulation::step() {
   const bool audit_step = s_.audit_interval > 0 && (step_ + 1) % s_.audit_interval == 0;
-  compute_forces(audit_step);
+  const bool refresh = crater_ && crater_->due(step_);
+  compute_forces(audit_step || refresh);  // a removal books the current stored energies
+  if (refresh) refresh_crater();
   double ke_minus = 0.0;
   if (audit_step) ke_minus = kinetic_energy(m_.mass.data(), v_.data(), m_.topo.n_nodes, scratch_);
   update_nodes(audit_step);
@@ -150,7 +190,9 @@ EnergyAudit Simulation::make_audit(double ke_minus) {
   a.elastic = sum_fixed_order(e_tet_.data(), m_.topo.tet_count(), scratch_);
   a.joint_elastic = sum_fixed_order(e_joint_.data(), m_.topo.joint_count(), scratch_);
   a.fracture = sum_fixed_order(diss_.data(), m_.topo.joint_count(), scratch_);
-  const double stored = a.kinetic + a.elastic + a.joint_elastic + a.fracture + a.damping;
+  a.removed = crater_ ? crater_->removed_energy() : 0.0;
+  const double stored =
+      a.kinetic + a.elastic + a.joint_elastic + a.fracture + a.damping + a.removed;
   a.residual = a.external - stored;
   energy_scale_ = std::max({energy_scale_, std::abs(a.external), stored});
   a.relative = energy_scale_ > 0.0 ? std::abs(a.residual) / energy_scale_ : 0.0;
@@ -176,10 +218,10 @@ void Simulation::count_joints(EnergyAudit& a) const {
 
 void Simulation::check_audit(const EnergyAudit& a) const {
   const double vals[] = {a.external, a.kinetic,  a.elastic, a.joint_elastic,
-                         a.fracture, a.damping, a.residual};
+                         a.fracture, a.damping, a.residual, a.removed};
   const char* names[] = {"external work", "kinetic energy", "strain energy", "joint elastic energy",
-                         "fracture energy", "damping energy", "residual"};
-  for (int i = 0; i < 7; ++i)
+                         "fracture energy", "damping energy", "residual", "removed energy"};
+  for (int i = 0; i < 8; ++i)
     if (!std::isfinite(vals[i]))
       throw common::NumericsError(
           cat("fdem: energy audit at step ", a.step, ", t = ", a.time, " s: ", names[i],
@@ -191,7 +233,8 @@ void Simulation::check_audit(const EnergyAudit& a) const {
             a.residual, " J is ", 100.0 * a.relative, " % of the energy scale ", energy_scale_,
             " J, above the tolerance ", 100.0 * s_.audit_tolerance, " % (external ", a.external,
             ", kinetic ", a.kinetic, ", strain ", a.elastic, ", joint ", a.joint_elastic,
-            ", fracture ", a.fracture, ", damping ", a.damping, " J; ", dt_.describe(),
+            ", fracture ", a.fracture, ", damping ", a.damping, ", removed ", a.removed, " J; ",
+            dt_.describe(),
             "); the time step is probably too large"));
 }
 
@@ -245,7 +288,7 @@ int64_t Simulation::equilibrate(const EquilibriumSettings& eq) {
     const EnergyAudit& a = audits_.back();
     const double stored = a.elastic + a.joint_elastic;
     if (tau >= eq.min_time && ke <= eq.ke_tolerance * stored) break;
-    if (eq.max_time > 0.0 && tau > eq.max_time)
+    if (!(eq.max_time > 0.0) || tau > eq.max_time)
       throw common::NumericsError(cat("fdem: equilibrium not reached after ", tau,
                                       " s of damped time (KE ", ke, " J, stored ", stored,
                                       " J); raise fdem.equilibrium.max_time or the damping"));
@@ -279,19 +322,22 @@ std::string Simulation::thermo_line() const {
   const EnergyAudit* a = audits_.empty() ? nullptr : &audits_.back();
   std::snprintf(buf, sizeof buf,
                 "t %.4e s  dt %.3e s  step %lld  KE %.4e J  broken %d  softening %d  "
-                "fragments -  depth -  residual %.2e  wall %.1f s",
+                "removed fragments %d (%d tets)  residual %.2e  wall %.1f s",
                 t_, dt_.dt, static_cast<long long>(step_), a ? a->kinetic : 0.0,
-                a ? a->broken_joints : 0, a ? a->softening_joints : 0, a ? a->relative : 0.0,
+                a ? a->broken_joints : 0, a ? a->softening_joints : 0,
+                crater_ ? crater_->removed_books().fragments : 0,
+                crater_ ? crater_->removed_books().tets : 0, a ? a->relative : 0.0,
                 omp_get_wtime() - wall_start_);
   return buf;
 }
 
 std::string Simulation::timing_table() const {
   const double total = times_.tets + times_.joints + times_.loads + times_.nodes +
-                       times_.audit + times_.output;
+                       times_.audit + times_.output + times_.fracture;
   const std::pair<const char*, double> rows[] = {
       {"tets", times_.tets},   {"joints", times_.joints}, {"loads", times_.loads},
-      {"nodes", times_.nodes}, {"audit", times_.audit},   {"output", times_.output}};
+      {"nodes", times_.nodes}, {"audit", times_.audit},   {"output", times_.output},
+      {"fracture", times_.fracture}};
   std::string out = "kernel      wall [s]   share   per step [us]\n";
   char buf[128];
   for (const auto& r : rows) {

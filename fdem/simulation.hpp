@@ -5,9 +5,11 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "fdem/crater.hpp"
 #include "fdem/model.hpp"
 #include "fdem/time_step.hpp"
 
@@ -20,38 +22,51 @@ struct SolverSettings {
   double mass_damping = 0.0;       // mass-proportional damping in the loading phase [1/s]
   double thermo_interval = 10.0;   // wall seconds between thermo lines [s]
   // Kernels over fewer items run serially: a fork/join costs more than a tiny loop, and on
-  // a loaded machine far more. The result is the same either way (gather assembly).
-  int32_t parallel_min = 2048;
+  // a loaded machine far more. The result is the same either way (gather assembly). Tets and
+  // joints count 1 each; nodes and faces, ~5x cheaper, count 1/4.
+  int32_t parallel_min = 4096;
 };
 
 struct EquilibriumSettings {
   bool enabled = false;
   double damping = 0.0;         // mass-proportional damping c [1/s]; 0 = from the mesh
   double ke_tolerance = 1e-6;   // stop when KE < tol * (strain + joint elastic energy) [-]
-  double max_time = 0.0;        // [s] give up (NumericsError) after this simulated time
+  double max_time = 1e-3;       // [s] give up (NumericsError) after this damped time (> 0)
   double min_time = 0.0;        // [s] do not stop before
 };
 
 // One energy audit (all [J]). residual = external - (kinetic + elastic + joint_elastic +
-// fracture + damping); relative = |residual| / largest energy scale seen so far.
+// fracture + damping + removed); removed = energy taken out with removed fragments; relative = |residual| / largest energy scale seen so far.
 struct EnergyAudit {
   double time = 0.0;  // [s]
   int64_t step = 0;
   double external = 0.0, kinetic = 0.0, elastic = 0.0, joint_elastic = 0.0;
   double fracture = 0.0, damping = 0.0, residual = 0.0, relative = 0.0;
+  double removed = 0.0;  // kinetic + strain + joint elastic energy of removed fragments [J]
   int32_t broken_joints = 0, softening_joints = 0;
 };
 
 // Wall time per kernel [s].
 struct KernelTimes {
-  double tets = 0, joints = 0, loads = 0, nodes = 0, audit = 0, output = 0;
+  double tets = 0, joints = 0, loads = 0, nodes = 0, audit = 0, output = 0, fracture = 0;
 };
 
 class Simulation {
 public:
   Simulation(Model model, SolverSettings settings);
 
-  // Damped phase at t = 0 under the loads' t = 0 values (confinement, gravity, Pb) until the
+  // Switches the fracture-to-crater chain on (docs/fdem.md, Crater): the load named
+  // water_load moves onto the wetted surface, fragments are refreshed and removed every
+  // fs.removal_interval steps. Call before the first step.
+  void enable_fracture(const FractureSettings& fs, const CraterSettings& cs,
+                       const std::string& water_load = "jet");
+  // Pre-cut cracks (initial flaws): every point of the listed joints becomes Broken with no
+  // energy dissipated (compression penalty only). The chain sees them at its next refresh.
+  void precut_joints(const std::vector<int32_t>& joints);
+  Crater* crater() { return crater_.get(); }  // null when the chain is off
+  const Crater* crater() const { return crater_.get(); }
+
+  // Damped phase under the loads' values just before t = 0 (confinement, gravity, Pb) until the
   // kinetic energy falls below the tolerance; velocities are then zeroed. Returns its steps.
   int64_t equilibrate(const EquilibriumSettings& eq);
   // Steps until time >= end_time; calls observer every observer_interval steps (0 = never).
@@ -80,9 +95,12 @@ public:
   void set_dt(double dt);
   // Sets mass damping for the following steps [1/s].
   void set_mass_damping(double c) { mass_damping_ = c; }
+  // Books wall time spent writing output (done outside the class) for the timing table [s].
+  void add_output_time(double seconds) { times_.output += seconds; }
 
 private:
   void compute_forces(bool energies);
+  void refresh_crater();
   void update_nodes(bool audit_step);
   EnergyAudit make_audit(double ke_minus);
   void check_audit(const EnergyAudit& a) const;
@@ -109,6 +127,7 @@ private:
   double energy_scale_ = 0.0;
   std::vector<EnergyAudit> audits_;
   KernelTimes times_;
+  std::unique_ptr<Crater> crater_;
   double wall_start_ = 0.0, last_thermo_ = 0.0;
 };
 

@@ -140,6 +140,7 @@ TetGeometry make_tet_geometry(const Topology& topo) {
 void tet_forces(const TetKernelView& k, double dt) {
 #pragma omp parallel for schedule(static) if (k.n_tets >= k.parallel_min)
   for (int32_t t = 0; t < k.n_tets; ++t) {
+    if (k.skip && k.skip[t]) continue;  // removed tet: slots were zeroed at removal
     const int32_t* n = k.tet_nodes + 4 * t;
     const double* dmi = k.dm_inv + 9 * t;
     const TetLaw& law = k.laws[k.material[t]];

@@ -43,6 +43,7 @@ struct TetKernelView {
   double* visc_work = nullptr;         // [T] in/out: += viscous dissipation this step [J]
   double* energy = nullptr;            // [T] out if non-null: strain energy now [J]
   int32_t parallel_min = 0;            // run serially below this many tets (OpenMP overhead)
+  const uint8_t* skip = nullptr;       // [T] nonzero = removed: nothing written; null = none
 };
 
 // Writes every tet's corner forces (elastic + viscous) into f_slot; OpenMP over tets.

@@ -78,20 +78,29 @@ void build_faces(const TetMesh& m, Topology& t) {
       k.owner = 4 * e + f;
     }
   std::sort(keys.begin(), keys.end());
+  // Joints and faces in the order of their first tet, so their force slots lie near the
+  // slots of the tets (and nodes) they touch: the gather then streams through memory.
+  std::vector<std::pair<int32_t, int32_t>> pairs;  // (owner A, owner B), owner = 4 tet + face
+  std::vector<int32_t> single;
   for (size_t i = 0; i < keys.size();) {
     size_t j = i + 1;
     while (j < keys.size() && keys[j].sorted == keys[i].sorted) ++j;
     if (j - i > 2)
       throw common::IoError("fdem topology: a face is shared by more than two tetrahedra "
                             "(non-manifold mesh)");
-    if (j - i == 2) {
-      add_face_pair(m, t, keys[i].owner, keys[i + 1].owner);
-    } else {
-      const int32_t e = keys[i].owner / 4, f = keys[i].owner % 4;
-      for (int c = 0; c < 3; ++c) t.face_nodes.push_back(t.tet_nodes[4 * e + kTetFaces[f][c]]);
-      t.face_tet.push_back(e);
-    }
+    if (j - i == 2)
+      pairs.emplace_back(keys[i].owner, keys[i + 1].owner);
+    else
+      single.push_back(keys[i].owner);
     i = j;
+  }
+  std::sort(pairs.begin(), pairs.end());
+  std::sort(single.begin(), single.end());
+  for (const auto& p : pairs) add_face_pair(m, t, p.first, p.second);
+  for (int32_t o : single) {
+    const int32_t e = o / 4, f = o % 4;
+    for (int c = 0; c < 3; ++c) t.face_nodes.push_back(t.tet_nodes[4 * e + kTetFaces[f][c]]);
+    t.face_tet.push_back(e);
   }
 }
 

@@ -5,7 +5,10 @@
 #include <iostream>
 
 #include "bench/bench.hpp"
+#include "cfd/cfd_stage.hpp"
 #include "common/error.hpp"
+#include "common/nozzle.hpp"
+#include "coupling/regression.hpp"
 #include "common/log.hpp"
 #include "pipelines/case_file.hpp"
 #include "pipelines/runner.hpp"
@@ -73,6 +76,44 @@ int cmd_sweep(const Args& a) {
   return 0;
 }
 
+// `jetgroove cfd|couple|fdem|report CASE`: one stage of the runner (with its caching).
+int run_single_stage(const Args& a, const char* command, const char* stage) {
+  RunOptions o;
+  o.only = stage;
+  o.force = a.flag("force");
+  o.resume = a.flag("resume");
+  o.jobs = a.get_int("jobs", 2);
+  o.runs_dir = a.get("runs-dir", "runs");
+  return run_case(load_case(case_arg(a, command)), o);
+}
+
+int cmd_cfd(const Args& a) {
+  if (!a.positional().empty() && a.positional()[0] == "import") {
+    if (a.positional().size() != 2 || !a.flag("out") || !a.flag("case"))
+      throw common::ConfigError("jetgroove cfd import: expected FILE --out OUT.h5 --case CASE (see --help)");
+    const CaseFile c = load_case(a.get("case"));
+    cfd::import_profiles(a.positional()[1], a.get("out"), common::parse_nozzle(c.config.root()));
+    return 0;
+  }
+  return run_single_stage(a, "cfd", "cfd");
+}
+int cmd_couple(const Args& a) { return run_single_stage(a, "couple", "coupling"); }
+int cmd_fdem(const Args& a) { return run_single_stage(a, "fdem", "fdem"); }
+int cmd_report(const Args& a) { return run_single_stage(a, "report", "report"); }
+
+int cmd_regress(const Args& a) {
+  if (a.positional().size() != 2) throw common::ConfigError("jetgroove regress: expected RUN REFERENCE (see --help)");
+  const auto r = coupling::regress(a.positional()[0], a.positional()[1], a.flag("update-golden"));
+  std::printf("%s", r.text().c_str());
+  return r.passed() ? 0 : 2;
+}
+
+const std::vector<OptionSpec> kStageOptions = {
+    {"force", "", "rerun even when the inputs are unchanged"},
+    {"jobs", "N", "concurrent workers (default 2)"},
+    {"runs-dir", "DIR", "where run directories go (default runs)"},
+};
+
 const std::vector<OptionSpec> kRunOptions = {
     {"from", "STAGE", "start at this stage (earlier stages must be complete)"},
     {"only", "STAGE", "run just this stage"},
@@ -95,6 +136,26 @@ const std::vector<Command>& commands() {
        {{"resolved", "", "also print the resolved configuration with every default filled in"}}, cmd_check},
       {"schema", "print the case-file key reference (Markdown)", "jetgroove schema",
        "Generated from the same declarations the parser uses.", {}, cmd_schema},
+      {"cfd", "run the CFD stage, or import profiles made elsewhere",
+       "jetgroove cfd CASE [options]\n       jetgroove cfd import FILE --out OUT.h5 --case CASE",
+       "Runs OpenFOAM for every standoff of the case (runs/<case>/cfd/), or with `import` converts a\n"
+       "CSV (header naming columns and units), OpenFOAM raw surface file or VTK .vtp into\n"
+       "pressure_profiles.h5 using the nozzle setting of CASE.",
+       {{"force", "", "rerun even when the inputs are unchanged"}, {"jobs", "N", "concurrent standoffs (default 2)"},
+        {"runs-dir", "DIR", "where run directories go (default runs)"}, {"out", "OUT.h5", "import: output file"},
+        {"case", "CASE", "import: case whose nozzle setting the profiles belong to"}},
+       cmd_cfd},
+      {"couple", "run the coupling stage (fits, decay, boundary table)", "jetgroove couple CASE [options]",
+       "Reads runs/<case>/cfd/pressure_profiles.h5, writes runs/<case>/coupling/.", kStageOptions, cmd_couple},
+      {"fdem", "run the FDEM stage", "jetgroove fdem CASE [options]",
+       "Reads runs/<case>/coupling/boundary_table.h5, writes runs/<case>/fdem/.", kStageOptions, cmd_fdem},
+      {"report", "write runs/<case>/report/report.{md,html}", "jetgroove report CASE [options]",
+       "Collects the outputs of the earlier stages into one report.", kStageOptions, cmd_report},
+      {"regress", "compare a run's pressure profiles, fits and maps with a golden set",
+       "jetgroove regress RUN REFERENCE [--update-golden]",
+       "RUN is runs/<case>; REFERENCE holds reference.yaml (tolerances) and golden/. Prints error\n"
+       "statistics per quantity, writes difference .vti files to RUN/regress/, exit status 2 on failure.",
+       {{"update-golden", "", "rewrite REFERENCE/golden/ from RUN (review the diff)"}}, cmd_regress},
       {"sweep", "run a parameter grid over a base case", "jetgroove sweep SWEEP.yaml [options]",
        "Expands the grid into runs/<sweep>/cases/<variant>/case.yaml, runs them (cached stages are\n"
        "shared) and writes runs/<sweep>/comparison.{csv,md,png}. With --emit-snakemake DIR it writes\n"

@@ -1,6 +1,7 @@
 // cfd_bench: runs the cfd stage for a case file holding `nozzle`, `fluid` and `cfd` blocks
 // and prints the validation figures (docs/validation.md, section CFD).
 //   cfd_bench CASE.yaml OUT_DIR [--jobs N] [--force] [--mesh LEVEL] [--standoffs 3,4 (mm)]
+//   cfd_bench subset IN.h5 OUT_BASE --standoffs 3,4   (writes OUT_BASE.h5 and OUT_BASE.csv)
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -8,6 +9,7 @@
 
 #include "cfd/cfd_settings.hpp"
 #include "cfd/cfd_stage.hpp"
+#include "cfd/profile_import.hpp"
 #include "cfd/profile_metrics.hpp"
 #include "common/config.hpp"
 #include "common/error.hpp"
@@ -86,7 +88,23 @@ std::string report(const common::NozzleSetting& n, const cfd::ProfileSet& set, c
   return o.str();
 }
 
+// Copies the profiles at the requested standoffs (to 1 um) into a new .h5 and a CSV copy.
+int subset(const Args& a) {
+  const cfd::ProfileSet in = cfd::read_profiles(a.case_file);
+  cfd::ProfileSet out{in.nozzle, in.source, {}};
+  for (double s : a.standoffs)
+    for (const auto& pr : in.profiles)
+      if (std::abs(pr.standoff - s) < 1e-6) out.profiles.push_back(pr);
+  if (out.profiles.size() != a.standoffs.size())
+    throw common::ConfigError(a.case_file.string() + ": not every requested standoff is in the file");
+  fs::path base = a.out_dir;
+  cfd::write_profiles(base.replace_extension(".h5"), out);
+  cfd::write_profile_csv(base.replace_extension(".csv"), out);
+  return 0;
+}
+
 int run(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "subset") return subset(parse_args(argc - 1, argv + 1));
   const Args a = parse_args(argc, argv);
   common::KeySpec root = common::KeySpec::map("", "cfd benchmark case",
                                               {common::nozzle_schema(), common::fluid_schema(), cfd::cfd_schema()});

@@ -18,10 +18,25 @@ namespace {
 struct Reader {
   std::string file;
 
-  H5::Group group(const H5::Group& parent, const std::string& name) const {
+  // `name` must exist under `parent` and be of `type` (a group where a dataset should be, or
+  // a dangling link, is reported as such instead of as a bare HDF5 failure).
+  void need_object(const H5::Group& parent, const std::string& obj, const std::string& name,
+                   H5O_type_t type, const char* what) const {
     if (!parent.nameExists(name))
-      throw IoError(cat(file, ":", name, ": missing group (expected by schema ",
+      throw IoError(cat(file, ":", obj, ": missing ", what, " (expected by schema ",
                         kBoundaryTableSchema, " version ", kBoundaryTableVersion, ")"));
+    H5O_type_t got = H5O_TYPE_UNKNOWN;
+    try {
+      got = parent.childObjType(name);
+    } catch (const H5::Exception&) {
+      throw IoError(cat(file, ":", obj, ": cannot be opened (broken link or corrupt object)"));
+    }
+    if (got != type)
+      throw IoError(cat(file, ":", obj, ": expected a ", what, ", found another kind of object"));
+  }
+
+  H5::Group group(const H5::Group& parent, const std::string& name) const {
+    need_object(parent, name, name, H5O_TYPE_GROUP, "group");
     return parent.openGroup(name);
   }
 
@@ -42,7 +57,7 @@ struct Reader {
   std::vector<double> dataset(const H5::Group& g, const std::string& obj, const std::string& name,
                               std::size_t rank, const std::string& units,
                               std::vector<hsize_t>* dims_out = nullptr) const {
-    if (!g.nameExists(name)) throw IoError(cat(file, ":", obj, ": missing dataset"));
+    need_object(g, obj, name, H5O_TYPE_DATASET, "dataset");
     H5::DataSet ds = g.openDataSet(name);
     const int got_rank = ds.getSpace().getSimpleExtentNdims();
     if (got_rank != static_cast<int>(rank))
@@ -150,7 +165,29 @@ void read_provenance(const Reader& rd, const H5::H5File& f, BoundaryTable& t) {
 
 }  // namespace
 
+namespace {
+
+// HDF5 prints its error stack to stderr before throwing; the reader reports every failure
+// itself, so the stack is silenced while reading and the previous handler restored after.
+class QuietHdf5 {
+ public:
+  QuietHdf5() {
+    H5::Exception::getAutoPrint(func_, &data_);
+    H5::Exception::dontPrint();
+  }
+  ~QuietHdf5() { H5::Exception::setAutoPrint(func_, data_); }
+  QuietHdf5(const QuietHdf5&) = delete;
+  QuietHdf5& operator=(const QuietHdf5&) = delete;
+
+ private:
+  H5E_auto2_t func_ = nullptr;
+  void* data_ = nullptr;
+};
+
+}  // namespace
+
 BoundaryTable read_boundary_table(const std::filesystem::path& file) {
+  const QuietHdf5 quiet;
   Reader rd{file.string()};
   BoundaryTable t;
   H5::H5File f = h5::open_read(rd.file);

@@ -6,7 +6,38 @@
 
 namespace jetgroove::coupling {
 
-JetLoad::JetLoad(BoundaryTable table) : table_(std::move(table)) {}
+namespace {
+
+// 1 / spacing when the grid is uniform to rounding (1e-9 of a step), else 0.
+double uniform_inverse_step(const std::vector<double>& g) {
+  const double h = (g.back() - g.front()) / double(g.size() - 1);
+  for (std::size_t i = 0; i < g.size(); ++i)
+    if (std::abs(g[i] - (g.front() + double(i) * h)) > 1e-9 * h) return 0.0;
+  return 1.0 / h;
+}
+
+}  // namespace
+
+JetLoad::JetLoad(BoundaryTable table)
+    : table_(std::move(table)),
+      r_inv_step_(uniform_inverse_step(table_.r)),
+      s_inv_step_(uniform_inverse_step(table_.s)) {}
+
+std::size_t JetLoad::cell(const std::vector<double>& gr, double inv_step, double v) {
+  const std::size_t last = gr.size() - 2;
+  std::size_t i;
+  if (inv_step > 0) {
+    const double x = (v - gr.front()) * inv_step;
+    i = x <= 0 ? 0 : std::min(last, static_cast<std::size_t>(x));
+    // The rounded index may be one off next to a node: step to the cell that holds v.
+    if (i > 0 && v < gr[i]) --i;
+    else if (i < last && v > gr[i + 1]) ++i;
+    return i;
+  }
+  const auto it = std::upper_bound(gr.begin(), gr.end(), v);
+  const std::size_t ub = static_cast<std::size_t>(it - gr.begin());
+  return std::clamp<std::size_t>(ub == 0 ? 0 : ub - 1, 0, last);
+}
 
 JetLoad JetLoad::open(const std::filesystem::path& boundary_table_h5) {
   return JetLoad(read_boundary_table(boundary_table_h5));
@@ -41,13 +72,6 @@ double rise(double x, double t_ramp, RampShape shape) {
   return shape == RampShape::Linear ? u : u * u * (3.0 - 2.0 * u);
 }
 
-// Index i with g[i] <= v <= g[i + 1], clamped to the first/last cell.
-std::size_t cell(const std::vector<double>& g, double v) {
-  const auto it = std::upper_bound(g.begin(), g.end(), v);
-  const std::size_t ub = static_cast<std::size_t>(it - g.begin());
-  return std::clamp<std::size_t>(ub == 0 ? 0 : ub - 1, 0, g.size() - 2);
-}
-
 }  // namespace
 
 double JetLoad::ramp(double t) const {
@@ -65,8 +89,8 @@ double JetLoad::grid_value(double r, double s) const {
   if (r > rg.back()) return 0.0;
   r = std::max(r, rg.front());
   s = std::clamp(s, sg.front(), sg.back());
-  const std::size_t j = cell(rg, r);
-  const std::size_t i = cell(sg, s);
+  const std::size_t j = cell(rg, r_inv_step_, r);
+  const std::size_t i = cell(sg, s_inv_step_, s);
   const double wr = (r - rg[j]) / (rg[j + 1] - rg[j]);
   const double ws = (s - sg[i]) / (sg[i + 1] - sg[i]);
   const std::size_t nr = rg.size();

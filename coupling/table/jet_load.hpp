@@ -5,6 +5,7 @@
 #include <array>
 #include <cstddef>
 #include <filesystem>
+#include <vector>
 
 #include "coupling/table/boundary_table.hpp"
 
@@ -20,7 +21,9 @@ class JetLoad {
   double back_pressure() const { return table_.back_pressure; }   // Pb [Pa]
   double nozzle_height() const { return table_.nozzle_height; }   // z of the nozzle exit [m]
   std::array<double, 2> axis(double t) const;  // jet axis (x, y) [m] at time t [s]
-  double ramp(double t) const;  // time factor [-]: 0..1, above 1 only during a water-hammer spike
+  // Time factor [-] (TimeHistory): rises 0 -> 1 over t_ramp from t_start, falls back after
+  // t_stop; above 1 only during a water-hammer spike. Thread-safe like every const member.
+  double ramp(double t) const;
   // dp(r, s) [Pa]: bilinear in (r, s) inside the grid; 0 for r > r.back(); r < r[0] uses r[0].
   // s < s[0] holds the s[0] row. s > s.back() extrapolates self-similarly with the tail
   // exponent n: dp(r, s) = q^n dp(r q^(n/2), s_max), q = s_max / s, which keeps the force
@@ -39,7 +42,13 @@ class JetLoad {
   double pressure_at(double x, double y, double z, const std::array<double, 2>& ax,
                      double f) const;
 
+  // Cell lookup: direct index on uniform grids (what the coupling stage writes), binary
+  // search otherwise. Both give the cell with g[i] <= v <= g[i + 1].
+  static std::size_t cell(const std::vector<double>& g, double inv_step, double v);
+
   BoundaryTable table_;
+  double r_inv_step_ = 0;  // [1/m] 1 / spacing of a uniform r grid, 0 if not uniform
+  double s_inv_step_ = 0;  // [1/m] same for s
 };
 
 }  // namespace jetgroove::coupling

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "common/error.hpp"
+#include "fdem/fracture/parallel.hpp"
 
 namespace jetgroove::fdem {
 namespace {
@@ -72,7 +73,7 @@ void ContactDetector::check_sizes(std::span<const double> x, std::span<const uin
 
 double ContactDetector::displacement(std::span<const double> x) const {
   double m2 = 0.0;
-#pragma omp parallel for reduction(max : m2) schedule(static)
+#pragma omp parallel for reduction(max : m2) schedule(static) if(n_nodes_ >= kParallelMinCheap)
   for (int32_t i = 0; i < n_nodes_; ++i) {
     const double dx = x[3 * i] - x_last_[3 * i], dy = x[3 * i + 1] - x_last_[3 * i + 1],
                  dz = x[3 * i + 2] - x_last_[3 * i + 2];
@@ -109,7 +110,7 @@ void ContactDetector::build_boxes(std::span<const double> x) {
   box_.resize(6 * static_cast<size_t>(np));
   const double h = 0.5 * buffer_;
   double ext = 0.0, lo0 = std::numeric_limits<double>::infinity(), lo1 = lo0, lo2 = lo0;
-#pragma omp parallel for reduction(max : ext) reduction(min : lo0, lo1, lo2) schedule(static)
+#pragma omp parallel for reduction(max : ext) reduction(min : lo0, lo1, lo2) schedule(static) if(np >= kParallelMinCheap)
   for (int32_t i = 0; i < np; ++i) {
     const int32_t* n = &tet_nodes_[4 * part_[i]];
     double* b = &box_[6 * i];
@@ -152,7 +153,7 @@ void ContactDetector::bucket() {
   bucket_of_.resize(np);
   const double inv = 1.0 / cell_;
   int32_t hi0 = 0, hi1 = 0, hi2 = 0;
-#pragma omp parallel for reduction(max : hi0, hi1, hi2) schedule(static)
+#pragma omp parallel for reduction(max : hi0, hi1, hi2) schedule(static) if(np >= kParallelMinCheap)
   for (int32_t i = 0; i < np; ++i) {
     const double* b = &box_[6 * i];
     int32_t* c = &cell_xyz_[3 * i];
@@ -176,7 +177,12 @@ void ContactDetector::bucket() {
     while (m < 2u * static_cast<uint32_t>(std::max(np, 1))) m <<= 1;
     mask_ = m - 1;
   }
-#pragma omp parallel for schedule(static)
+  sort_into_buckets(m);
+}
+
+void ContactDetector::sort_into_buckets(uint32_t m) {
+  const int32_t np = static_cast<int32_t>(part_.size());
+#pragma omp parallel for schedule(static) if(np >= kParallelMinCheap)
   for (int32_t i = 0; i < np; ++i)
     bucket_of_[i] = bucket_index(cell_xyz_[3 * i], cell_xyz_[3 * i + 1], cell_xyz_[3 * i + 2]);
   // Counting sort, stable: items of a bucket stay in increasing participant order.
@@ -188,7 +194,7 @@ void ContactDetector::bucket() {
   for (int32_t i = 0; i < np; ++i) bucket_item_[count_[bucket_of_[i]]++] = i;
   sbox_.resize(6 * static_cast<size_t>(np));
   scell_.resize(3 * static_cast<size_t>(np));
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(np >= kParallelMinCheap)
   for (int32_t s = 0; s < np; ++s) {
     const int32_t i = bucket_item_[s];
     std::copy_n(&box_[6 * i], 6, &sbox_[6 * s]);
@@ -243,7 +249,7 @@ void ContactDetector::detect(std::span<const double> x, std::span<const uint8_t>
   bucket();
   count_.assign(static_cast<size_t>(np) + 1, 0);
   // Visit in bucket order (spatially coherent in dense mode); results are stored by i.
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for schedule(dynamic, 256) if(np >= kParallelMinScan)
   for (int32_t s = 0; s < np; ++s) {
     const int32_t i = bucket_item_[s];
     count_[i + 1] = scan(i, joint_intact, nullptr);
@@ -251,7 +257,7 @@ void ContactDetector::detect(std::span<const double> x, std::span<const uint8_t>
   for (int32_t i = 0; i < np; ++i) count_[i + 1] += count_[i];
   std::vector<int32_t>& partner = bucket_of_reuse_;
   partner.resize(count_[np]);
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for schedule(dynamic, 256) if(np >= kParallelMinScan)
   for (int32_t s = 0; s < np; ++s) {
     const int32_t i = bucket_item_[s];
     int32_t* seg = partner.data() + count_[i];
@@ -259,7 +265,7 @@ void ContactDetector::detect(std::span<const double> x, std::span<const uint8_t>
     std::sort(seg, seg + n);
   }
   pairs_.resize(2 * static_cast<size_t>(count_[np]));
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(np >= kParallelMinCheap)
   for (int32_t i = 0; i < np; ++i)
     for (int32_t s = count_[i]; s < count_[i + 1]; ++s) {
       pairs_[2 * s] = part_[i];

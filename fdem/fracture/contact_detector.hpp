@@ -37,6 +37,7 @@ public:
   int64_t detection_count() const { return detections_; }
   double buffer() const { return buffer_; }
   double cell_size() const { return cell_; }  // [m] of the last detection
+  bool dense_grid() const { return dense_; }  // last detection used the dense grid (else the hash)
   // Largest nodal displacement since the last detection [m] (as of the last update()).
   double max_displacement() const { return max_disp_; }
 
@@ -45,6 +46,7 @@ private:
                    std::span<const uint8_t> joint_intact) const;
   void build_boxes(std::span<const double> x);
   void bucket();
+  void sort_into_buckets(uint32_t n_buckets);
   uint32_t bucket_index(int32_t ix, int32_t iy, int32_t iz) const;
   int32_t scan(int32_t i, std::span<const uint8_t> joint_intact, int32_t* out) const;
   bool excluded(int32_t a, int32_t b, std::span<const uint8_t> joint_intact) const;

@@ -5,14 +5,17 @@
 #include <string>
 
 #include "common/error.hpp"
+#include "fdem/fracture/parallel.hpp"
 
 namespace jetgroove::fdem {
 
 ContactForces::ContactForces(std::span<const int32_t> tet_nodes, int32_t n_nodes, ContactLaw law)
     : tet_nodes_(tet_nodes.begin(), tet_nodes.end()), n_nodes_(n_nodes), law_(law) {
-  if (!(law.normal_penalty > 0.0) || law.tangential_penalty < 0.0 || law.friction < 0.0)
+  if (!(law.normal_penalty > 0.0) || law.tangential_penalty < 0.0 || law.friction < 0.0 ||
+      law.normal_damping < 0.0)
     throw common::ConfigError("ContactForces: expected normal_penalty > 0 [Pa], "
-                              "tangential_penalty >= 0 [Pa] and friction >= 0 [-]");
+                              "tangential_penalty >= 0 [Pa], friction >= 0 [-] and "
+                              "normal_damping >= 0 [Pa s/m]");
   for (int32_t id : tet_nodes_)
     if (id < 0 || id >= n_nodes)
       throw common::ConfigError("ContactForces: tet node id " + std::to_string(id) +
@@ -21,6 +24,9 @@ ContactForces::ContactForces(std::span<const int32_t> tet_nodes, int32_t n_nodes
 }
 
 void ContactForces::set_pairs(std::span<const int32_t> pairs) {
+  for (size_t p = 2; p + 1 < pairs.size(); p += 2)
+    if (pairs[p - 2] > pairs[p] || (pairs[p - 2] == pairs[p] && pairs[p - 1] >= pairs[p + 1]))
+      throw common::InternalError("ContactForces::set_pairs: pairs must be sorted by (a, b)");
   old_pairs_.swap(pairs_);
   old_ft_.swap(ft_);
   pairs_.assign(pairs.begin(), pairs.end());
@@ -37,6 +43,8 @@ void ContactForces::set_pairs(std::span<const int32_t> pairs) {
   }
   slots_.assign(24 * np, 0.0);
   diss_.assign(np, 0.0);
+  ddiss_.assign(np, 0.0);
+  power_.assign(np, 0.0);
   state_.assign(np, 0);
   build_incidence();
 }
@@ -63,7 +71,7 @@ ContactTotals ContactForces::compute(std::span<const double> x, std::span<const 
   if (x.size() != 3 * static_cast<size_t>(n_nodes_) || v.size() != x.size())
     throw common::InternalError("ContactForces::compute: x and v must be 3N long");
   const int32_t np = pair_count();
-#pragma omp parallel for schedule(dynamic, 64)
+#pragma omp parallel for schedule(dynamic, 64) if(np >= kParallelMinPairs)
   for (int32_t p = 0; p < np; ++p) {
     double xa[12], xb[12], va[12], vb[12];
     const int32_t* na = &tet_nodes_[4 * pairs_[2 * p]];
@@ -77,11 +85,13 @@ ContactTotals ContactForces::compute(std::span<const double> x, std::span<const 
       }
     const PairEval ev = contact_pair(xa, xb, va, vb, dt, law_, &ft_[3 * p], &slots_[24 * p]);
     diss_[p] = ev.dissipated;
+    ddiss_[p] = ev.damping_dissipated;
     state_[p] = static_cast<uint8_t>((ev.touching ? 1 : 0) | (ev.slipping ? 2 : 0));
   }
   ContactTotals t;  // serial sums in pair order: independent of the thread count
   for (int32_t p = 0; p < np; ++p) {
     t.dissipated += diss_[p];
+    t.damping_dissipated += ddiss_[p];
     t.touching += state_[p] & 1;
     t.slipping += (state_[p] >> 1) & 1;
   }
@@ -91,13 +101,33 @@ ContactTotals ContactForces::compute(std::span<const double> x, std::span<const 
 void ContactForces::gather(std::span<double> f) const {
   if (f.size() != 3 * static_cast<size_t>(n_nodes_))
     throw common::InternalError("ContactForces::gather: f must be 3N long");
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(n_nodes_ >= kParallelMinCheap)
   for (int32_t i = 0; i < n_nodes_; ++i) {
     double s[3] = {0, 0, 0};
     for (int32_t k = inc_off_[i]; k < inc_off_[i + 1]; ++k)
       for (int d = 0; d < 3; ++d) s[d] += slots_[3 * inc_slot_[k] + d];
     for (int d = 0; d < 3; ++d) f[3 * i + d] += s[d];
   }
+}
+
+double ContactForces::power(std::span<const double> v) {
+  if (v.size() != 3 * static_cast<size_t>(n_nodes_))
+    throw common::InternalError("ContactForces::power: v must be 3N long");
+  const int32_t np = pair_count();
+#pragma omp parallel for schedule(static) if(np >= kParallelMinCheap)
+  for (int32_t p = 0; p < np; ++p) {
+    double w = 0.0;
+    for (int s = 0; s < 2; ++s)
+      for (int c = 0; c < 4; ++c) {
+        const int32_t node = tet_nodes_[4 * pairs_[2 * p + s] + c];
+        const double* f = &slots_[24 * p + 12 * s + 3 * c];
+        w += f[0] * v[3 * node] + f[1] * v[3 * node + 1] + f[2] * v[3 * node + 2];
+      }
+    power_[p] = w;
+  }
+  double sum = 0.0;
+  for (int32_t p = 0; p < np; ++p) sum += power_[p];
+  return sum;
 }
 
 }  // namespace jetgroove::fdem

@@ -14,6 +14,7 @@ struct ContactTotals {
   int32_t touching = 0;     // pairs in contact
   int32_t slipping = 0;     // pairs at the Coulomb limit
   double dissipated = 0.0;  // friction work of this evaluation [J]
+  double damping_dissipated = 0.0;  // normal damping work of this evaluation [J]
 };
 
 class ContactForces {
@@ -31,6 +32,10 @@ public:
   // f [3N] += contact force of every node [N], summed over its slots in increasing slot order
   // (independent of the thread count).
   void gather(std::span<double> f) const;
+  // Power of the contact forces in the slots at nodal velocities v [3N] [m/s] [W]: summed per
+  // pair, then over pairs in pair order (thread-count independent). Integrated over time it is
+  // the contact work the energy audit needs (stored contact energy + friction dissipation).
+  double power(std::span<const double> v);
 
   int32_t pair_count() const { return static_cast<int32_t>(pairs_.size() / 2); }
   const std::vector<int32_t>& pairs() const { return pairs_; }  // [2P]
@@ -52,6 +57,8 @@ private:
   std::vector<double> ft_, old_ft_;  // [3P]
   std::vector<double> slots_;        // [24P]
   std::vector<double> diss_;         // [P] friction work per pair [J]
+  std::vector<double> ddiss_;        // [P] damping work per pair [J]
+  std::vector<double> power_;        // [P] scratch of power() [W]
   std::vector<uint8_t> state_;       // [P] bit 0 touching, bit 1 slipping
   std::vector<int32_t> inc_off_, inc_slot_, cursor_;
 };

@@ -249,16 +249,24 @@ PairEval contact_pair(const double xa[12], const double xb[12], const double va[
   ev.normal_force = nf;
   if (!(nf > 0.0)) return ev;
   const double n[3] = {pc.force[0] / nf, pc.force[1] / nf, pc.force[2] / nf};
-  double du[3] = {0, 0, 0};
+  double vr[3] = {0, 0, 0};  // velocity of a relative to b at the contact point [m/s]
   for (int k = 0; k < 4; ++k)
-    for (int d = 0; d < 3; ++d) du[d] += (pc.point_a[k] * va[3 * k + d] - pc.point_b[k] * vb[3 * k + d]) * dt;
+    for (int d = 0; d < 3; ++d) vr[d] += pc.point_a[k] * va[3 * k + d] - pc.point_b[k] * vb[3 * k + d];
+  const double du[3] = {vr[0] * dt, vr[1] * dt, vr[2] * dt};
   const double h = 0.5 * (tet_edge_mean(xa) + tet_edge_mean(xb));
   const double kt = law.tangential_penalty * pc.area / h;
   ev.dissipated = coulomb_friction(n, nf, du, kt, law.friction, ft, &ev.slipping);
+  double fp[3] = {ft[0], ft[1], ft[2]};  // force on a applied at the contact point [N]
+  if (law.normal_damping > 0.0) {
+    const double vn = vr[0] * n[0] + vr[1] * n[1] + vr[2] * n[2];
+    const double fd = std::max(-law.normal_damping * pc.area * vn, -nf);  // never pulls
+    for (int d = 0; d < 3; ++d) fp[d] += fd * n[d];
+    ev.damping_dissipated = -fd * vn * dt;
+  }
   for (int k = 0; k < 4; ++k)
     for (int d = 0; d < 3; ++d) {
-      f[3 * k + d] += pc.point_a[k] * ft[d];
-      f[12 + 3 * k + d] -= pc.point_b[k] * ft[d];
+      f[3 * k + d] += pc.point_a[k] * fp[d];
+      f[12 + 3 * k + d] -= pc.point_b[k] * fp[d];
     }
   ev.tangential_force = std::sqrt(ft[0] * ft[0] + ft[1] * ft[1] + ft[2] * ft[2]);
   return ev;

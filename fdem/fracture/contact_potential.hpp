@@ -10,6 +10,9 @@ struct ContactLaw {
   double normal_penalty;      // p_n [Pa]: force = p_n * integral of the potential gradients
   double tangential_penalty;  // p_t [Pa]: tangential stiffness k_t = p_t * area / h [N/m]
   double friction;            // Coulomb coefficient mu [-] (e.g. the joints' tan(phi))
+  // Viscous normal damping c [Pa s/m]: f = -c A v_n n at the contact point, limited so that
+  // the total normal force never pulls (0 = off).
+  double normal_damping = 0.0;
 };
 
 // Normal (potential) part of the contact of tets a and b.
@@ -44,6 +47,7 @@ struct PairEval {
   double normal_force = 0.0;      // |potential force| N [N]
   double tangential_force = 0.0;  // |ft| [N]
   double dissipated = 0.0;        // friction work of this call [J]
+  double damping_dissipated = 0.0;  // normal damping work of this call [J]
   double area = 0.0;              // contact area [m2]
   bool touching = false, slipping = false;
 };
@@ -53,7 +57,7 @@ double tet_edge_mean(const double xt[12]);
 
 // Full pair: potential normal force plus friction, at positions xa, xb [12] [m] with corner
 // velocities va, vb [12] [m/s] over the step dt [s]. k_t = p_t * area / h, h the mean edge
-// length of the two tets. ft: [3] the pair's friction history (reset to 0 when apart). f:
+// length of the two tets; the Coulomb cap uses the potential normal force (damping excluded). ft: [3] the pair's friction history (reset to 0 when apart). f:
 // [24] forces on a's corners then b's [N], overwritten.
 PairEval contact_pair(const double xa[12], const double xb[12], const double va[12],
                       const double vb[12], double dt, const ContactLaw& law, double ft[3],

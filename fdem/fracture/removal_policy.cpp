@@ -31,7 +31,8 @@ RemovalPolicy removal_policy(std::string_view name) {
   std::string valid;
   for (const RemovalPolicyEntry& e : kPolicies) {
     if (e.name == name) return e.policy;
-    valid += (valid.empty() ? "" : ", ") + std::string(e.name);
+    if (!valid.empty()) valid += ", ";
+    valid += e.name;
   }
   throw common::ConfigError("unknown fragment removal policy \"" + std::string(name) +
                             "\"; valid policies: " + valid);

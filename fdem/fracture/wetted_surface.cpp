@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "common/error.hpp"
+#include "fdem/fracture/parallel.hpp"
 
 namespace jetgroove::fdem {
 namespace {
@@ -238,7 +239,7 @@ void joint_apertures(std::span<const int32_t> joint_nodes, std::span<const doubl
   const int32_t nj = static_cast<int32_t>(joint_nodes.size() / 6);
   if (aperture.size() != static_cast<size_t>(nj))
     throw common::InternalError("joint_apertures: aperture must hold J values");
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(nj >= kParallelMinCheap)
   for (int32_t j = 0; j < nj; ++j) {
     const int32_t* n = &joint_nodes[6 * j];
     const double* a = &x[3 * n[0]];
@@ -267,7 +268,7 @@ void face_quadrature_points(const SurfaceFaces& s, std::span<const int32_t> face
   const int32_t n = static_cast<int32_t>(faces.size());
   if (xq.size() != 9 * faces.size())
     throw common::InternalError("face_quadrature_points: xq must hold 9 values per face");
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(n >= kParallelMinCheap)
   for (int32_t i = 0; i < n; ++i) {
     const int32_t* v = &s.nodes[3 * faces[i]];
     for (int q = 0; q < 3; ++q)
@@ -283,7 +284,7 @@ void face_pressure_forces(const SurfaceFaces& s, std::span<const int32_t> faces,
   const int32_t n = static_cast<int32_t>(faces.size());
   if (p.size() != 3 * faces.size() || f.size() != 9 * faces.size())
     throw common::InternalError("face_pressure_forces: p must hold 3 and f 9 values per face");
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(n >= kParallelMinCheap)
   for (int32_t i = 0; i < n; ++i) {
     const int32_t* v = &s.nodes[3 * faces[i]];
     const double* a = &x[3 * v[0]];

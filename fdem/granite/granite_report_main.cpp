@@ -3,6 +3,7 @@
 // grain sizes, jet targets for every location option, and a section PNG.
 //   granite_report [--edge MM] [--seeds 1,2,3] [--grid N] [--out DIR]
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -83,9 +84,16 @@ void report_seed(const Args& a, const MaterialLibrary& lib, uint64_t seed) {
     JetTargetSpec js;
     js.mode = mode;
     last = place_jet(ms, lib, js);
-    const double p[3] = {last.x, last.y, -1e-9};
+    // Minerals within 2 um of the axis (two of them on a boundary).
+    std::string seen;
+    for (int k = 0; k < 16; ++k) {
+      const double a = 2.0 * 3.14159265358979 * k / 16;
+      const double p[3] = {last.x + 2e-6 * std::cos(a), last.y + 2e-6 * std::sin(a), -1e-9};
+      const std::string& name = lib.minerals[ms.grain_mineral[ms.locate(p)]].name;
+      if (seen.find(name) == std::string::npos) seen += (seen.empty() ? "" : " + ") + name;
+    }
     std::printf("  jet %-24s axis (%+.3f, %+.3f) mm on %s\n", jet_target_mode_name(mode), last.x * 1e3, last.y * 1e3,
-                lib.minerals[ms.grain_mineral[ms.locate(p)]].name.c_str());
+                seen.c_str());
   }
   write_section_png(a.out + "/section_seed" + std::to_string(seed) + ".png", ms, lib, &last);
 }

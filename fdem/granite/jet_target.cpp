@@ -17,11 +17,22 @@ namespace {
 struct TopGrid {
   double cx, cy, z, radius, step;  // [m]
   int n;                           // samples per side of the square around the disc
+  GrainBox top;                    // the region (samples outside it do not count)
   double px(int i) const { return cx - radius + (i + 0.5) * step; }
   double py(int j) const { return cy - radius + (j + 0.5) * step; }
   bool in_disc(int i, int j) const {
-    const double dx = px(i) - cx, dy = py(j) - cy;
-    return dx * dx + dy * dy <= radius * radius;
+    const double dx = px(i) - cx, dy = py(j) - cy, p[3] = {px(i), py(j), z};
+    return dx * dx + dy * dy <= radius * radius && top.contains(p);
+  }
+  // The same grid over a disc twice as wide, or false once the disc covers the whole top face.
+  bool widen() {
+    const double half_diag = 0.5 * std::hypot(top.hi[0] - top.lo[0], top.hi[1] - top.lo[1]);
+    if (radius >= half_diag) return false;
+    radius = std::min(2.0 * radius, half_diag);
+    const double h = std::max(step, radius / 500.0);  // at most ~1000^2 samples
+    n = std::max(2, static_cast<int>(std::ceil(2.0 * radius / h)));
+    step = 2.0 * radius / n;
+    return true;
   }
 };
 
@@ -32,6 +43,7 @@ TopGrid top_grid(const Microstructure& ms, const JetTargetSpec& spec, double min
   g.cy = 0.5 * (r.lo[1] + r.hi[1]);
   // Just inside the top face, so the sample belongs to the microstructure.
   g.z = r.hi[2] - 1e-9 * (r.hi[2] - r.lo[2]);
+  g.top = r;
   const double side = std::min(r.hi[0] - r.lo[0], r.hi[1] - r.lo[1]);
   g.radius = std::min(spec.search_radius > 0.0 ? spec.search_radius : 0.25 * side, 0.5 * side);
   g.step = spec.resolution > 0.0 ? spec.resolution : min_mean_size / 25.0;
@@ -63,9 +75,12 @@ JetTarget grain_centre(const Microstructure& ms, const TopGrid& g, int mineral, 
       a.sx += p[0] * da;
       a.sy += p[1] * da;
     }
-  if (acc.empty())
-    throw common::ConfigError(cat("granite.jet_target.location: ", jet_target_mode_name(mode), ": no grain of that mineral "
-                                  "within ", g.radius, " m of the top-surface centre (enlarge search_radius)"));
+  if (acc.empty()) {
+    TopGrid wider = g;
+    if (wider.widen()) return grain_centre(ms, wider, mineral, mode);
+    throw common::ConfigError(cat("granite.jet_target.location: ", jet_target_mode_name(mode),
+                                  ": the top surface holds no grain of that mineral"));
+  }
   auto best = acc.begin();
   for (auto it = acc.begin(); it != acc.end(); ++it)
     if (it->second.area > best->second.area) best = it;
@@ -107,7 +122,8 @@ JetTarget boundary_point(const Microstructure& ms, const TopGrid& g, int biotite
       if (mineral(i, j) != biotite || !g.in_disc(i, j)) continue;
       const int nb[4][2] = {{i + 1, j}, {i - 1, j}, {i, j + 1}, {i, j - 1}};
       for (const auto& q : nb) {
-        if (q[0] < 0 || q[1] < 0 || q[0] >= g.n || q[1] >= g.n || mineral(q[0], q[1]) != quartz) continue;
+        if (q[0] < 0 || q[1] < 0 || q[0] >= g.n || q[1] >= g.n || !g.in_disc(q[0], q[1]) || mineral(q[0], q[1]) != quartz)
+          continue;
         double x, y;
         bisect(ms, g.z, g.px(i), g.py(j), g.px(q[0]), g.py(q[1]), x, y);
         const double d2 = (x - g.cx) * (x - g.cx) + (y - g.cy) * (y - g.cy);
@@ -120,9 +136,12 @@ JetTarget boundary_point(const Microstructure& ms, const TopGrid& g, int biotite
         }
       }
     }
-  if (t.grain < 0)
-    throw common::ConfigError(cat("granite.jet_target.location: biotite_quartz_boundary: biotite and quartz do not meet "
-                                  "within ", g.radius, " m of the top-surface centre (enlarge search_radius)"));
+  if (t.grain < 0) {
+    TopGrid wider = g;
+    if (wider.widen()) return boundary_point(ms, wider, biotite, quartz);
+    throw common::ConfigError("granite.jet_target.location: biotite_quartz_boundary: biotite and quartz do not meet "
+                              "on the top surface");
+  }
   return t;
 }
 

@@ -15,7 +15,7 @@ struct JetTargetSpec {
   JetTargetMode mode = JetTargetMode::Explicit;
   double x = 0.0, y = 0.0;      // [m] axis for Explicit
   double search_radius = 0.0;   // [m] around the top-surface centre; <= 0: a quarter of the region's smaller xy side
-  double resolution = 0.0;      // [m] top-surface sampling step; <= 0: smallest mean grain size / 25
+  double resolution = 0.0;      // [m] top-surface sampling step; <= 0: smallest grain diameter / 25
 };
 
 struct JetTarget {
@@ -26,8 +26,9 @@ struct JetTarget {
 };
 
 // Top surface: z = region.hi[2] (just below it, inside the microstructure). Mineral names are
-// looked up in `lib` ("feldspar", "quartz", "biotite"); throws common::ConfigError naming the
-// mode if the rock has no such mineral or the search disc holds none.
+// looked up in `lib` ("feldspar", "quartz", "biotite"). If the search disc holds no such grain
+// (boundary), the disc doubles until it covers the top face; throws common::ConfigError naming
+// the mode if the rock has no such mineral or the top face none.
 //  - centre modes: of the grains of that mineral cut by the search disc, the one with the
 //    largest section inside it; the axis is the centroid of that section (a power cell is
 //    convex, so is its section clipped by the disc: the centroid lies inside the grain);

@@ -255,10 +255,10 @@ Microstructure generate_microstructure(const MicrostructureSpec& spec) {
   ms.grain_region_volume.assign(ng, 0.0);
   ms.grain_centroid.assign(3 * ng, 0.0);
   // Grain volumes on a grid twice as coarse (8x cheaper), then on the fine one; region
-  // fractions last, on the fine grid. Each phase may use up to its share of max_iterations.
+  // fractions last, on the fine grid. The phases end by 1/2, 3/4 and all of max_iterations.
   const double spacing = spec.sample_spacing > 0.0 ? spec.sample_spacing : min_mean / 6.0;
   const Samples coarse = make_samples(dom, 2.0 * spacing), fine = make_samples(dom, spacing);
-  const int budget[3] = {spec.max_iterations / 2, spec.max_iterations / 4, spec.max_iterations};
+  const int budget[3] = {spec.max_iterations / 2, 3 * spec.max_iterations / 4, spec.max_iterations};  // cumulative
   const Samples* grid[3] = {&coarse, &fine, &fine};
   for (int phase = 0; phase < 3; ++phase) {
     for (;;) {

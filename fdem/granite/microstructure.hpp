@@ -18,9 +18,9 @@ struct MicrostructureSpec {
   // Numerical settings (<= 0: automatic).
   double margin = 0.0;          // [m] padding of the generation box around the region; auto: 0.5 max_size
   double sample_spacing = 0.0;  // [m] tuning sample grid; auto: smallest mean_size / 6
-  int max_iterations = 80;      // weight-tuning iterations [-]
-  double fraction_tolerance = 0.005;  // stop when every |realised / requested - 1| region fraction is below [-]
-  double volume_tolerance = 0.05;     // ... and Microstructure::volume_error is below [-]
+  int max_iterations = 80;      // weight-tuning iterations in all [-]
+  double volume_tolerance = 0.05;     // grain tuning stops when Microstructure::volume_error is below [-]
+  double fraction_tolerance = 0.005;  // mineral tuning stops when every |realised / requested - 1| is below [-]
 };
 
 struct Microstructure {

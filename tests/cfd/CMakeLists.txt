@@ -6,3 +6,6 @@ jetgroove_add_test(NAME cfd_openfoam_case_test SOURCES openfoam_case_test.cpp LI
 jetgroove_add_test(NAME cfd_case_runner_test SOURCES case_runner_test.cpp LIBS cfd LABELS cfd)
 # Runs OpenFOAM (Debian openfoam package) on a tiny mesh: a few seconds.
 jetgroove_add_test(NAME cfd_openfoam_run_test SOURCES openfoam_run_test.cpp LIBS cfd LABELS "cfd;openfoam")
+jetgroove_add_test(NAME cfd_stage_test SOURCES cfd_stage_test.cpp LIBS cfd LABELS cfd)
+jetgroove_add_test(NAME cfd_extraction_test SOURCES extraction_test.cpp LIBS cfd LABELS cfd)
+jetgroove_add_test(NAME cfd_benchmark_profiles_test SOURCES benchmark_profiles_test.cpp LIBS cfd LABELS cfd)

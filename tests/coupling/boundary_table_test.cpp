@@ -202,6 +202,15 @@ TEST_F(BoundaryTableFile, RejectsMissingGroupAndAttribute) {
   EXPECT_THAT(read_error(), HasSubstr(":/time: missing group"));
 }
 
+TEST_F(BoundaryTableFile, RejectsObjectOfTheWrongKind) {
+  corrupt([](H5::H5File& f) {
+    f.unlink("/path");
+    H5::Group root = f.openGroup("/");
+    common::h5::write_doubles(root, "path", {1.0, 2.0}, {2});
+  });
+  EXPECT_THAT(read_error(), HasSubstr(":/path: expected a group, found another kind of object"));
+}
+
 TEST_F(BoundaryTableFile, RejectsNonHdf5File) {
   fs::remove(file_);
   { std::ofstream(file_) << "not hdf5"; }

@@ -4,6 +4,8 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include "common/plot.hpp"
 #include <unistd.h>
 
 #include <cmath>
@@ -25,6 +27,7 @@ using ::testing::HasSubstr;
 
 const fs::path kProfiles = "tests/data/coupling/benchmark_profiles.h5";
 const fs::path kCase = "tests/regression/benchmark_nozzle/case.yaml";
+const fs::path kOpenFoamProfiles = "tests/regression/benchmark_nozzle/input/pressure_profiles.h5";
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("jetgroove_stage_" + std::to_string(::getpid()) + "_" + name);
@@ -46,9 +49,11 @@ CouplingSettings benchmark_settings(const std::string& shape) {
 // profile to 1 % (analytic force of the fit vs trapezoid of the data), and so does the
 // sampled boundary table at the fitted standoffs (trapezoid over 4000 r panels of the
 // bilinear table). The RMS misfit of every shape is reported (printed and in fits.csv).
-TEST(CouplingStage, BenchmarkProfilesForceMatchedQuadraticConservesForce) {
-  const cfd::ProfileSet set = cfd::read_profiles(kProfiles);
+// Run on the OpenFOAM profiles at 3 and 4 mm (golden input) and on the synthetic ones.
+void check_benchmark(const fs::path& profiles) {
+  const cfd::ProfileSet set = cfd::read_profiles(profiles);
   ASSERT_EQ(set.profiles.size(), 2u);
+  std::printf("%s (%s)\n", profiles.string().c_str(), set.source.c_str());
   const CouplingResult res = compute_coupling(set, benchmark_settings("quadratic_force"));
   for (const StandoffResult& sr : res.standoffs) {
     EXPECT_LT(std::abs(sr.quality.force_error), 0.01) << sr.profile.standoff;
@@ -65,6 +70,14 @@ TEST(CouplingStage, BenchmarkProfilesForceMatchedQuadraticConservesForce) {
     std::printf("standoff %.1f mm  table force error %+.4f %%\n", sr.profile.standoff * 1e3,
                 sr.table_force_error * 100);
   }
+}
+
+TEST(CouplingStage, OpenFoamBenchmarkProfilesForceMatchedQuadraticConservesForce) {
+  check_benchmark(kOpenFoamProfiles);
+}
+
+TEST(CouplingStage, SyntheticBenchmarkProfilesForceMatchedQuadraticConservesForce) {
+  check_benchmark(kProfiles);
 }
 
 // Acceptance 3 end to end: Gaussian profiles from a known decay (x_c 6.2 mm, n 2, width
@@ -94,6 +107,30 @@ TEST(CouplingStage, RecoversKnownDecayFromASyntheticStandoffSeries) {
   EXPECT_NEAR(d.p_core / p_core, 1.0, 0.01);
   std::printf("recovered x_c %.6f mm (error %.2e), n %.6f (error %.2e), p_core error %.2e\n",
               d.x_c * 1e3, d.x_c / x_c - 1, d.n, d.n / n - 1, d.p_core / p_core - 1);
+}
+
+// The OpenFOAM series 2-12 mm: the fitted core length and decay exponent fall in the range
+// PHYSICS.md gives for a submerged jet (core 6-7 d, RANS SST ~6.2 d; p0 ~ s^-2 beyond it;
+// bounds widened to 5.5-7.5 d and n 1.8-2.5 for one RANS mesh), and the force-matched
+// quadratic table keeps each profile's force to 1 % at every standoff, inside and beyond the
+// core (the width law grows as s^m with m ~ n/2).
+TEST(CouplingStage, OpenFoamSeriesDecayAndForceAlongTheTable) {
+  const cfd::ProfileSet set = cfd::read_profiles("tests/data/coupling/openfoam_series_2_12mm.h5");
+  ASSERT_EQ(set.profiles.size(), 8u);
+  const CouplingResult res = compute_coupling(set, benchmark_settings("quadratic_force"));
+  const DecayFit& d = res.model.decay;
+  std::printf("OpenFOAM series: p_core %.2f MPa, x_c %.3f mm, n %.3f, width m %.3f\n",
+              d.p_core / 1e6, d.x_c * 1e3, d.n, res.model.width.m);
+  EXPECT_TRUE(d.x_c_fitted && d.n_fitted && res.model.width.m_fitted);
+  EXPECT_GT(d.x_c, 5.5e-3);
+  EXPECT_LT(d.x_c, 7.5e-3);
+  EXPECT_GT(d.n, 1.8);
+  EXPECT_LT(d.n, 2.5);
+  for (const StandoffResult& sr : res.standoffs) {
+    std::printf("  s %4.1f mm  table force error %+.3f %%\n", sr.profile.standoff * 1e3,
+                sr.table_force_error * 100);
+    EXPECT_LT(std::abs(sr.table_force_error), 0.01) << sr.profile.standoff;
+  }
 }
 
 TEST(CouplingStage, WritesTableMapsManifestAndCaches) {
@@ -169,19 +206,19 @@ TEST(CouplingStage, MissingProfilesNameTheFile) {
 }
 
 TEST(CouplingStage, PlotsAreWritten) {
-  // common::plot_png runs `python3` from PATH; a PATH whose python3 lacks matplotlib (e.g. a
-  // pyenv shim in front of Debian's /usr/bin/python3) cannot draw, which is not this test's
+  // common::plot_png runs common::python3() (Debian's interpreter when present); without
+  // matplotlib (Debian: python3-matplotlib, installed by ./jetgroove) it cannot draw, which is not this test's
   // subject.
-  if (std::system("python3 -c 'import matplotlib' >/dev/null 2>&1") != 0)
-    GTEST_SKIP() << "python3 on PATH has no matplotlib (Debian: python3-matplotlib)";
+  if (std::system((common::python3() + " -c 'import matplotlib' >/dev/null 2>&1").c_str()) != 0)
+    GTEST_SKIP() << common::python3() << " has no matplotlib (Debian: python3-matplotlib)";
   const fs::path run = fresh_dir("plots");
-  const cfd::ProfileSet set = cfd::read_profiles(kProfiles);
+  cfd::ProfileSet set = cfd::read_profiles(kProfiles);
+  set.profiles.resize(1);  // each PNG costs a python start (~2 s): one profile is enough
   CouplingSettings s = benchmark_settings("gaussian");
   s.plots = true;
   const CouplingResult res = compute_coupling(set, s);
   const auto outputs = write_coupling_outputs(res, s, run);
-  for (const char* f : {"plots/profile_s000.png", "plots/profile_s001.png", "plots/decay.png",
-                        "plots/width.png"}) {
+  for (const char* f : {"plots/profile_s000.png", "plots/decay.png", "plots/width.png"}) {
     EXPECT_TRUE(outputs.count(f)) << f;
     EXPECT_GT(fs::file_size(run / f), 1000u) << f;
   }

@@ -14,10 +14,17 @@ namespace {
 // f(r, s) = a + b r + c s + d r s is reproduced exactly by bilinear interpolation on any grid.
 double bilinear_f(double r, double s) { return 3e6 - 2e8 * r + 5e8 * s + 4e10 * r * s; }
 
-BoundaryTable bilinear_table() {
+// Non-uniform grids exercise the binary-search lookup, uniform ones the direct index.
+BoundaryTable bilinear_table(bool uniform = false) {
   BoundaryTable t;
-  t.r = {0.0, 0.2e-3, 0.5e-3, 0.6e-3, 1.1e-3, 2.0e-3, 3.5e-3};  // non-uniform on purpose
+  t.r = {0.0, 0.2e-3, 0.5e-3, 0.6e-3, 1.1e-3, 2.0e-3, 3.5e-3};
   t.s = {1e-3, 2.5e-3, 3e-3, 6e-3, 10e-3};
+  if (uniform) {
+    t.r.clear();
+    t.s.clear();
+    for (int j = 0; j <= 70; ++j) t.r.push_back(3.5e-3 * j / 70);
+    for (int i = 0; i <= 9; ++i) t.s.push_back(1e-3 + 1e-3 * i);
+  }
   for (double s : t.s)
     for (double r : t.r) t.dp.push_back(bilinear_f(r, s));
   t.back_pressure = 20e6;
@@ -40,18 +47,23 @@ BoundaryTable quadratic_table(double p0, double a, double tail_n) {
 }
 
 TEST(JetLoad, ReproducesBilinearFunctionExactly) {
-  const JetLoad load = JetLoad::from_table(bilinear_table());
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> ur(0.0, 3.5e-3), us(1e-3, 10e-3);
-  double worst = 0;
-  for (int k = 0; k < 5000; ++k) {
-    const double r = ur(rng), s = us(rng);
-    worst = std::max(worst, std::abs(load.increment(r, s) - bilinear_f(r, s)) / 3e6);
+  for (bool uniform : {false, true}) {
+    const BoundaryTable t = bilinear_table(uniform);
+    const JetLoad load = JetLoad::from_table(t);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> ur(0.0, 3.5e-3), us(1e-3, 10e-3);
+    double worst = 0;
+    for (int k = 0; k < 5000; ++k) {
+      const double r = ur(rng), s = us(rng);
+      worst = std::max(worst, std::abs(load.increment(r, s) - bilinear_f(r, s)) / 3e6);
+    }
+    // Tolerance: rounding of a handful of flops on values ~1e6 (relative 1e-12 is ~1e4 ulp).
+    EXPECT_LE(worst, 1e-12) << uniform;
+    // Grid nodes themselves are returned exactly.
+    for (std::size_t i = 0; i < t.s.size(); ++i)
+      for (std::size_t j = 0; j < t.r.size(); ++j)
+        ASSERT_EQ(load.increment(t.r[j], t.s[i]), t.dp[i * t.r.size() + j]) << uniform;
   }
-  // Tolerance: rounding of a handful of flops on values ~1e6 (relative 1e-12 is ~1e4 ulp).
-  EXPECT_LE(worst, 1e-12);
-  // Grid nodes themselves are returned exactly.
-  EXPECT_EQ(load.increment(0.6e-3, 3e-3), bilinear_f(0.6e-3, 3e-3));
 }
 
 TEST(JetLoad, ZeroIncrementBeyondRadialTable) {

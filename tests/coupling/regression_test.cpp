@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
 const fs::path kReference = "tests/regression/benchmark_nozzle";
-const fs::path kProfiles = "tests/data/coupling/benchmark_profiles.h5";
+const fs::path kProfiles = kReference / "input/pressure_profiles.h5";  // OpenFOAM, 3 and 4 mm
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("jetgroove_regress_" + std::to_string(::getpid()) + "_" + name);

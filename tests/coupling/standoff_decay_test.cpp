@@ -82,25 +82,40 @@ TEST(StandoffDecay, RejectsUnsortedOrNonPositiveSeries) {
   EXPECT_THROW(fit_decay({}, {}, 6.2e-3, 2.0), common::NumericsError);
 }
 
-TEST(WidthLaw, LinearInsideForceConservingBeyond) {
-  const DecayFit d = law(2e8, 6e-3, 2.0);
-  const WidthLaw w = fit_width_law({3e-3, 4e-3, 5e-3}, {0.80e-3, 0.85e-3, 0.90e-3});
-  EXPECT_TRUE(w.fitted);
-  EXPECT_NEAR(w.width(4.5e-3, d), 0.875e-3, 1e-15);
-  EXPECT_NEAR(w.width(1e-3, d), 0.80e-3, 1e-15);   // held below the fitted range
-  EXPECT_NEAR(w.width(5.5e-3, d), 0.90e-3, 1e-15);  // still in the core: p0 constant
-  for (double s : {8e-3, 12e-3, 30e-3})              // p0 w^2 (the force) is kept
-    EXPECT_NEAR(d.p0(s) * std::pow(w.width(s, d), 2), d.p0(5e-3) * std::pow(0.9e-3, 2), 1e-12 * 2e8 * 1e-6);
+TEST(WidthLaw, RecoversCoreWidthAndGrowthExponent) {
+  const DecayFit d = law(2e8, 6.2e-3, 2.2);
+  const std::vector<double> s = {2e-3, 3e-3, 4e-3, 6e-3, 8e-3, 10e-3, 12e-3};
+  std::vector<double> w;
+  for (double v : s) w.push_back(0.6e-3 * std::pow(std::max(1.0, v / 6.2e-3), 1.13));
+  const WidthLaw f = fit_width_law(s, w, d);
+  EXPECT_TRUE(f.w_fitted);
+  EXPECT_TRUE(f.m_fitted);
+  EXPECT_NEAR(f.w_core / 0.6e-3, 1.0, 1e-12);  // linear least squares on exact data
+  EXPECT_NEAR(f.m, 1.13, 1e-12);
+  EXPECT_NEAR(f.width(15e-3) / (0.6e-3 * std::pow(15.0 / 6.2, 1.13)), 1.0, 1e-12);
 }
 
-TEST(WidthLaw, NarrowingDataHoldTheMeanAndSingleWidthIsHeld) {
-  const DecayFit d = law(2e8, 6e-3, 2.0);
-  const WidthLaw w = fit_width_law({3e-3, 4e-3}, {0.9e-3, 0.8e-3});
-  EXPECT_DOUBLE_EQ(w.width(3.5e-3, d), 0.85e-3);
-  EXPECT_DOUBLE_EQ(w.width(3.0e-3, d), 0.85e-3);
-  const WidthLaw one = fit_width_law({3e-3}, {0.7e-3});
-  EXPECT_FALSE(one.fitted);
-  EXPECT_DOUBLE_EQ(one.width(5e-3, d), 0.7e-3);
+TEST(WidthLaw, WithoutFarStandoffsGrowthKeepsTheForce) {
+  // Benchmark situation: 3 and 4 mm inside the core. w_core is the geometric mean (least
+  // squares in ln w); m = n / 2, so p0 w^2 is the same at every standoff beyond the core.
+  const DecayFit d = law(2e8, 6.2e-3, 2.0);
+  const WidthLaw f = fit_width_law({3e-3, 4e-3}, {0.60e-3, 0.62e-3}, d);
+  EXPECT_TRUE(f.w_fitted);
+  EXPECT_FALSE(f.m_fitted);
+  EXPECT_EQ(f.m, 1.0);
+  EXPECT_NEAR(f.w_core, std::sqrt(0.60e-3 * 0.62e-3), 1e-15);
+  const double core_force = d.p0(3e-3) * f.w_core * f.w_core;
+  for (double s : {8e-3, 12e-3, 30e-3})
+    EXPECT_NEAR(d.p0(s) * std::pow(f.width(s), 2) / core_force, 1.0, 1e-12) << s;
+}
+
+TEST(WidthLaw, SingleStandoffIsHeldInTheCore) {
+  const DecayFit d = law(2e8, 6.2e-3, 2.0);
+  const WidthLaw one = fit_width_law({3e-3}, {0.7e-3}, d);
+  EXPECT_FALSE(one.w_fitted);
+  EXPECT_NEAR(one.width(5e-3), 0.7e-3, 1e-15);
+  EXPECT_NEAR(one.width(12.4e-3), 1.4e-3, 1e-15);  // (12.4 / 6.2)^(n/2) = 2
+  EXPECT_THROW(fit_width_law({3e-3}, {0.0}, d), common::NumericsError);
 }
 
 TEST(JetModel, TableRowsFollowTheModelAndKeepTheForce) {
@@ -119,7 +134,7 @@ TEST(JetModel, TableRowsFollowTheModelAndKeepTheForce) {
   const JetLoad load = JetLoad::from_table(t);
   EXPECT_DOUBLE_EQ(load.increment(0.0, 3e-3), m.decay.p0(3e-3));
   // Far beyond the core the force p0 pi w^2 / ln2 equals the one at the end of the data.
-  const double f4 = M_PI * m.decay.p0(4e-3) * std::pow(m.width.width(4e-3, m.decay), 2) / std::log(2.0);
+  const double f4 = M_PI * m.decay.p0(4e-3) * std::pow(m.width.width(4e-3), 2) / std::log(2.0);
   const ShapeFit at20 = m.at(20e-3);
   EXPECT_NEAR(at20.force() / f4, 1.0, 1e-12);
   // Table node value = model value at a node.

@@ -1,5 +1,7 @@
 # fdem solver tests (label fdem): kernels, meshes, integrator, verification against analytic
 # references. Each test states where its tolerance comes from.
-foreach(name mesh tet_kernel simulation model_builder jet_block)
+foreach(name mesh tet_kernel simulation model_builder jet_block stage step_allocation)
   jetgroove_add_test(NAME fdem_${name}_test SOURCES ${name}_test.cpp LIBS fdem LABELS fdem)
 endforeach()
+# The fracture-to-crater chain in the solver (issue 6): labels fdem and fracture.
+jetgroove_add_test(NAME fdem_crater_test SOURCES crater_test.cpp LIBS fdem LABELS fdem fracture)

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <cstdlib>
 
 #include "coupling/table/jet_load.hpp"
 #include "fdem/model_builder.hpp"
@@ -40,7 +41,9 @@ FdemSettings macro_block() {
   s.mesh.source = MeshSource::Box;
   s.mesh.box.domain = {{-3e-3, -3e-3, -3e-3}, {3e-3, 3e-3, 0}};
   s.mesh.box.refined = {{-1.6e-3, -1.6e-3, -1.6e-3}, {1.6e-3, 1.6e-3, 0}};
-  s.mesh.box.h_fine = 0.3e-3;
+  // The refinement study (docs/fdem.md) reruns this test with a finer zone from the environment.
+  const char* h_env = std::getenv("JETGROOVE_FDEM_JET_H");
+  s.mesh.box.h_fine = h_env ? std::atof(h_env) : 0.3e-3;
   s.mesh.box.h_coarse = 1.0e-3;
   s.mesh.box.transition = 1e-3;
   s.mesh.has_fracturable_box = true;
@@ -51,6 +54,9 @@ FdemSettings macro_block() {
   s.solver.safety_factor = 1.0;
   s.solver.audit_interval = 100;
   s.solver.audit_tolerance = 0.5;
+  // One thread: results do not depend on it (Simulation.BitwiseIdentical...), and a shared
+  // 2-core machine makes OpenMP barriers expensive.
+  s.solver.parallel_min = 1 << 28;
   s.equilibrium = {true, 0.0, 1e-6, 1e-4, 0.0};
   s.loads.has_confinement = true;
   s.loads.confinement = {20e6, 20e6, 20e6};  // benchmark confinement (PHYSICS.md 5)

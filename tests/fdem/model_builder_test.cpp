@@ -44,6 +44,7 @@ FdemSettings block_settings(double len, double h_fine, double h_coarse, bool joi
   s.solver.safety_factor = 2.0;
   s.solver.audit_interval = 200;
   s.solver.audit_tolerance = 0.05;
+  s.solver.parallel_min = 1 << 28;  // serial: same result (bitwise test), robust timing
   s.equilibrium = {true, 0.0, 1e-7, 1.0, 0.0};
   s.loads.gravity = {0, 0, 0};
   s.loads.constraints = {{"xmin", "x"}, {"ymin", "y"}, {"zmin", "xyz"}};
@@ -104,6 +105,70 @@ TEST(ElasticBlock, JointedCentreDeflectionMatchesHalfSpace) {
   std::printf("jointed block h_fine = a/4 (%d tets), p = 100 E: w = %.4e m, depth-corrected "
               "half-space %.4e m, error %+.2f %%\n", d.tets, d.w, ref, 100 * err);
   EXPECT_LT(std::abs(err), 0.05);
+}
+
+// Equilibrium phase under anisotropic confinement and gravity: a 1 m cube on rollers (xmin,
+// ymin, zmin), sigma_x, sigma_y on the opposite sides, sigma_z on top. Without gravity the
+// static field is uniform, -diag(sigma_x, sigma_y, sigma_z), which linear tets represent
+// exactly (1e-4: the equilibrium stop tolerance). With a strong gravity (1000 g, so rho g H is
+// comparable with the confinement) the volume average of sigma_zz must be -sigma_z - rho g H/2:
+// the average-stress theorem holds exactly for the discrete equilibrium (lumped gravity puts
+// the exact first moment of the mass on the nodes; the sides' pressures and the top's fix the
+// normal components); 1e-3 allows the stop tolerance and the
+// finite-strain terms (strain ~ 1e-3).
+FdemSettings confined_cube(double g) {
+  FdemSettings s;
+  s.mesh.source = MeshSource::Box;
+  s.mesh.box.domain = {{0, 0, -1}, {1, 1, 0}};
+  s.mesh.box.h_coarse = 0.25;
+  s.material = {kRho, kE, kNu, 0.0};
+  s.jointed = false;
+  s.joints = {1e12, 2e12, 0.5, 1e6, 1e6, 10.0, 10.0};
+  s.end_time = 1e-12;
+  s.solver.audit_interval = 100;
+  s.equilibrium = {true, 0.0, 1e-10, 1.0, 0.0};
+  s.loads.gravity = {0, 0, -g};
+  s.loads.constraints = {{"xmin", "x"}, {"ymin", "y"}, {"zmin", "z"}};
+  s.loads.has_confinement = true;
+  s.loads.confinement = {20e6, 10e6, 5e6};
+  s.loads.pressures = {{"zmax", 5e6, {}, {}}};
+  return s;
+}
+
+TEST(Equilibrium, ConfinementAndGravityGiveTheStaticStressField) {
+  for (double g : {0.0, 9810.0}) {
+    const FdemSettings s = confined_cube(g);
+    const TetMesh mesh = make_mesh(s.mesh);
+    const double ref[6] = {-20e6, -10e6, -5e6 - 0.5 * kRho * g, 0, 0, 0};
+    double worst = 0, avg[6] = {0, 0, 0, 0, 0, 0}, vol = 0;
+    run_model(s, build_model(s, mesh), {}, [&](const Simulation& sim) {
+      const std::vector<double> st = sim.tet_stress();
+      const Model& m = sim.model();
+      for (int32_t e = 0; e < m.topo.tet_count(); ++e) {
+        // current volume = J V0; the average is over the deformed body
+        double F[9];
+        tet_deformation_gradient(sim.x().data(), &m.topo.tet_nodes[4 * e], &m.geom.dm_inv[9 * e], F);
+        const double v = m.geom.volume[e] * (F[0] * (F[4] * F[8] - F[5] * F[7]) -
+                                             F[1] * (F[3] * F[8] - F[5] * F[6]) +
+                                             F[2] * (F[3] * F[7] - F[4] * F[6]));
+        vol += v;
+        for (int c = 0; c < 6; ++c) {
+          avg[c] += v * st[6 * e + c];
+          worst = std::max(worst, std::abs(st[6 * e + c] - ref[c]));
+        }
+      }
+    });
+    double err_avg = 0;
+    // normal components only: the mean shear depends on how the rollers' reactions vary
+    // along the faces, which the average-stress theorem does not fix when nu > 0
+    for (int c = 0; c < 3; ++c) err_avg = std::max(err_avg, std::abs(avg[c] / vol - ref[c]));
+    std::printf("confined cube, g = %.0f m/s2: per-tet worst error %.3e Pa, average error %.3e Pa "
+                "(relative %.2e)\n", g, worst, err_avg, err_avg / 20e6);
+    if (g == 0.0)
+      EXPECT_LT(worst / 20e6, 1e-4);
+    else
+      EXPECT_LT(err_avg / 20e6, 1e-3);
+  }
 }
 
 }  // namespace

@@ -18,6 +18,7 @@ namespace jetgroove::fdem {
 namespace {
 
 constexpr double kE = 50e9, kRho = 2500.0;
+const JointProps kStrong{1e12, 1e12, 1.0, 1e6, 1e6, 2.0 * kE, 2.0 * kE};
 
 // Bar along x, [0, L] x [0, w] x [0, w], cubes of size w / 2.
 Model bar(int nx, double len, double w, bool jointed, const JointProps& jp) {
@@ -93,7 +94,28 @@ double jointed_bar_modulus(const Model& m) {
   return 1.0 / (1.0 / kE + comp / vol);
 }
 
-const JointProps kStrong{1e12, 1e12, 1.0, 1e6, 1e6, 2.0 * kE, 2.0 * kE};
+// The three terms of the stable step and the name of the limiting one (PHYSICS.md 3).
+TEST(TimeStep, TermsAndLimitingTermAreReported) {
+  Model m = bar(4, 0.04, 0.02, true, JointProps{1e12, 1e12, 1.0, 1e6, 1e6, 100.0 * kE, kE});
+  finish_model(m);
+  const TimeStepEstimate e = estimate_time_step(m, 0.5);
+  double h_min = 1e9, vh_min = 1e9;
+  for (int32_t t = 0; t < m.topo.tet_count(); ++t) {
+    h_min = std::min(h_min, m.geom.h[t]);
+    vh_min = std::min(vh_min, m.geom.volume[t] / m.geom.h[t]);
+  }
+  EXPECT_DOUBLE_EQ(e.wave, 0.1 * h_min * std::sqrt(kRho / kE));
+  EXPECT_DOUBLE_EQ(e.mass, 0.1 * std::sqrt(kRho * vh_min / kE));
+  // joint term: the wave term with E -> max(p_n, p_t) = 100 E, over joint lengths
+  double hj = 1e9;
+  for (double h : m.joint_h) hj = std::min(hj, h);
+  EXPECT_DOUBLE_EQ(e.joint, 0.1 * hj * std::sqrt(kRho / (100.0 * kE)));
+  EXPECT_EQ(e.limiting, "joint penalty");
+  EXPECT_DOUBLE_EQ(e.dt, 0.5 * e.joint);
+  Model c = bar(4, 0.04, 0.02, false, kStrong);
+  finish_model(c);
+  EXPECT_EQ(estimate_time_step(c, 1.0).limiting, "element mass");
+}
 
 TEST(Simulation, BarWaveSpeedWithoutJoints) {
   const double len = 0.4, c0 = std::sqrt(kE / kRho);

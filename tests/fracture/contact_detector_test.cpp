@@ -24,12 +24,12 @@ struct Soup {
 };
 
 // Random packing with some shared nodes, random joints and a random participant subset.
-Soup make_soup(int64_t n, uint64_t seed) {
+Soup make_soup(int64_t n, uint64_t seed, bool share_nodes = true) {
   Soup s;
   random_tet_packing(n, 1.0, 0.6, seed, s.x, s.tets);
   std::mt19937_64 rng(seed);
   std::uniform_int_distribution<int32_t> pick(0, static_cast<int32_t>(n) - 1);
-  for (int k = 0; k < static_cast<int>(n / 10); ++k) {  // share a node with another tet
+  for (int k = 0; share_nodes && k < static_cast<int>(n / 10); ++k) {  // share a node
     const int32_t a = pick(rng), b = pick(rng);
     if (a != b) s.tets[4 * a + 1] = s.tets[4 * b + 2];
   }
@@ -89,8 +89,23 @@ TEST(ContactDetector, EqualsBruteForceOnRandomSoups) {
       det.detect(s.x, s.participant, s.joint_intact);
       const std::vector<int32_t> ref = brute_force(s, buffer);
       EXPECT_GT(ref.size(), 200u) << "the soup must produce many candidate pairs";
+      EXPECT_TRUE(det.dense_grid());
       EXPECT_EQ(det.pairs(), ref) << "seed " << seed << " buffer " << buffer;
     }
+  }
+}
+
+// Two clusters far apart: the dense grid would be sparse, so the spatial hash is used.
+TEST(ContactDetector, HashModeEqualsBruteForce) {
+  for (uint64_t seed : {6u, 7u, 8u}) {
+    Soup s = make_soup(600, seed, false);
+    for (size_t i = 0; i < s.x.size() / 6; ++i) s.x[3 * i] += 1e4;  // the first 300 tets
+    ContactDetector det(s.tets, s.n_nodes(), s.joint_tets, 0.2);
+    det.detect(s.x, s.participant, s.joint_intact);
+    EXPECT_FALSE(det.dense_grid());
+    const std::vector<int32_t> ref = brute_force(s, 0.2);
+    EXPECT_GT(ref.size(), 100u);
+    EXPECT_EQ(det.pairs(), ref) << "seed " << seed;
   }
 }
 

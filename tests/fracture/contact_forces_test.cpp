@@ -6,9 +6,11 @@
 #include <omp.h>
 
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "fdem/fracture/contact_detector.hpp"
+#include "block_mesh.hpp"
 #include "fdem/fracture/detection_benchmark.hpp"
 
 namespace jetgroove::fdem {
@@ -67,6 +69,93 @@ TEST(ContactForces, FrictionHistoryFollowsThePair) {
   cf.set_pairs(std::vector<int32_t>{});
   cf.set_pairs(pair);  // the pair disappeared in between: fresh history
   EXPECT_EQ(cf.friction_history()[0], 0.0);
+}
+
+// The potential force is conservative for rigid translations (it is minus the gradient of
+// p * integral over the overlap of (phi_a + phi_b)): pushing one tet into another along a
+// closed, non-symmetric path returns the work done, whatever the overlap geometry.
+TEST(ContactForces, ContactWorkOfAClosedTranslationPathVanishes) {
+  const std::vector<int32_t> tets = {0, 1, 2, 3, 4, 5, 6, 7};
+  // Lower: an irregular tet with its top face z = 0; upper: apex down, just above it.
+  const std::vector<double> x0 = {0.0, 0.0, 0.0, 0.2, 0.02, 0.0, 0.05, 0.18, 0.0, 0.09, 0.07, -0.15,
+                                  0.02, 0.03, 0.09, 0.13, 0.05, 0.1, 0.06, 0.12, 0.11,
+                                  0.07, 0.06, 1e-4};
+  ContactForces cf(tets, 8, ContactLaw{1e9, 0.0, 0.0});
+  cf.set_pairs(std::vector<int32_t>{0, 1});
+  // Path of the upper tet's offset: down-left, up-right, back to the start (not symmetric).
+  const double corners[4][3] = {{0, 0, 0}, {-0.03, 0.01, -6e-3}, {0.02, -0.01, -2e-3}, {0, 0, 0}};
+  const int n = 4000;
+  const double dt = 1e-3;
+  double work = 0.0, peak = 0.0;
+  std::vector<double> x = x0, v(24, 0.0);
+  for (int leg = 0; leg < 3; ++leg)
+    for (int i = 0; i < n; ++i) {
+      double vel[3];
+      for (int k = 0; k < 3; ++k) vel[k] = (corners[leg + 1][k] - corners[leg][k]) / (n * dt);
+      // Midpoint rule: forces at the middle of the increment.
+      for (int c = 4; c < 8; ++c)
+        for (int k = 0; k < 3; ++k) {
+          x[3 * c + k] = x0[3 * c + k] + corners[leg][k] +
+                         (i + 0.5) / n * (corners[leg + 1][k] - corners[leg][k]);
+          v[3 * c + k] = vel[k];
+        }
+      cf.compute(x, v, dt);
+      const double pw = cf.power(v);
+      work += pw * dt;
+      peak = std::max(peak, std::abs(work));
+    }
+  ASSERT_GT(peak, 0.0);
+  // Midpoint quadrature of a continuous, piecewise-smooth work integral: O(1/n^2) (measured
+  // 2e-8 of the peak at n = 4000); a force that is not a gradient would leave O(1) of it.
+  std::printf("closed path: net contact work %.3e J, peak %.3e J\n", work, peak);
+  EXPECT_LT(std::abs(work), 1e-6 * peak);
+}
+
+// On a jointed block just after a crack opened: the faces of the broken joints coincide, so
+// contact starts from zero force (continuous hand-over); pressing the cut-off top layer down
+// gives forces across the crack only, summing to zero.
+TEST(ContactForces, BrokenJointsOfABlockHandOverFromZeroForce) {
+  const testing::BlockMesh m = testing::make_block_mesh(2, 2, 2, 0.01);
+  std::vector<uint8_t> intact(m.n_joints(), 1), part;
+  std::vector<uint8_t> top(m.n_tets());
+  for (int32_t t = 0; t < m.n_tets(); ++t) top[t] = m.cell_of(t)[2] == 0;
+  int broken = 0;
+  for (int32_t j = 0; j < m.n_joints(); ++j)
+    if (top[m.joint_tets[2 * j]] != top[m.joint_tets[2 * j + 1]]) {
+      intact[j] = 0;  // the horizontal crack at z = -h
+      ++broken;
+    }
+  ASSERT_EQ(broken, 8);  // 4 cube faces x 2 triangles
+  free_face_participants(m.n_tets(), m.face_tet, m.joint_tets, intact, {}, part);
+  ContactDetector det(m.tet_nodes, m.n_nodes(), m.joint_tets, 1e-4);
+  det.update(m.x0, part, intact);
+  ContactForces cf(m.tet_nodes, m.n_nodes(), ContactLaw{1e10, 1e10, 0.5});
+  cf.set_pairs(det.pairs());
+  const std::vector<double> v(m.x0.size(), 0.0);
+  std::vector<double> f(m.x0.size(), 0.0);
+  cf.compute(m.x0, v, 1e-7);
+  cf.gather(f);
+  const double scale = 1e10 * 0.01 * 0.01;  // p A of one cube face [N]
+  for (double g : f) EXPECT_LT(std::abs(g), 1e-12 * scale);
+  std::vector<double> x = m.x0;  // press the top layer 1 um into the bottom one
+  for (int32_t t = 0; t < m.n_tets(); ++t)
+    if (top[t])
+      for (int c = 0; c < 4; ++c) x[3 * m.tet_nodes[4 * t + c] + 2] -= 1e-6;
+  EXPECT_FALSE(det.update(x, part, intact));  // 1 um < b/2: the list is still valid
+  const ContactTotals tot = cf.compute(x, v, 1e-7);
+  EXPECT_GT(tot.touching, 0);
+  std::fill(f.begin(), f.end(), 0.0);
+  cf.gather(f);
+  double fz_top = 0.0, sum[3] = {0, 0, 0};
+  for (int32_t t = 0; t < m.n_tets(); ++t)
+    for (int c = 0; c < 4; ++c) {
+      const int32_t n = m.tet_nodes[4 * t + c];
+      if (top[t]) fz_top += f[3 * n + 2];
+      for (int k = 0; k < 3; ++k) sum[k] += f[3 * n + k];
+    }
+  EXPECT_GT(fz_top, 0.0);  // the top layer is pushed back up
+  // Equal and opposite per sample: round-off of a few hundred terms of size <= fz_top.
+  for (double s : sum) EXPECT_LT(std::abs(s), 1e-12 * fz_top);
 }
 
 }  // namespace

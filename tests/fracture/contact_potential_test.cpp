@@ -99,6 +99,28 @@ TEST(PotentialContact, FaceFaceOverlapIsNormalAndGrowsWithOverlap) {
   }
 }
 
+// At a joint failure the two faces coincide: contact must start from zero force (continuous
+// hand-over) and grow linearly with the overlap (penalty regime) for small overlaps.
+TEST(PotentialContact, CoincidentFacesGiveZeroForceThenLinearGrowth) {
+  const Tet below = {0.0, 0.0, 0.0, 0.1, 0.0, 0.0, 0.0, 0.1, 0.0, 0.02, 0.03, -0.08};
+  Tet above = {0.0, 0.0, 0.0, 0.1, 0.0, 0.0, 0.0, 0.1, 0.0, 0.03, 0.02, 0.09};
+  const double p = 1e10, area = 0.5 * 0.1 * 0.1;
+  double f[24];
+  const PotentialContact pc0 = potential_contact(above.data(), below.data(), p, f);
+  EXPECT_LT(norm3(pc0.force), 1e-12 * p * area);
+  double per_delta[2];
+  for (int i = 0; i < 2; ++i) {
+    const double delta = (i + 1) * 1e-7;
+    Tet a = above;
+    for (int c = 0; c < 4; ++c) a[3 * c + 2] -= delta;
+    const PotentialContact pc = potential_contact(a.data(), below.data(), p, f);
+    per_delta[i] = pc.force[2] / delta;
+  }
+  EXPECT_GT(per_delta[0], 0.0);
+  // Departure from linearity is O(delta / h) = O(1e-5).
+  EXPECT_NEAR(per_delta[1], per_delta[0], 1e-4 * per_delta[0]);
+}
+
 // Direct midpoint quadrature of p * integral over the overlap of (grad phi_a - grad phi_b).
 struct BaryMap {
   double o[3], m[3][3];

@@ -77,6 +77,22 @@ TEST_F(JetTargetTest, BiotiteQuartzBoundary) {
   EXPECT_TRUE(quartz);
 }
 
+TEST_F(JetTargetTest, SearchDiscWidensUntilItFindsTheMineral) {
+  // A 10 um disc holds at most one grain: the search widens until the requested mineral appears.
+  for (const auto& [mode, name] : {std::pair{JetTargetMode::FeldsparCenter, "feldspar"},
+                                   std::pair{JetTargetMode::QuartzCenter, "quartz"},
+                                   std::pair{JetTargetMode::BiotiteQuartzBoundary, "biotite"}}) {
+    JetTargetSpec spec;
+    spec.mode = mode;
+    spec.search_radius = 1e-5;
+    spec.resolution = 2e-6;
+    const JetTarget t = place_jet(*ms_, *lib_, spec);
+    ASSERT_GE(t.grain, 0) << name;
+    EXPECT_EQ(ms_->grain_mineral[t.grain], lib_->mineral_index(name)) << name;
+    EXPECT_TRUE(std::abs(t.x) <= 6e-3 && std::abs(t.y) <= 6e-3) << name << ": on the top face";
+  }
+}
+
 TEST_F(JetTargetTest, ExplicitAxis) {
   JetTargetSpec spec;
   spec.mode = JetTargetMode::Explicit;

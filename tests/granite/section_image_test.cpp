@@ -27,7 +27,6 @@ TEST(SectionImage, WritesPngAndPixelData) {
   const std::string png = common::read_file(dir / "section.png");
   ASSERT_GT(png.size(), 1000u);
   EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
-  // First panel (top surface), pixel (i, j) = (0, 0): the mineral at the corner cell centre.
   std::istringstream csv(common::read_file(dir / "section.csv"));
   std::string line;
   int panels = 0;
@@ -36,10 +35,19 @@ TEST(SectionImage, WritesPngAndPixelData) {
     if (line.rfind("@panel", 0) == 0 && ++panels == 1) std::getline(csv, first_row);
   }
   EXPECT_EQ(panels, 2);
+  // Every non-boundary pixel of the first row holds the mineral at its cell centre.
   const double px = 0.006 / 60;
-  const double p[3] = {-0.003 + 0.5 * px, -0.003 + 0.5 * px, -1e-9 * 0.006};
-  const int value = std::stoi(first_row.substr(0, first_row.find(',')));
-  if (value >= 0) EXPECT_EQ(value, ms.grain_mineral[ms.locate(p)]);  // -1: a boundary pixel
+  std::istringstream row(first_row);
+  std::string cell;
+  int checked = 0;
+  for (int i = 0; std::getline(row, cell, ','); ++i) {
+    const int value = std::stoi(cell);
+    if (value < 0) continue;  // a grain-boundary pixel
+    const double p[3] = {-0.003 + (i + 0.5) * px, -0.003 + 0.5 * px, -1e-9 * 0.006};
+    EXPECT_EQ(value, ms.grain_mineral[ms.locate(p)]) << "pixel " << i;
+    ++checked;
+  }
+  EXPECT_GT(checked, 30);
   std::filesystem::remove_all(dir);
 }
 

@@ -93,7 +93,7 @@ TEST(Cli, UnknownCommandSuggestsTheClosestOne) {
 }
 
 TEST(Cli, EveryCommandHasHelp) {
-  for (const char* c : {"run", "check", "schema"}) {
+  for (const char* c : {"run", "check", "schema", "cfd", "couple", "fdem", "report", "regress", "sweep", "bench"}) {
     const Outcome o = run_binary(std::string(c) + " --help");
     EXPECT_EQ(o.status, 0) << c;
     EXPECT_NE(o.output.find("usage: jetgroove"), std::string::npos) << c << ": " << o.output;

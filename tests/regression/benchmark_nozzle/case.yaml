@@ -1,5 +1,5 @@
 # Golden case of `jetgroove regress` for the coupling stage: the benchmark nozzle (1 mm,
-# 240 / 20 MPa) on the profiles in tests/data/coupling/benchmark_profiles.h5 (3 and 4 mm).
+# 240 / 20 MPa) on the OpenFOAM profiles at 3 and 4 mm in input/pressure_profiles.h5.
 nozzle:
   diameter: 1 mm
   bore_length: 2 mm

@@ -6,7 +6,7 @@ description: "benchmark nozzle (1 mm, 240/20 MPa), synthetic PHYSICS.md profiles
 created_with:
   - "compiler gcc 12.2.0"
   - "eigen 3.4.0"
-  - "git_revision f7a12b1"
+  - "git_revision 821f738"
   - "hdf5 1.10.8"
   - "jetgroove 0.1.0"
   - "vtk 9.1.0"

@@ -1,0 +1,249 @@
+// The fracture-to-crater chain inside the solver (see crater.hpp).
+#include "fdem/crater.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+#include "common/error.hpp"
+#include "common/files.hpp"
+#include "common/log.hpp"
+#include "fdem/node_kernel.hpp"
+#include "fdem/fracture/removal_policy.hpp"
+
+namespace jetgroove::fdem {
+
+using common::cat;
+
+namespace {
+
+PressureLoad take_load(Model& m, const std::string& name) {
+  const auto it = std::find_if(m.loads.begin(), m.loads.end(),
+                               [&](const PressureLoad& l) { return l.name == name; });
+  if (it == m.loads.end())
+    throw common::ConfigError(cat("fdem.fracture: no pressure load named \"", name,
+                                  "\" to act on the wetted surface (with loads.jet it is \"jet\")"));
+  PressureLoad l = std::move(*it);
+  m.loads.erase(it);
+  return l;
+}
+
+SurfaceFaces surface_of(const Topology& t) {
+  return build_surface_faces(t.face_nodes, t.face_tet, t.joint_nodes, t.joint_tets, t.node_origin);
+}
+
+// node -> slots 3 f + k over every face of the table, ascending per node (faces in order).
+Incidence face_incidence(const SurfaceFaces& s, int32_t n_nodes) {
+  Incidence inc;
+  inc.offset.assign(static_cast<size_t>(n_nodes) + 1, 0);
+  for (int32_t n : s.nodes) ++inc.offset[n + 1];
+  for (int32_t i = 0; i < n_nodes; ++i) inc.offset[i + 1] += inc.offset[i];
+  inc.slot.resize(s.nodes.size());
+  std::vector<int32_t> next(inc.offset.begin(), inc.offset.end() - 1);
+  for (size_t p = 0; p < s.nodes.size(); ++p) inc.slot[next[s.nodes[p]]++] = static_cast<int32_t>(p);
+  return inc;
+}
+
+}  // namespace
+
+Crater::Crater(Model& m, const FractureSettings& fs, const CraterSettings& cs,
+               const std::string& water_load)
+    : fs_(fs),
+      cs_(cs),
+      water_(take_load(m, water_load)),
+      w_(surface_of(m.topo), m.topo.tet_count(), fs.aperture_threshold),
+      fr_(m.topo.tet_nodes, m.topo.n_nodes, m.topo.joint_tets) {
+  const int32_t nt = m.topo.tet_count(), nj = m.topo.joint_count();
+  const size_t nf = static_cast<size_t>(w_.faces().count());
+  w_.seed(water_.faces);
+  inc_ = face_incidence(w_.faces(), m.topo.n_nodes);
+  f_wet_.assign(9 * nf, 0.0);
+  xq_.assign(9 * nf, 0.0);
+  pq_.assign(3 * nf, 0.0);
+  fq_.assign(9 * nf, 0.0);
+  active_.reserve(nf);
+  broken_.assign(nj, 0);
+  intact_.assign(nj, 1);
+  joint_off_.assign(nj, 0);
+  removed_.assign(nt, 0);
+  tet_wet_.assign(nt, 0);
+  node_fixed_ = m.fixed;
+  newly_broken_.reserve(nj);
+  new_tets_.reserve(nt);
+  rows_.reserve(nt);
+  tet_mass_.resize(nt);
+  for (int32_t t = 0; t < nt; ++t) tet_mass_[t] = m.laws[m.tet_material[t]].rho * m.geom.volume[t];
+  if (fs_.aperture_threshold > 0.0) aperture_.assign(nj, 0.0);
+  rebuild_active();
+  common::log_info("fdem") << "fracture: " << active_.size() << " wetted faces from load \""
+                           << water_load << "\", removal policy "
+                           << removal_policy_name(fs_.removal.policy) << " every "
+                           << fs_.removal_interval << " steps";
+}
+
+void Crater::rebuild_active() {
+  // Wetted faces stay wetted, so only faces of removed tets leave the active set: clear
+  // their slots. Newly wetted faces are loaded from the next pressure evaluation on.
+  for (int32_t f : active_)
+    if (!w_.active(f)) std::fill_n(f_wet_.begin() + 9 * static_cast<size_t>(f), 9, 0.0);
+  w_.active_wetted_faces(active_);
+}
+
+void Crater::pressure_forces(const double* x, double t) {
+  const size_t n = active_.size();
+  if (n == 0) return;
+  const std::span<const double> xs(x, inc_.offset.size() * 3 - 3);
+  face_quadrature_points(w_.faces(), active_, xs, std::span<double>(xq_.data(), 9 * n));
+  const double scale = water_.scale(t);
+  if (water_.field) {
+    water_.field(xq_.data(), 3 * n, t, pq_.data());
+    for (size_t i = 0; i < 3 * n; ++i) pq_[i] *= scale;
+  } else {
+    std::fill_n(pq_.begin(), 3 * n, water_.pressure * scale);
+  }
+  face_pressure_forces(w_.faces(), active_, xs, std::span<const double>(pq_.data(), 3 * n),
+                       std::span<double>(fq_.data(), 9 * n));
+  for (size_t i = 0; i < n; ++i)
+    std::copy_n(fq_.begin() + 9 * i, 9, f_wet_.begin() + 9 * static_cast<size_t>(active_[i]));
+}
+
+bool Crater::scan_breaks(const std::vector<JointPointState>& js) {
+  newly_broken_.clear();
+  const int32_t nj = static_cast<int32_t>(broken_.size());
+  for (int32_t j = 0; j < nj; ++j) {
+    if (broken_[j]) continue;
+    bool all = true;
+    for (int g = 0; g < kJointPoints; ++g) all = all && js[kJointPoints * j + g].status == JointStatus::Broken;
+    if (!all) continue;
+    broken_[j] = 1;
+    intact_[j] = 0;
+    newly_broken_.push_back(j);
+  }
+  n_broken_ += static_cast<int32_t>(newly_broken_.size());
+  return !newly_broken_.empty();
+}
+
+double Crater::refresh(Model& m, const CraterSolverArrays& a) {
+  const bool broke = scan_breaks(a.joint_state);
+  if (broke) {
+    stale_ = true;
+    if (!aperture_.empty()) joint_apertures(m.topo.joint_nodes, a.x, aperture_);
+    w_.update(newly_broken_, {}, aperture_);
+  }
+  const int32_t before = events_;
+  double e = 0.0;
+  if (stale_) e = apply_removal(m, a);
+  if (broke || events_ != before) rebuild_active();
+  return e;
+}
+
+double Crater::apply_removal(Model& m, const CraterSolverArrays& a) {
+  const Topology& topo = m.topo;
+  fr_.refresh(intact_, removed_);
+  w_.wetted_tets(tet_wet_);
+  fr_.summarize(m.geom.volume, node_fixed_, tet_wet_, a.x, topo.x0);
+  select_removals(fs_.removal, fr_, rows_);
+  if (rows_.empty()) {
+    // Only the free policy can select later without a new break (the fragment must move).
+    stale_ = fs_.removal.policy == RemovalPolicy::Free && fragment_sizes(fr_).detached > 0;
+    return 0.0;
+  }
+  new_tets_.clear();
+  const double ke0 = books_.kinetic_energy;
+  remove_fragments(fr_, rows_, topo.tet_nodes, m.geom.volume, tet_mass_, a.v, removed_, new_tets_, books_);
+  double e = books_.kinetic_energy - ke0;
+  for (int32_t t : new_tets_) {
+    e += a.e_tet[t];
+    a.e_tet[t] = 0.0;
+    std::fill_n(a.f_tet.begin() + 12 * static_cast<size_t>(t), 12, 0.0);
+    for (int c = 0; c < 4; ++c) {
+      const int32_t n = topo.tet_nodes[4 * t + c];
+      m.fixed[n] = kFixAll;  // the nodes stay where they were, at rest, out of every kernel
+      for (int d = 0; d < 3; ++d) a.v[3 * n + d] = 0.0;
+    }
+  }
+  for (int32_t j = 0; j < topo.joint_count(); ++j) {
+    if (joint_off_[j] || !(removed_[topo.joint_tets[2 * j]] || removed_[topo.joint_tets[2 * j + 1]]))
+      continue;
+    joint_off_[j] = 1;
+    e += a.e_joint[j];
+    a.e_joint[j] = 0.0;
+    std::fill_n(a.f_joint.begin() + 18 * static_cast<size_t>(j), 18, 0.0);
+  }
+  for (PressureLoad& l : m.loads)
+    std::erase_if(l.faces, [&](int32_t f) {
+      const bool gone = removed_[topo.face_tet[f]] != 0;
+      if (gone) std::fill_n(a.f_face.begin() + 9 * static_cast<size_t>(f), 9, 0.0);
+      return gone;
+    });
+  w_.update({}, new_tets_, aperture_);
+  ++events_;
+  removed_energy_ += e;
+  stale_ = true;  // flooded voids may expose further fragments
+  common::log_info("fdem") << "fracture: removed " << rows_.size() << " fragments ("
+                           << new_tets_.size() << " tets, " << e << " J); total "
+                           << books_.tets << " tets, " << books_.volume << " m3";
+  return e;
+}
+
+CraterRecord Crater::record(const Model& m, const std::vector<double>& x,
+                            const std::vector<JointPointState>& js, double t) {
+  fr_.refresh(intact_, removed_);
+  w_.wetted_tets(tet_wet_);
+  fr_.summarize(m.geom.volume, node_fixed_, tet_wet_, x, m.topo.x0);
+  CraterRecord r;
+  r.time = t;
+  r.metrics = crater_metrics(cs_, m.topo.tet_nodes, m.topo.x0, removed_, m.geom.volume, tet_mass_);
+  r.fragments = fragment_sizes(fr_);
+  r.joints = joint_record(js, t).joints;
+  r.removed = books_;
+  r.wetted_faces = static_cast<int32_t>(active_.size());
+  return r;
+}
+
+CraterRecord joint_record(const std::vector<JointPointState>& js, double t) {
+  const size_t nj = js.size() / kJointPoints;
+  std::vector<uint8_t> broken(nj, 0), role(nj, 0), mode(nj, 0);
+  for (size_t j = 0; j < nj; ++j) {
+    int nb = 0;
+    for (int g = 0; g < kJointPoints; ++g) {
+      nb += js[kJointPoints * j + g].status == JointStatus::Broken;
+      mode[j] |= static_cast<uint8_t>(js[kJointPoints * j + g].mode);
+    }
+    broken[j] = nb == kJointPoints;
+  }
+  CraterRecord r;
+  r.time = t;
+  r.joints = count_broken_joints(broken, role, mode);
+  return r;
+}
+
+namespace {
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line.substr(0, line.find('\n')));
+  for (std::string item; std::getline(ss, item, ',');) out.push_back(item);
+  return out;
+}
+}  // namespace
+
+void write_crater_outputs(const std::filesystem::path& dir, const CraterRecord& r,
+                          double removed_energy) {
+  const auto keys = split(crater_csv_header()), vals = split(crater_csv_row(r));
+  std::ostringstream os;
+  os.precision(10);
+  os << "# Crater metrics at the end of the fdem run (docs/fdem.md, Crater); SI units in the keys.\n";
+  for (size_t i = 0; i < keys.size() && i < vals.size(); ++i) os << keys[i] << ": " << vals[i] << "\n";
+  os << "fragment_count: " << r.fragments.count << "\n"
+     << "end_time_s: " << r.time << "\n"
+     << "removed_energy_J: " << removed_energy << "\n"
+     << "largest_fragment_volume_m3: " << (r.fragments.volumes.empty() ? 0.0 : r.fragments.volumes[0]) << "\n";
+  common::write_file_atomic(dir / "crater.yaml", os.str());
+  std::ostringstream p;
+  p.precision(10);
+  p << "s_m,depth_m\n";
+  for (size_t i = 0; i < r.metrics.profile_s.size(); ++i)
+    p << r.metrics.profile_s[i] << "," << r.metrics.profile_depth[i] << "\n";
+  common::write_file_atomic(dir / "crater_profile.csv", p.str());
+}
+
+}  // namespace jetgroove::fdem

@@ -1,0 +1,99 @@
+// The fracture-to-crater chain inside the solver: water pressure on the evolving wetted
+// surface, fragments over unbroken joints, removal by policy (flags, no erasure) with the
+// removed energy booked for the audit, and the crater record (crater.csv / crater.yaml).
+#pragma once
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "fdem/fracture/crater_report.hpp"
+#include "fdem/fracture/fracture_settings.hpp"
+#include "fdem/fracture/fragments.hpp"
+#include "fdem/fracture/wetted_surface.hpp"
+#include "fdem/model.hpp"
+
+namespace jetgroove::fdem {
+
+// The solver arrays a refresh reads and edits (views into Simulation's state).
+struct CraterSolverArrays {
+  std::vector<double>& x;        // [3N] positions [m]
+  std::vector<double>& v;        // [3N] velocities [m/s] (zeroed on removed nodes)
+  std::vector<double>& f_tet;    // [12T] slots (zeroed for removed tets) [N]
+  std::vector<double>& f_joint;  // [18J] slots (zeroed for joints of removed tets) [N]
+  std::vector<double>& f_face;   // [9F] slots (zeroed for faces of removed tets) [N]
+  std::vector<double>& e_tet;    // [T] strain energy at x [J] (must be current)
+  std::vector<double>& e_joint;  // [J] joint elastic energy at x [J] (must be current)
+  const std::vector<JointPointState>& joint_state;  // [3J]
+};
+
+class Crater {
+public:
+  // Takes the pressure load named water_load out of m.loads (error if absent): its faces
+  // seed the wetted surface and its pressure (field or uniform value, times its time
+  // function) acts on every active wetted face from then on.
+  Crater(Model& m, const FractureSettings& fs, const CraterSettings& cs,
+         const std::string& water_load);
+
+  // Every step: pressure forces of the active wetted faces into slots() at x [3N] [m],
+  // load time t [s]. Allocation-free.
+  void pressure_forces(const double* x, double t);
+  // True on the steps where refresh() must run (every fracture.removal_interval steps).
+  bool due(int64_t step) const { return (step + 1) % fs_.removal_interval == 0; }
+  // Finds joints broken since the last call, grows the wetted surface, refreshes the fragments
+  // and removes those the policy selects: removed tets are flagged (tet_skip), their nodes held
+  // (m.fixed) at rest, their slots zeroed, their joints switched off (joint_skip), boundary
+  // loads drop their faces. Returns the energy taken out of the model [J] (kinetic, strain and
+  // joint elastic energy of what was removed). Allocates only when something changed.
+  double refresh(Model& m, const CraterSolverArrays& a);
+
+  const Incidence& incidence() const { return inc_; }  // node -> slot 3 face + k
+  const double* slots() const { return f_wet_.data(); }  // [9 NF] forces ON face nodes [N]
+  const uint8_t* tet_skip() const { return removed_.data(); }    // [T] 1 = removed
+  const uint8_t* joint_skip() const { return joint_off_.data(); }  // [J] 1 = off
+  const WettedSurface& wetted() const { return w_; }
+  const std::vector<int32_t>& active_faces() const { return active_; }
+  const RemovedBooks& removed_books() const { return books_; }
+  double removed_energy() const { return removed_energy_; }  // cumulative [J]
+  int32_t removal_events() const { return events_; }
+  int32_t broken_joints() const { return n_broken_; }
+  const FractureSettings& settings() const { return fs_; }
+
+  // Everything reported at time t [s] from the current state (refreshes the fragment table).
+  CraterRecord record(const Model& m, const std::vector<double>& x,
+                      const std::vector<JointPointState>& js, double t);
+
+private:
+  bool scan_breaks(const std::vector<JointPointState>& js);
+  void rebuild_active();
+  double apply_removal(Model& m, const CraterSolverArrays& a);
+
+  FractureSettings fs_;
+  CraterSettings cs_;
+  PressureLoad water_;           // the water load (field or uniform x scale)
+  WettedSurface w_;
+  Fragments fr_;
+  Incidence inc_;
+  std::vector<double> f_wet_;    // [9 NF] [N]
+  std::vector<int32_t> active_;  // active wetted faces
+  std::vector<double> xq_, pq_, fq_;  // [9 NF], [3 NF], [9 NF] scratch [m], [Pa], [N]
+  std::vector<uint8_t> broken_, intact_, joint_off_, removed_, tet_wet_, node_fixed_;
+  std::vector<int32_t> newly_broken_, new_tets_, rows_;
+  std::vector<double> tet_mass_, aperture_;  // [T] [kg], [J] [m]
+  RemovedBooks books_;
+  double removed_energy_ = 0.0;
+  int32_t events_ = 0, n_broken_ = 0;
+  bool stale_ = true;  // fragments need a refresh before the next removal pass
+};
+
+// A record without removal (the chain off): time t [s] and the broken joints of js [3J] by
+// failure mode (all roles intra_grain: the homogeneous model has no grain roles).
+CraterRecord joint_record(const std::vector<JointPointState>& js, double t);
+
+// Writes crater.yaml as a flat map metric -> number (keys with units: max_depth_m, width_m,
+// removed_volume_m3, removed_mass_kg, fragment_count, broken_joints, broken_tensile,
+// broken_shear, end_time_s, removed_energy_J, ...) and crater_profile.csv (s_m, depth_m).
+void write_crater_outputs(const std::filesystem::path& dir, const CraterRecord& r,
+                          double removed_energy);
+
+}  // namespace jetgroove::fdem

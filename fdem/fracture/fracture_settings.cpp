@@ -1,0 +1,55 @@
+// The `fracture:` block declarations and parser (see fracture_settings.hpp).
+#include "fdem/fracture/fracture_settings.hpp"
+
+#include <string>
+#include <vector>
+
+namespace jetgroove::fdem {
+
+using common::KeySpec;
+
+common::KeySpec fracture_schema() {
+  std::vector<std::string> policies;
+  for (const RemovalPolicyEntry& e : removal_policies()) policies.emplace_back(e.name);
+  return KeySpec::map(
+      "fracture", "contact, wetted surface, fragment removal (docs/fdem.md, Contact, wetted surface and fragments)",
+      {KeySpec::number("normal_penalty_factor", "", "contact p_n / E (distributed potential)").positive().def("10"),
+       KeySpec::number("tangential_penalty_factor", "", "contact p_t / E (k_t = p_t A / h)").positive().def("10"),
+       KeySpec::number("friction", "", "Coulomb coefficient mu of contacts (absent: the joints' tan_phi)").non_negative().optional(),
+       KeySpec::number("normal_damping", "Pa s/m", "contact viscous normal damping c (force -c A v_n)").non_negative().def("0"),
+       KeySpec::number("buffer_factor", "", "Verlet buffer of contact detection / mean tet edge").positive().def("0.1"),
+       KeySpec::number("aperture_threshold", "m", "crack opening above which broken joints are wettable (0: any)").non_negative().def("0"),
+       KeySpec::choice("removal_policy", policies, "fragment removal policy"),
+       KeySpec::integer("removal_interval", "steps between fragment refreshes").min(1).def("100"),
+       KeySpec::number_list("crater_region", "m", "box [xmin, ymin, zmin, xmax, ymax, zmax] (policy free)").length(6).optional(),
+       KeySpec::number("max_displacement", "m", "policy free: remove fragments displaced more than this").positive().optional(),
+       KeySpec::integer("profile_bins", "bins of the crater depth profile along the path").min(1).def("40")});
+}
+
+FractureSettings parse_fracture_settings(const common::ConfigView& v) {
+  FractureSettings s;
+  s.normal_penalty_factor = v.number("normal_penalty_factor");
+  s.tangential_penalty_factor = v.number("tangential_penalty_factor");
+  if (v.has("friction")) s.friction = v.number("friction");
+  s.normal_damping = v.number("normal_damping");
+  s.buffer_factor = v.number("buffer_factor");
+  s.aperture_threshold = v.number("aperture_threshold");
+  s.removal.policy = removal_policy(v.string("removal_policy"));
+  s.removal_interval = static_cast<int>(v.integer("removal_interval"));
+  s.profile_bins = static_cast<int>(v.integer("profile_bins"));
+  if (v.has("max_displacement")) s.removal.max_displacement = v.number("max_displacement");
+  if (v.has("crater_region")) {
+    const std::vector<double>& b = v.numbers("crater_region");
+    for (int k = 0; k < 3; ++k) {
+      if (!(b[k + 3] > b[k]))
+        v.fail("crater_region", "expected [xmin, ymin, zmin, xmax, ymax, zmax] with max > min");
+      s.removal.region_min[k] = b[k];
+      s.removal.region_max[k] = b[k + 3];
+    }
+  } else if (s.removal.policy == RemovalPolicy::Free) {
+    v.fail("removal_policy", "policy free needs fracture.crater_region");
+  }
+  return s;
+}
+
+}  // namespace jetgroove::fdem

@@ -1,0 +1,31 @@
+// The `fracture:` case block (contact, wetted surface, fragment removal, crater metrics): its
+// key declarations (fracture_schema) and the plain settings struct it converts into
+// (parse_fracture_settings). Units SI, as declared per key.
+#pragma once
+#include <array>
+#include <optional>
+
+#include "common/config.hpp"
+#include "fdem/fracture/removal_policy.hpp"
+
+namespace jetgroove::fdem {
+
+struct FractureSettings {
+  // Contact penalties as multiples of the Young's modulus of the tets, like the joints':
+  // p [Pa] = factor * E.
+  double normal_penalty_factor = 10.0;      // p_n / E [-]
+  double tangential_penalty_factor = 10.0;  // p_t / E [-]
+  std::optional<double> friction;           // mu [-]; absent = the joints' tan(phi)
+  double normal_damping = 0.0;              // contact viscous normal damping c [Pa s/m]
+  double buffer_factor = 0.1;               // Verlet buffer / mean tet edge length [-]
+  double aperture_threshold = 0.0;          // wettable crack opening [m] (0 = any broken joint)
+  RemovalSettings removal;                  // policy, region box [m], displacement limit [m]
+  int removal_interval = 100;               // steps between fragment refreshes [-]
+  int profile_bins = 40;                    // bins of the crater depth profile [-]
+};
+
+common::KeySpec fracture_schema();
+// Converts a validated `fracture` block; cross-field problems throw a located ConfigError.
+FractureSettings parse_fracture_settings(const common::ConfigView& fracture);
+
+}  // namespace jetgroove::fdem

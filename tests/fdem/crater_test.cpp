@@ -1,0 +1,273 @@
+// The fracture-to-crater chain in the solver (issue 6): water pressure on the evolving wetted
+// surface (closed cavity, disconnected and connected cracks), removal of a pre-cut cube by each
+// policy with crater metrics equal to its geometry, removed energy in the audit, and bitwise
+// identical results for 1 and 2 threads. Small structured blocks, so each test runs in < 1 s.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "fdem/crater.hpp"
+#include "fdem/node_kernel.hpp"
+#include "fdem/simulation.hpp"
+#include "fdem_test_util.hpp"
+
+namespace jetgroove::fdem {
+namespace {
+
+constexpr double kH = 1e-3;     // cell size [m]
+constexpr double kRho = 2630;   // [kg/m3]
+constexpr double kPb = 20e6;    // [Pa]
+
+// n^3 cells of size kH, fully jointed Macro-like granite, base fixed; "water" on zmax (or on
+// every boundary face) with the given field (empty: uniform kPb).
+Model block(int n, bool water_everywhere, const PressureField& field = {}) {
+  TetMesh mesh = testing::structured_box(n, n, n, n * kH, n * kH, n * kH);
+  Model m;
+  m.topo = build_topology(mesh, {});
+  m.laws = {make_tet_law(kRho, 67.3e9, 0.27)};
+  m.damping_ratio = {0.0};
+  m.joint_props = {{8.9e6, 22.9e6, 1.08, 0.1, 1.0, 673e9, 673e9}};
+  PressureLoad w;
+  w.name = "water";
+  w.pressure = kPb;
+  w.field = field;
+  if (water_everywhere)
+    for (int32_t f = 0; f < m.topo.face_count(); ++f) w.faces.push_back(f);
+  else
+    w.faces = faces_on_plane(m.topo, 2, n * kH, 1e-12);
+  m.loads.push_back(w);
+  finish_model(m);
+  if (!water_everywhere)
+    for (int32_t i : nodes_of_faces(m.topo, faces_on_plane(m.topo, 2, 0.0, 1e-12))) m.fixed[i] = kFixAll;
+  return m;
+}
+
+void tet_centroid(const Topology& t, int32_t tet, double c[3]) {
+  for (int k = 0; k < 3; ++k) c[k] = 0.0;
+  for (int a = 0; a < 4; ++a)
+    for (int k = 0; k < 3; ++k) c[k] += 0.25 * t.x0[3 * t.tet_nodes[4 * tet + a] + k];
+}
+
+bool in_cell(const Topology& t, int32_t tet, int i, int j, int k) {
+  double c[3];
+  tet_centroid(t, tet, c);
+  return std::floor(c[0] / kH) == i && std::floor(c[1] / kH) == j && std::floor(c[2] / kH) == k;
+}
+
+// Joints whose face lies in the plane x[axis] = value with its centroid inside (lo, hi) on the
+// two other axes (in cell units).
+std::vector<int32_t> joints_on_plane(const Topology& t, int axis, double value, double lo[2], double hi[2]) {
+  std::vector<int32_t> out;
+  for (int32_t j = 0; j < t.joint_count(); ++j) {
+    double c[3] = {0, 0, 0};
+    bool on = true;
+    for (int a = 0; a < 3; ++a) {
+      const double* p = &t.x0[3 * t.joint_nodes[6 * j + a]];
+      on = on && std::abs(p[axis] - value) < 1e-12;
+      for (int k = 0; k < 3; ++k) c[k] += p[k] / 3.0;
+    }
+    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    if (on && c[u] > lo[0] && c[u] < hi[0] && c[v] > lo[1] && c[v] < hi[1]) out.push_back(j);
+  }
+  return out;
+}
+
+// Joints with exactly one tet in cell (i, j, k): cutting them frees the cell's 6 tets.
+std::vector<int32_t> cell_boundary_joints(const Topology& t, int i, int j, int k) {
+  std::vector<int32_t> out;
+  for (int32_t jt = 0; jt < t.joint_count(); ++jt)
+    if (in_cell(t, t.joint_tets[2 * jt], i, j, k) != in_cell(t, t.joint_tets[2 * jt + 1], i, j, k))
+      out.push_back(jt);
+  return out;
+}
+
+double slot_norm(const Crater& c, int32_t face) {
+  double s = 0.0;
+  for (int q = 0; q < 9; ++q) s += c.slots()[9 * face + q] * c.slots()[9 * face + q];
+  return std::sqrt(s);
+}
+
+FractureSettings settings(RemovalPolicy p, int interval = 10) {
+  FractureSettings fs;
+  fs.removal.policy = p;
+  fs.removal_interval = interval;
+  return fs;
+}
+
+SolverSettings solver() {
+  SolverSettings ss;
+  ss.audit_interval = 10;
+  ss.thermo_interval = 1e9;
+  return ss;
+}
+
+TEST(CraterPressure, ClosedFullyWettedCavityHasNoNetForce) {
+  // Every face of every tet wetted (all joints cut, water on the whole outer surface): each
+  // tet is a closed, fully wetted surface under uniform p, so its net pressure force vanishes
+  // to round-off; 1e-9 p A is the issue's bound (round-off here is ~1e-16 p A).
+  Model m = block(2, true);
+  Simulation sim(std::move(m), solver());
+  std::vector<int32_t> all(sim.model().topo.joint_count());
+  for (size_t j = 0; j < all.size(); ++j) all[j] = static_cast<int32_t>(j);
+  sim.precut_joints(all);
+  sim.enable_fracture(settings(RemovalPolicy::Exposed, 5), CraterSettings{}, "water");
+  sim.run(20 * sim.dt());  // deforms the mesh a little under the pressure
+  const Crater& c = *sim.crater();
+  const SurfaceFaces& f = c.wetted().faces();
+  ASSERT_EQ(static_cast<int32_t>(c.active_faces().size()), f.count());
+  const int32_t nt = sim.model().topo.tet_count();
+  std::vector<double> net(3 * nt, 0.0), area(nt, 0.0);
+  for (int32_t face = 0; face < f.count(); ++face) {
+    const int32_t t = f.tet[face];
+    const double* a = &sim.x()[3 * f.nodes[3 * face]];
+    const double* b = &sim.x()[3 * f.nodes[3 * face + 1]];
+    const double* d = &sim.x()[3 * f.nodes[3 * face + 2]];
+    const double e1[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, e2[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
+    const double cr[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+    area[t] += 0.5 * std::sqrt(cr[0] * cr[0] + cr[1] * cr[1] + cr[2] * cr[2]);
+    for (int q = 0; q < 3; ++q)
+      for (int k = 0; k < 3; ++k) net[3 * t + k] += c.slots()[9 * face + 3 * q + k];
+  }
+  double total[3] = {0, 0, 0}, worst = 0.0, area_sum = 0.0;
+  for (int32_t t = 0; t < nt; ++t) {
+    area_sum += area[t];
+    for (int k = 0; k < 3; ++k) total[k] += net[3 * t + k];
+    worst = std::max(worst, std::hypot(net[3 * t], net[3 * t + 1], net[3 * t + 2]) / (kPb * area[t]));
+  }
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_LT(std::hypot(total[0], total[1], total[2]) / (kPb * area_sum), 1e-9);
+  // And the pressure is really there: a face carries p times its area.
+  EXPECT_GT(slot_norm(c, 0), 0.1 * kPb * kH * kH / 2 / std::sqrt(3.0));
+}
+
+TEST(CraterPressure, DisconnectedCrackStaysDryAndAConnectedOneIsWettedInOneUpdate) {
+  Model m = block(4, false);
+  Simulation sim(std::move(m), solver());
+  const Topology& t = sim.model().topo;
+  double lo[2] = {kH * 1.01, kH * 1.01}, hi[2] = {3 * kH * 0.99, 3 * kH * 0.99};
+  const std::vector<int32_t> buried = joints_on_plane(t, 2, 2 * kH, lo, hi);  // z = 2h
+  double lo_v[2] = {kH * 1.01, 2 * kH}, hi_v[2] = {3 * kH * 0.99, 4 * kH};  // (y, z) on x = 2h
+  const std::vector<int32_t> vertical = joints_on_plane(t, 0, 2 * kH, lo_v, hi_v);
+  ASSERT_EQ(buried.size(), 8u);   // 4 cells x 2 triangles
+  ASSERT_EQ(vertical.size(), 8u);
+  const int interval = 10;
+  sim.enable_fracture(settings(RemovalPolicy::Exposed, interval), CraterSettings{}, "water");
+  const size_t top = sim.crater()->active_faces().size();
+  sim.precut_joints(buried);
+  for (int s = 0; s < interval + 1; ++s) sim.step();  // one refresh, then a pressure evaluation
+  const Crater& c = *sim.crater();
+  auto wet = [&](const std::vector<int32_t>& js) {
+    int n = 0;
+    for (int32_t j : js)
+      for (int s = 0; s < 2; ++s) n += c.wetted().wetted()[c.wetted().faces().joint_face(j, s)];
+    return n;
+  };
+  auto loaded = [&](const std::vector<int32_t>& js) {
+    double s = 0.0;
+    for (int32_t j : js)
+      for (int k = 0; k < 2; ++k) s += slot_norm(c, c.wetted().faces().joint_face(j, k));
+    return s;
+  };
+  EXPECT_EQ(c.broken_joints(), 8);
+  EXPECT_EQ(wet(buried), 0);
+  EXPECT_EQ(loaded(buried), 0.0);  // exactly: its slots are never written
+  EXPECT_EQ(c.active_faces().size(), top);
+  sim.precut_joints(vertical);
+  for (int s = 0; s < interval; ++s) sim.step();  // exactly one more refresh (+1 evaluation)
+  EXPECT_EQ(c.broken_joints(), 16);
+  EXPECT_EQ(wet(vertical), 16);
+  EXPECT_EQ(wet(buried), 16);  // reached through the vertical crack in the same update
+  EXPECT_EQ(c.active_faces().size(), top + 32);
+  for (int32_t j : buried)
+    for (int k = 0; k < 2; ++k)
+      EXPECT_GT(slot_norm(c, c.wetted().faces().joint_face(j, k)), 0.0);
+}
+
+struct RemovalRun {
+  CraterRecord record;
+  double removed_energy = 0.0, max_relative = 0.0;
+  std::vector<double> x;
+};
+
+// A cube cell pre-cut from the block under a jet-like field (Pb + 100 MPa Gaussian around the
+// top cell (1, 1)), run for 5 refreshes with the given policy.
+RemovalRun run_cut_cube(RemovalPolicy p, int cell_k, int32_t parallel_min = 4096) {
+  const PressureField jet = [](const double* xyz, std::size_t n, double, double* out) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const double dx = xyz[3 * i] - 1.5 * kH, dy = xyz[3 * i + 1] - 1.5 * kH;
+      out[i] = kPb + 100e6 * std::exp(-(dx * dx + dy * dy) / (4 * kH * kH));
+    }
+  };
+  Model m = block(4, false, jet);
+  SolverSettings ss = solver();
+  ss.parallel_min = parallel_min;
+  Simulation sim(std::move(m), ss);
+  sim.precut_joints(cell_boundary_joints(sim.model().topo, 1, 1, cell_k));
+  FractureSettings fs = settings(p);
+  if (p == RemovalPolicy::Free) {
+    fs.removal.max_displacement = 1.0;  // far beyond anything here: the cube stays a body
+    for (int k = 0; k < 3; ++k) {
+      fs.removal.region_min[k] = -1.0;
+      fs.removal.region_max[k] = 1.0;
+    }
+  }
+  CraterSettings cs;
+  cs.surface_z = 4 * kH;
+  sim.enable_fracture(fs, cs, "water");
+  for (int s = 0; s < 50; ++s) sim.step();
+  RemovalRun r;
+  r.record = sim.crater()->record(sim.model(), sim.x(), sim.joint_state(), sim.time());
+  r.removed_energy = sim.crater()->removed_energy();
+  for (const auto& a : sim.audits()) r.max_relative = std::max(r.max_relative, a.relative);
+  EXPECT_DOUBLE_EQ(sim.audits().back().removed, r.removed_energy);
+  r.x = sim.x();
+  return r;
+}
+
+TEST(CraterRemoval, PreCutSurfaceCubeRemovedByIsolatedAndExposedWithItsExactGeometry) {
+  for (RemovalPolicy p : {RemovalPolicy::Isolated, RemovalPolicy::Exposed}) {
+    SCOPED_TRACE(std::string(removal_policy_name(p)));
+    const RemovalRun r = run_cut_cube(p, 3);
+    const CraterMetrics& cm = r.record.metrics;
+    EXPECT_EQ(r.record.removed.fragments, 1);
+    EXPECT_EQ(cm.removed_tets, 6);
+    // Reference-configuration geometry: round-off only (1e-12 relative).
+    EXPECT_NEAR(cm.max_depth, kH, 1e-12 * kH);
+    EXPECT_NEAR(cm.width, kH, 1e-12 * kH);
+    EXPECT_NEAR(cm.removed_volume, kH * kH * kH, 1e-12 * kH * kH * kH);
+    EXPECT_NEAR(cm.removed_mass, kRho * kH * kH * kH, 1e-12 * kRho * kH * kH * kH);
+    EXPECT_GE(r.removed_energy, 0.0);
+    EXPECT_LT(r.max_relative, 0.02);  // the audit tolerance, removed energy included
+    // The flooded void wets the faces the cube uncovered: its 4 sides and floor, 2 triangles
+    // each, on the neighbours, plus the top (4x4 cells x 2) minus the cube's 2 top faces.
+    EXPECT_EQ(r.record.wetted_faces, 32 - 2 + 10);
+  }
+}
+
+TEST(CraterRemoval, BuriedCubeOnlyIsolatedAndFreeKeepsTheBody) {
+  EXPECT_EQ(run_cut_cube(RemovalPolicy::Isolated, 1).record.metrics.removed_tets, 6);
+  EXPECT_NEAR(run_cut_cube(RemovalPolicy::Isolated, 1).record.metrics.max_depth, 3 * kH, 1e-12 * kH);
+  const RemovalRun exposed = run_cut_cube(RemovalPolicy::Exposed, 1);
+  EXPECT_EQ(exposed.record.metrics.removed_tets, 0);
+  EXPECT_EQ(exposed.record.fragments.detached, 1);  // the buried cube, dry, kept
+  const RemovalRun free = run_cut_cube(RemovalPolicy::Free, 3);
+  EXPECT_EQ(free.record.metrics.removed_tets, 0);
+  EXPECT_EQ(free.record.fragments.detached, 1);
+}
+
+TEST(CraterRemoval, BitwiseIdenticalForOneAndTwoThreads) {
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const RemovalRun a = run_cut_cube(RemovalPolicy::Isolated, 3, 0);
+  omp_set_num_threads(2);
+  const RemovalRun b = run_cut_cube(RemovalPolicy::Isolated, 3, 0);
+  omp_set_num_threads(saved);
+  ASSERT_EQ(a.x.size(), b.x.size());
+  EXPECT_EQ(std::memcmp(a.x.data(), b.x.data(), a.x.size() * sizeof(double)), 0);
+  EXPECT_EQ(a.removed_energy, b.removed_energy);
+}
+
+}  // namespace
+}  // namespace jetgroove::fdem

@@ -1,0 +1,105 @@
+// The fdem case block and stage: schema validation and parsing, run_stage on a small case
+// with a boundary table written through the coupling_table contract, and its outputs.
+#include "fdem/stage.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "common/error.hpp"
+#include "common/files.hpp"
+#include "common/manifest.hpp"
+#include "coupling/table/boundary_table.hpp"
+#include "fdem/settings.hpp"
+
+namespace jetgroove::fdem {
+namespace {
+
+const char* kCase = R"(fdem:
+  mesh:
+    source: box
+    domain: [-2e-3, -2e-3, -2e-3, 2e-3, 2e-3, 0]
+    h_coarse: 1 mm
+  material:
+    density: 2630
+    youngs_modulus: 67.3 GPa
+    poisson_ratio: 0.27
+  joints:
+    tensile_strength: 8.9 MPa
+    cohesion: 22.9 MPa
+    tan_phi: 1.08
+    g_ic: 0.1
+    g_iic: 1
+  time:
+    end_time: 2e-7
+  equilibrium:
+    max_time: 2e-5
+  loads:
+    constraints:
+      - faces: zmin
+    confinement: [20 MPa, 20 MPa, 20 MPa]
+    jet: true
+)";
+
+common::KeySpec root() { return common::KeySpec::map("case", "test case", {fdem_schema()}); }
+
+TEST(FdemSettings, ParsesTheBlockWithDefaultsAndUnits) {
+  const auto cfg = common::Config::parse(kCase, "case.yaml", root());
+  const FdemSettings s = parse_fdem_settings(cfg.root().map("fdem"));
+  EXPECT_DOUBLE_EQ(s.material.youngs_modulus, 67.3e9);
+  EXPECT_DOUBLE_EQ(s.mesh.box.h_coarse, 1e-3);
+  EXPECT_DOUBLE_EQ(s.joints.normal_penalty_factor, 10.0);
+  EXPECT_DOUBLE_EQ(s.solver.safety_factor, 1.0);
+  EXPECT_TRUE(s.equilibrium.enabled);
+  EXPECT_EQ(s.loads.constraints.at(0).components, "xyz");
+  EXPECT_DOUBLE_EQ(s.loads.confinement[2], 20e6);
+  EXPECT_DOUBLE_EQ(s.loads.gravity[2], -9.81);
+}
+
+TEST(FdemSettings, RejectsInconsistentJointStrengthAtItsLine) {
+  std::string text = kCase;
+  text.replace(text.find("cohesion: 22.9 MPa"), 18, "cohesion: 5 MPa");
+  const auto cfg = common::Config::parse(text, "case.yaml", root());
+  try {
+    parse_fdem_settings(cfg.root().map("fdem"));
+    ADD_FAILURE() << "c < T tan(phi) must be rejected";
+  } catch (const common::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("case.yaml:12"), std::string::npos) << e.what();
+  }
+  std::string typo = kCase;
+  typo.replace(typo.find("tan_phi"), 7, "tan_ph");
+  EXPECT_THROW(common::Config::parse(typo, "case.yaml", root()), common::ConfigError);
+}
+
+TEST(FdemStage, RunsACaseAndWritesItsOutputs) {
+  const auto dir = std::filesystem::temp_directory_path() / "jetgroove_fdem_stage_test";
+  std::filesystem::remove_all(dir);
+  coupling::BoundaryTable t;
+  t.r = {0.0, 1e-3, 2e-3};
+  t.s = {1e-3, 10e-3};
+  t.dp = {200e6, 0.0, 0.0, 50e6, 0.0, 0.0};
+  t.back_pressure = 20e6;
+  t.nozzle_height = 3e-3;
+  t.nozzle_diameter = 1e-3;
+  t.fit.shape = "synthetic";
+  coupling::write_boundary_table(dir / "coupling" / "boundary_table.h5", t);
+  const auto cfg = common::Config::parse(kCase, "case.yaml", root());
+  common::StageContext ctx;
+  ctx.case_name = "test";
+  ctx.run_dir = dir;
+  ctx.config = &cfg;
+  run_stage(ctx);
+  const auto out = dir / "fdem";
+  for (const char* f : {"manifest.yaml", "energy.csv", "fdem.pvd", "fdem_00000.vtu",
+                        "fdem_joints.pvd", "fdem_joints_00001.vtu"})
+    EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+  const auto man = common::Manifest::read(out);
+  ASSERT_TRUE(man.has_value());
+  EXPECT_EQ(man->input_hashes.at("boundary_table.h5"),
+            common::sha256_file(dir / "coupling" / "boundary_table.h5"));
+  EXPECT_NE(man->notes.at("time_step").find("limited by"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace jetgroove::fdem
