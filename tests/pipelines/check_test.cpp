@@ -1,35 +1,21 @@
 // `jetgroove check` on deliberately broken case files: each gives its expected
 // file:line:col: key.path: message, exit status 1, and no crash.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <yaml-cpp/yaml.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 
 #include "common/error.hpp"
+#include "tests/support/run_binary.hpp"
 #include "pipelines/case_file.hpp"
 
 namespace fs = std::filesystem;
 using namespace jetgroove;
+using jetgroove::test_support::Outcome;
+using jetgroove::test_support::run_binary;
 
 namespace {
 
-struct Outcome {
-  int status;
-  std::string output;
-};
-
-Outcome run_binary(const std::string& args) {
-  const std::string cmd = std::string(JETGROOVE_BINARY) + " " + args + " 2>&1";
-  std::FILE* p = ::popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 512> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int rc = ::pclose(p);
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, out};
-}
 
 const YAML::Node& expectations() {
   static const YAML::Node n = YAML::LoadFile("tests/config_errors/expected.yaml");

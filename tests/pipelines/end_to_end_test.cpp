@@ -1,35 +1,21 @@
 // The whole chain on the tiny case (imported profiles, small block): every stage's outputs,
 // the report, stage skipping on a rerun, and a swapped CFD profile reaching the table.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <yaml-cpp/yaml.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
 #include "common/files.hpp"
+#include "tests/support/run_binary.hpp"
 
 namespace fs = std::filesystem;
 using namespace jetgroove;
+using jetgroove::test_support::Outcome;
+using jetgroove::test_support::run_binary;
 
 namespace {
 
-struct Outcome {
-  int status;
-  std::string output;
-};
-
-Outcome run_binary(const std::string& args) {
-  const std::string cmd = std::string(JETGROOVE_BINARY) + " " + args + " 2>&1";
-  std::FILE* p = ::popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 512> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int rc = ::pclose(p);
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, out};
-}
 
 // Each test runs in its own process (gtest_discover_tests), possibly concurrently: each uses
 // its own runs directory.
