@@ -1,6 +1,6 @@
 # bench: `jetgroove bench` benchmarks (not part of ctest). Sees every stage, like pipelines.
-add_library(bench STATIC bench.cpp machine_limits.cpp)
-target_link_libraries(bench PUBLIC common PRIVATE OpenMP::OpenMP_CXX)
+add_library(bench STATIC bench.cpp machine_limits.cpp fdem_bench.cpp)
+target_link_libraries(bench PUBLIC common PRIVATE fdem fdem_fracture OpenMP::OpenMP_CXX)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
 set(_flags "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bt}}")
 if(JETGROOVE_NATIVE)

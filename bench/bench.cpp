@@ -98,6 +98,9 @@ std::string to_markdown(const std::map<std::string, std::string>& facts, const s
 const std::vector<Benchmark>& benchmarks() {
   static const std::vector<Benchmark> b = {
       {"machine", "STREAM triad bandwidth and peak FMA throughput (the roofline)", machine_bench},
+      {"fdem_intact_step", "intact-phase step of a confined, fully jointed Macro block", fdem_benchmarks_step},
+      {"contact_detection", "binned contact detection: cost per detection vs element count",
+       fdem_benchmarks_detection},
   };
   return b;
 }

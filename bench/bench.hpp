@@ -33,6 +33,10 @@ const std::vector<Benchmark>& benchmarks();
 // Runs the selected benchmarks and writes the .md and .json results; returns their base path.
 std::string run_benchmarks(const BenchOptions& o);
 
+// FDEM benchmarks (fdem_bench.cpp).
+std::vector<BenchRow> fdem_benchmarks_step(const BenchOptions& o);
+std::vector<BenchRow> fdem_benchmarks_detection(const BenchOptions& o);
+
 // Machine limits measured in the same run (machine_limits.cpp).
 double stream_triad_bytes_per_s(int threads, bool quick);  // [B/s]
 double peak_flops(int threads);                            // [flop/s], double-precision FMA
