@@ -17,6 +17,7 @@ using common::cat;
 namespace {
 
 PressureLoad take_load(Model& m, const std::string& name) {
+  if (name.empty()) return {};
   const auto it = std::find_if(m.loads.begin(), m.loads.end(),
                                [&](const PressureLoad& l) { return l.name == name; });
   if (it == m.loads.end())
@@ -46,7 +47,7 @@ Incidence face_incidence(const SurfaceFaces& s, int32_t n_nodes) {
 }  // namespace
 
 Crater::Crater(Model& m, const FractureSettings& fs, const CraterSettings& cs,
-               const std::string& water_load)
+               const std::string& water_load, bool contact)
     : fs_(fs),
       cs_(cs),
       water_(take_load(m, water_load)),
@@ -73,11 +74,39 @@ Crater::Crater(Model& m, const FractureSettings& fs, const CraterSettings& cs,
   tet_mass_.resize(nt);
   for (int32_t t = 0; t < nt; ++t) tet_mass_[t] = m.laws[m.tet_material[t]].rho * m.geom.volume[t];
   if (fs_.aperture_threshold > 0.0) aperture_.assign(nj, 0.0);
-  rebuild_active();
+ rebuild_active();
+  if (contact) {
+    double h = 0.0, young = 0.0;
+    for (double e : m.geom.h) h += e / static_cast<double>(nt);
+    for (const auto& l : m.laws) young = std::max(young, l.young);
+    const double mu = fs_.friction ? *fs_.friction : (m.joint_props.empty() ? 0.0 : m.joint_props[0].tan_phi);
+    det_.emplace(m.topo.tet_nodes, m.topo.n_nodes, m.topo.joint_tets, fs_.buffer_factor * h);
+    cf_.emplace(m.topo.tet_nodes, m.topo.n_nodes,
+                ContactLaw{fs_.normal_penalty_factor * young, fs_.tangential_penalty_factor * young, mu,
+                           fs_.normal_damping});
+    refresh_participants(m);
+  }
   common::log_info("fdem") << "fracture: " << active_.size() << " wetted faces from load \""
                            << water_load << "\", removal policy "
                            << removal_policy_name(fs_.removal.policy) << " every "
                            << fs_.removal_interval << " steps";
+}
+
+void Crater::refresh_participants(const Model& m) {
+  free_face_participants(m.topo.tet_count(), m.topo.face_tet, m.topo.joint_tets, intact_, removed_,
+                         participant_);
+  det_->request_detection();
+}
+
+void Crater::contact_forces(const std::vector<double>& x, const std::vector<double>& v, double dt) {
+  if (det_->update(x, participant_, intact_)) cf_->set_pairs(det_->pairs());
+  cf_->compute(x, v, dt);
+  p_minus_ = cf_->power(v);
+}
+
+void Crater::book_contact_work(const std::vector<double>& v, double dt) {
+  last_contact_dw_ = -0.5 * (p_minus_ + cf_->power(v)) * dt;
+  contact_work_ += last_contact_dw_;
 }
 
 void Crater::rebuild_active() {
@@ -132,7 +161,10 @@ double Crater::refresh(Model& m, const CraterSolverArrays& a) {
   const int32_t before = events_;
   double e = 0.0;
   if (stale_) e = apply_removal(m, a);
-  if (broke || events_ != before) rebuild_active();
+  if (broke || events_ != before) {
+    rebuild_active();
+    if (cf_) refresh_participants(m);
+  }
   return e;
 }
 

@@ -7,6 +7,10 @@
 #include <string>
 #include <vector>
 
+#include <optional>
+
+#include "fdem/fracture/contact_detector.hpp"
+#include "fdem/fracture/contact_forces.hpp"
 #include "fdem/fracture/crater_report.hpp"
 #include "fdem/fracture/fracture_settings.hpp"
 #include "fdem/fracture/fragments.hpp"
@@ -32,8 +36,21 @@ public:
   // Takes the pressure load named water_load out of m.loads (error if absent): its faces
   // seed the wetted surface and its pressure (field or uniform value, times its time
   // function) acts on every active wetted face from then on.
+  // An empty water_load means no water. contact: switch contact between tets with free
+  // faces on (detection with the Verlet buffer, potential penalty, Coulomb friction).
   Crater(Model& m, const FractureSettings& fs, const CraterSettings& cs,
-         const std::string& water_load);
+         const std::string& water_load, bool contact = false);
+
+  // Contact (when on), every step: detection if needed, forces into contact slots at x, v
+  // (v at n - 1/2) [m], [m/s]; books the power at v_{n-1/2} for the contact work.
+  void contact_forces(const std::vector<double>& x, const std::vector<double>& v, double dt);
+  // After the node update: power at v_{n+1/2}; contact work += -(P- + P+) / 2 dt.
+  void book_contact_work(const std::vector<double>& v, double dt);
+  bool contact() const { return cf_.has_value(); }
+  const ContactForces* contact_forces_state() const { return cf_ ? &*cf_ : nullptr; }
+  // Work done against the contact forces up to step n (half of step n's increment) [J] =
+  // stored contact energy + friction and damping dissipation.
+  double contact_work_at_audit() const { return contact_work_ - 0.5 * last_contact_dw_; }
 
   // Every step: pressure forces of the active wetted faces into slots() at x [3N] [m],
   // load time t [s]. Allocation-free.
@@ -68,8 +85,14 @@ private:
   void rebuild_active();
   double apply_removal(Model& m, const CraterSolverArrays& a);
 
+  void refresh_participants(const Model& m);
+
   FractureSettings fs_;
   CraterSettings cs_;
+  std::optional<ContactDetector> det_;
+  std::optional<ContactForces> cf_;
+  std::vector<uint8_t> participant_;  // [T]
+  double contact_work_ = 0.0, last_contact_dw_ = 0.0, p_minus_ = 0.0;  // [J], [J], [W]
   PressureLoad water_;           // the water load (field or uniform x scale)
   WettedSurface w_;
   Fragments fr_;

@@ -32,6 +32,9 @@ void node_update(const NodeKernelView& k, double dt) {
     if (k.f_joint) gather(*k.joint_inc, k.f_joint, i, fi);
     gather(*k.face_inc, k.f_face, i, fl);
     if (k.f_wet) gather(*k.wet_inc, k.f_wet, i, fl);
+    if (k.f_contact)
+      for (int32_t p = k.c_off[i]; p < k.c_off[i + 1]; ++p)
+        for (int d = 0; d < 3; ++d) fi[d] += k.f_contact[3 * static_cast<int64_t>(k.c_slot[p]) + d];
     double wext = 0.0, wdamp = 0.0;
     const uint8_t fx = k.fixed[i];
     for (int d = 0; d < 3; ++d) {

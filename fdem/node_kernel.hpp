@@ -22,6 +22,10 @@ struct NodeKernelView {
   const double* f_face = nullptr;   // [9F] pressure forces on face nodes [N]
   const Incidence* wet_inc = nullptr;  // optional: wetted-surface slots (fracture chain)
   const double* f_wet = nullptr;    // [9 NF] water pressure forces on face nodes [N]
+  // optional contact slots (internal forces): node i's slots c_slot[c_off[i] .. c_off[i+1])
+  const int32_t* c_off = nullptr;   // [N+1]
+  const int32_t* c_slot = nullptr;
+  const double* f_contact = nullptr;  // [3 slots] contact forces ON nodes [N]
   const double* mass = nullptr;     // [N] lumped mass [kg]
   const uint8_t* fixed = nullptr;   // [N] kFix* flags
   double gravity[3] = {0, 0, 0};    // [m/s2]

@@ -50,10 +50,15 @@ Simulation::Simulation(Model model, SolverSettings settings)
   wall_start_ = last_thermo_ = omp_get_wtime();
 }
 
+void Simulation::set_velocities(const std::vector<double>& v) {
+  if (v.size() != v_.size()) throw common::InternalError("Simulation::set_velocities: expected 3N values");
+  v_ = v;
+}
+
 void Simulation::enable_fracture(const FractureSettings& fs, const CraterSettings& cs,
-                                 const std::string& water_load) {
+                                 const std::string& water_load, bool contact) {
   if (step_ != 0) throw common::InternalError("Simulation::enable_fracture after the first step");
-  crater_ = std::make_unique<Crater>(m_, fs, cs, water_load);
+  crater_ = std::make_unique<Crater>(m_, fs, cs, water_load, contact);
   // The water load left m_.loads: its face slots must not keep stale forces.
   std::fill(f_face_.begin(), f_face_.end(), 0.0);
 }
@@ -121,6 +126,7 @@ void Simulation::compute_forces(bool energies) {
   pressure_forces(m_.topo, x_.data(), t_load, m_.loads, f_face_.data(),
                   4 * static_cast<int64_t>(s_.parallel_min));
   if (crater_) crater_->pressure_forces(x_.data(), t_load);
+  if (crater_ && crater_->contact()) crater_->contact_forces(x_, v_, dt_.dt);
   times_.loads += omp_get_wtime() - t2;
 }
 
@@ -137,6 +143,11 @@ void Simulation::update_nodes(bool audit_step) {
   if (crater_) {
     nk.wet_inc = &crater_->incidence();
     nk.f_wet = crater_->slots();
+    if (const ContactForces* cf = crater_->contact_forces_state()) {
+      nk.c_off = cf->incidence_offset().data();
+      nk.c_slot = cf->incidence_slot().data();
+      nk.f_contact = cf->slots().data();
+    }
   }
   nk.mass = m_.mass.data();
   nk.fixed = m_.fixed.data();
@@ -161,6 +172,7 @@ void Simulation::step() {
   double ke_minus = 0.0;
   if (audit_step) ke_minus = kinetic_energy(m_.mass.data(), v_.data(), m_.topo.n_nodes, scratch_);
   update_nodes(audit_step);
+  if (crater_ && crater_->contact()) crater_->book_contact_work(v_, dt_.dt);
   ++step_;
   if (!frozen_time_) t_ += dt_.dt;
   if (audit_step) {
@@ -191,8 +203,9 @@ EnergyAudit Simulation::make_audit(double ke_minus) {
   a.joint_elastic = sum_fixed_order(e_joint_.data(), m_.topo.joint_count(), scratch_);
   a.fracture = sum_fixed_order(diss_.data(), m_.topo.joint_count(), scratch_);
   a.removed = crater_ ? crater_->removed_energy() : 0.0;
+  a.contact = crater_ && crater_->contact() ? crater_->contact_work_at_audit() : 0.0;
   const double stored =
-      a.kinetic + a.elastic + a.joint_elastic + a.fracture + a.damping + a.removed;
+      a.kinetic + a.elastic + a.joint_elastic + a.fracture + a.damping + a.removed + a.contact;
   a.residual = a.external - stored;
   energy_scale_ = std::max({energy_scale_, std::abs(a.external), stored});
   a.relative = energy_scale_ > 0.0 ? std::abs(a.residual) / energy_scale_ : 0.0;

@@ -43,6 +43,7 @@ struct EnergyAudit {
   double external = 0.0, kinetic = 0.0, elastic = 0.0, joint_elastic = 0.0;
   double fracture = 0.0, damping = 0.0, residual = 0.0, relative = 0.0;
   double removed = 0.0;  // kinetic + strain + joint elastic energy of removed fragments [J]
+  double contact = 0.0;  // work against contact forces (stored + friction) [J]
   int32_t broken_joints = 0, softening_joints = 0;
 };
 
@@ -58,8 +59,11 @@ public:
   // Switches the fracture-to-crater chain on (docs/fdem.md, Crater): the load named
   // water_load moves onto the wetted surface, fragments are refreshed and removed every
   // fs.removal_interval steps. Call before the first step.
+  // contact: also contact between tets with free faces (fdem.contact.enabled).
   void enable_fracture(const FractureSettings& fs, const CraterSettings& cs,
-                       const std::string& water_load = "jet");
+                       const std::string& water_load = "jet", bool contact = false);
+  // Sets the velocities [3N] [m/s] (initial conditions of impact tests); before the first step.
+  void set_velocities(const std::vector<double>& v);
   // Pre-cut cracks (initial flaws): every point of the listed joints becomes Broken with no
   // energy dissipated (compression penalty only). The chain sees them at its next refresh.
   void precut_joints(const std::vector<int32_t>& joints);

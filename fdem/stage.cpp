@@ -4,6 +4,7 @@
 #include <gmsh.h>
 #include <vtkVersion.h>
 
+#include <cmath>
 #include <memory>
 
 #include "common/error.hpp"
@@ -38,7 +39,7 @@ common::Manifest make_manifest(const common::StageContext& ctx, const FdemSettin
 
 void run_stage(const common::StageContext& ctx) {
   if (!ctx.config) throw common::InternalError("fdem stage: no configuration");
-  const FdemSettings s = parse_fdem_settings(ctx.config->root().map("fdem"));
+  FdemSettings s = parse_fdem_settings(ctx.config->root().map("fdem"));
   const std::filesystem::path out = ctx.stage_dir("fdem");
   const std::filesystem::path table = ctx.stage_dir("coupling") / "boundary_table.h5";
   std::unique_ptr<coupling::JetLoad> jet;
@@ -53,6 +54,11 @@ void run_stage(const common::StageContext& ctx) {
   }
   PressureField field;
   if (jet) {
+    // Crater path: the jet axis at t = 0 and its direction over the run (x for a fixed jet).
+    const auto a0 = jet->axis(0.0), a1 = jet->axis(s.end_time);
+    s.crater.path_origin = {a0[0], a0[1], 0.0};
+    if (std::hypot(a1[0] - a0[0], a1[1] - a0[1]) > 0.0)
+      s.crater.path_direction = {a1[0] - a0[0], a1[1] - a0[1], 0.0};
     const coupling::JetLoad* jl = jet.get();
     field = [jl](const double* xyz, std::size_t n, double t, double* p) {
       jl->pressure_batch(xyz, n, t, p);

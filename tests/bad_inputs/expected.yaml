@@ -6,71 +6,80 @@
 # the full expectation and skips (printing the note) while it fails; `crashes: true` skips
 # without running the input.
 
-# ---- case YAML: pipelines::load_case (and `jetgroove check`, exit status 1)
+# ---- case YAML: pipelines::load_case (and `jetgroove check`, exit status 1); each file is
+# cases/demo/case.yaml with one defect
 case/case_missing_description.yaml:
-  {reader: case, error: ConfigError, at: "2:3", expect: ["case.description: missing required key"]}
+  {reader: case, error: ConfigError, at: "3:3", expect: ['case.description: missing required key']}
 case/cfd_bool_not_bool.yaml:
-  {reader: case, error: ConfigError, at: "13:24", expect: ['cfd.require_convergence: expected true or false, got "maybe"']}
+  {reader: case, error: ConfigError, at: "19:24", expect: ['cfd.require_convergence: expected true or false, got "maybe"']}
 case/cfd_import_without_file.yaml:
-  {reader: case, error: ConfigError, at: "12:11", expect: ["cfd.source: source: import needs cfd.import_file"]}
+  {reader: case, error: ConfigError, at: "16:11", expect: ['cfd.source: source: import needs cfd.import_file']}
 case/cfd_iterations_not_integer.yaml:
-  {reader: case, error: ConfigError, at: "13:15", expect: ['cfd.iterations: expected an integer >= 1, got "3000.5"']}
+  {reader: case, error: ConfigError, at: "19:15", expect: ['cfd.iterations: expected an integer >= 1, got "3000.5"']}
 case/cfd_radial_growth_out_of_range.yaml:
-  {reader: case, error: ConfigError, at: "13:40", expect: ['cfd.mesh.radial_growth: expected a number in [1, 1.5], got "2.0"']}
+  {reader: case, error: ConfigError, at: "18:40", expect: ['cfd.mesh.radial_growth: expected a number in [1, 1.5], got "2.0"']}
 case/cfd_relaxation_zero.yaml:
-  {reader: case, error: ConfigError, at: "13:19", expect: ['cfd.relaxation.p: expected a number in (0, 1], got "0"']}
+  {reader: case, error: ConfigError, at: "19:19", expect: ['cfd.relaxation.p: expected a number in (0, 1], got "0"']}
 case/cfd_standoffs_decreasing.yaml:
-  {reader: case, error: ConfigError, at: "12:14", expect: ["cfd.standoffs: standoffs must be strictly increasing: 0.003 m follows 0.006 m"]}
+  {reader: case, error: ConfigError, at: "17:14", expect: ['cfd.standoffs: standoffs must be strictly increasing: 0.003 m follows 0.006 m']}
 case/cfd_unknown_turbulence_model.yaml:
-  {reader: case, error: ConfigError, at: "13:21", expect: ['cfd.turbulence_model: unknown value "kEpsilon" (expected one of: kOmegaSST, realizableKE)']}
+  {reader: case, error: ConfigError, at: "19:21", expect: ['cfd.turbulence_model: unknown value "kEpsilon"']}
 case/coupling_line_without_speed.yaml:
-  {reader: case, error: ConfigError, at: "16:16", expect: ["coupling.path.kind: path kind line needs the key 'speed'"]}
+  {reader: case, error: ConfigError, at: "23:16", expect: ['coupling.path.kind: path kind line needs the key ''speed''']}
 case/coupling_missing_path.yaml:
-  {reader: case, error: ConfigError, at: "14:3", expect: ["coupling.path: missing required key"]}
+  {reader: case, error: ConfigError, at: "21:3", expect: ['coupling.path: missing required key']}
 case/coupling_negative_ramp.yaml:
-  {reader: case, error: ConfigError, at: "16:16", expect: ['coupling.time.ramp: expected a non-negative number [s], got "-1 ms"']}
+  {reader: case, error: ConfigError, at: "23:16", expect: ['coupling.time.ramp: expected a non-negative number [s], got "-1 ms"']}
 case/coupling_start_wrong_length.yaml:
-  {reader: case, error: ConfigError, at: "16:30", expect: ["coupling.path.start: expected a list of exactly 2 values, got 1"]}
+  {reader: case, error: ConfigError, at: "23:30", expect: ['coupling.path.start: expected a list of exactly 2 values, got 1']}
 case/coupling_unknown_shape.yaml:
-  {reader: case, error: ConfigError, at: "15:10", expect: ['coupling.shape: unknown value "lorentzian"']}
+  {reader: case, error: ConfigError, at: "22:10", expect: ['coupling.shape: unknown value "lorentzian"']}
 case/coupling_unknown_unit.yaml:
-  {reader: case, error: ConfigError, at: "14:13", expect: ['coupling.standoff: unknown unit "furlongs"']}
+  {reader: case, error: ConfigError, at: "21:13", expect: ['coupling.standoff: unknown unit "furlongs"']}
+case/fdem_confinement_wrong_length.yaml:
+  {reader: case, error: ConfigError, at: "50:18", expect: ['fdem.loads.confinement: expected a list of exactly 3 values, got 2']}
+case/fdem_missing_end_time.yaml:
+  {reader: case, error: ConfigError, at: "43:9", expect: ['fdem.time.end_time: missing required key']}
+case/fdem_poisson_out_of_range.yaml:
+  {reader: case, error: ConfigError, at: "36:20", expect: ['fdem.material.poisson_ratio: expected a number in (-1, 0.5), got "0.6"']}
+case/fdem_unknown_face.yaml:
+  {reader: case, error: ConfigError, at: "49:16", expect: ['fdem.loads.constraints[0].faces: unknown value "bottom"']}
 case/fluid_density_is_list.yaml:
-  {reader: case, error: ConfigError, at: "9:12", expect: ["fluid.density: expected a positive number [kg/m3], got a list"]}
+  {reader: case, error: ConfigError, at: "12:12", expect: ['fluid.density: expected a positive number [kg/m3], got a list']}
 case/tab_indentation.yaml:
-  {reader: case, error: ConfigError, at: "10:1", expect: ["malformed YAML: illegal tab"]}
+  {reader: case, error: ConfigError, at: "13:1", expect: ['(yaml syntax): malformed YAML: illegal tab when looking for indentation']}
 
 # ---- material library: fdem::load_material_library
 material/cohesion_below_tensile.yaml:
-  {reader: material, error: ConfigError, at: "", expect: ["minerals[0].joint", "cohesion"]}
+  {reader: material, error: ConfigError, at: "10:17", expect: ["minerals[0].joint.cohesion: cohesion 10000000 Pa must exceed tensile_strength x tan_phi"]}
 material/composition_unknown_mineral.yaml:
-  {reader: material, error: ConfigError, at: "", expect: ["composition[2].mineral", 'unknown mineral "hornblende"']}
+  {reader: material, error: ConfigError, at: "113:14", expect: ["composition[2].mineral", 'unknown mineral "hornblende"']}
 material/duplicate_pair.yaml:
-  {reader: material, error: ConfigError, at: "", expect: ["pairs[2]", "pair [feldspar, quartz] is given twice"]}
+  {reader: material, error: ConfigError, at: "79:15", expect: ["pairs[2]", "pair [feldspar, quartz] is given twice"]}
 material/fractions_not_one.yaml:
-  {reader: material, error: ConfigError, at: "", expect: ["composition", "volume fractions must sum to 1, they sum to 0.95"]}
+  {reader: material, error: ConfigError, at: "103:3", expect: ["composition", "volume fractions must sum to 1, they sum to 0.95"]}
 material/grain_sizes_out_of_order.yaml:
-  {reader: material, error: ConfigError, at: "", expect: ["composition[0].mean_size", "expected min_size < mean_size < max_size"]}
+  {reader: material, error: ConfigError, at: "105:16", expect: ["composition[0].mean_size", "expected min_size < mean_size < max_size"]}
 material/microcrack_stronger.yaml:
-  {reader: material, error: ConfigError, at: "", expect: ["minerals[0].microcrack", "cohesion"]}
+  {reader: material, error: ConfigError, at: "16:17", expect: ["minerals[0].microcrack.cohesion: a microcrack (flaw) row must not be stronger than its parent row"]}
 material/missing_macro.yaml:
-  {reader: material, error: ConfigError, at: "", expect: ["macro: missing required key"]}
+  {reader: material, error: ConfigError, at: "1:1", expect: ["macro: missing required key"]}
 material/missing_pair_row.yaml:
-  {reader: material, error: ConfigError, at: "", expect: ["pairs", "missing grain-boundary row for the pair [feldspar, biotite]"]}
+  {reader: material, error: ConfigError, at: "53:3", expect: ["pairs", "missing grain-boundary row for the pair [feldspar, biotite]"]}
 material/negative_density.yaml:
-  {reader: material, error: ConfigError, at: "", expect: ["minerals[0].density", '-2650 kg/m3']}
+  {reader: material, error: ConfigError, at: "5:14", expect: ['minerals[0].density: expected a positive number [kg/m3], got "-2650 kg/m3"']}
 material/poisson_ratio_half.yaml:
-  {reader: material, error: ConfigError, at: "", expect: ["minerals[0].poisson_ratio", "0.5"]}
+  {reader: material, error: ConfigError, at: "7:20", expect: ['minerals[0].poisson_ratio: expected a number in [0, 0.5), got "0.5"']}
 material/unknown_pair_mineral.yaml:
-  {reader: material, error: ConfigError, at: "", expect: ["pairs[1]", "mica"]}
+  {reader: material, error: ConfigError, at: "66:15", expect: ['pairs[1].minerals: unknown mineral "mica"']}
 material/youngs_modulus_wrong_unit.yaml:
-  {reader: material, error: ConfigError, at: "", expect: ["minerals[0].youngs_modulus", 'unit "kg/m3" is not a unit of [Pa]']}
+  {reader: material, error: ConfigError, at: "6:21", expect: ["minerals[0].youngs_modulus", 'unit "kg/m3" is not a unit of [Pa]']}
 
 # ---- profile CSV: cfd::import_profiles (read_profile_csv, then validate_profiles)
 profile_csv/bad_standoff_comment.csv:
   {reader: profile_import, error: IoError, at: "1", expect: ["standoff comment", "furlongs"]}
 profile_csv/column_twice.csv:
-  {reader: profile_import, error: IoError, at: "1:1", expect: ["column 'r' appears twice"]}
+  {reader: profile_import, error: IoError, at: "1:20", expect: ["column 'r' appears twice"]}
 profile_csv/empty_file.csv:
   {reader: profile_import, error: IoError, at: "", expect: ["empty file: expected a header such as 'standoff [m],r [m],p [Pa]'"]}
 profile_csv/header_only.csv:
@@ -100,7 +109,7 @@ profile_csv/unknown_column.csv:
 profile_csv/whitespace_separated.csv:
   {reader: profile_import, error: IoError, at: "1:1", expect: ["unknown column 'profile data'"]}
 profile_csv/wrong_unit.csv:
-  {reader: profile_import, error: IoError, at: "1:21", expect: ["column 'p': unit 'mm' is not a unit of Pa"]}
+  {reader: profile_import, error: IoError, at: "1:20", expect: ["column 'p': unit 'mm' is not a unit of Pa"]}
 
 # ---- OpenFOAM raw surface: cfd::import_profiles (read_profile_raw)
 profile_raw/count_mismatch.raw:
@@ -192,31 +201,80 @@ boundary_table/unknown_path_kind.h5:
 boundary_table/unknown_ramp_shape.h5:
   {reader: boundary_table, error: IoError, at: "/time", expect: ["ramp_shape \"cubic\" unknown"]}
 
-# ---- gmsh .msh: fdem::read_msh
+# ---- gmsh .msh: fdem::read_msh (gmsh gives a line number only for syntax errors; for the
+# "Error loading" cases gmsh 4.8 itself says no more)
 mesh/empty_file.msh:
-  {reader: mesh, error: IoError, at: "", expect: ["no 4-node tetrahedra"]}
-mesh/garbage.msh:
-  {reader: mesh, error: IoError, at: "", expect: ["gmsh cannot read it"]}
-mesh/missing_end_elements.msh:
-  {reader: mesh, error: IoError, at: "", expect: ["gmsh cannot read it"]}
-mesh/missing_node.msh:
-  {reader: mesh, error: IoError, at: "", expect: ["gmsh cannot read it"]}
-mesh/non_numeric_coordinate.msh:
-  {reader: mesh, error: IoError, at: "", expect: ["gmsh cannot read it"]}
+  {reader: mesh, error: IoError, at: "", expect: ["no 4-node tetrahedra (gmsh type 4) found"]}
 mesh/triangles_only.msh:
   {reader: mesh, error: IoError, at: "", expect: ["no 4-node tetrahedra (gmsh type 4) found"]}
-mesh/truncated_nodes.msh:
-  {reader: mesh, error: IoError, at: "", expect: ["gmsh cannot read it"]}
+mesh/garbage.msh:
+  reader: mesh
+  error: IoError
+  at: ""
+  expect: ["gmsh cannot read it: ", "line 1: syntax error"]
+  known_defect: >-
+    fdem/mesh.cpp read_msh: gmsh 4.8 throws std::string, which the catch (...) branch turns into
+    "<file>: gmsh cannot read it" and drops gmsh's own reason (gmsh::logger::getLastError() has
+    it); reported to the fdem owner
+mesh/missing_node.msh:
+  reader: mesh
+  error: IoError
+  at: ""
+  expect: ["gmsh cannot read it: ", "Wrong node index 99"]
+  known_defect: >-
+    fdem/mesh.cpp read_msh: gmsh 4.8 throws std::string, which the catch (...) branch turns into
+    "<file>: gmsh cannot read it" and drops gmsh's own reason (gmsh::logger::getLastError() has
+    it); reported to the fdem owner
 mesh/unsupported_version.msh:
-  {reader: mesh, error: IoError, at: "", expect: ["gmsh cannot read it"]}
+  reader: mesh
+  error: IoError
+  at: ""
+  expect: ["gmsh cannot read it: ", "Unknown MSH file version 9.9"]
+  known_defect: >-
+    fdem/mesh.cpp read_msh: gmsh 4.8 throws std::string, which the catch (...) branch turns into
+    "<file>: gmsh cannot read it" and drops gmsh's own reason (gmsh::logger::getLastError() has
+    it); reported to the fdem owner
+mesh/truncated_nodes.msh:
+  reader: mesh
+  error: IoError
+  at: ""
+  expect: ["gmsh cannot read it: ", "Error loading"]
+  known_defect: >-
+    fdem/mesh.cpp read_msh: gmsh 4.8 throws std::string, which the catch (...) branch turns into
+    "<file>: gmsh cannot read it" and drops gmsh's own reason (gmsh::logger::getLastError() has
+    it); reported to the fdem owner
+mesh/truncated_elements.msh:
+  reader: mesh
+  error: IoError
+  at: ""
+  expect: ["gmsh cannot read it: ", "Error loading"]
+  known_defect: >-
+    fdem/mesh.cpp read_msh: gmsh 4.8 throws std::string, which the catch (...) branch turns into
+    "<file>: gmsh cannot read it" and drops gmsh's own reason (gmsh::logger::getLastError() has
+    it); reported to the fdem owner
+mesh/non_numeric_coordinate.msh:
+  reader: mesh
+  error: IoError
+  at: ""
+  expect: ["gmsh cannot read it: ", "Error loading"]
+  known_defect: >-
+    fdem/mesh.cpp read_msh: gmsh 4.8 throws std::string, which the catch (...) branch turns into
+    "<file>: gmsh cannot read it" and drops gmsh's own reason (gmsh::logger::getLastError() has
+    it); reported to the fdem owner
+
+# ---- found by fuzzing
 boundary_table/corrupt_path_group.h5:
   # Found by boundary_table_fuzz (tests/fuzz/regressions/boundary_table_fuzz/): a corrupted
-  # object header of /path (libhdf5 asks malloc for 2^61 bytes and fails cleanly).
+  # object header of /path.
+  {reader: boundary_table, error: IoError, at: "/path", expect: ["cannot be opened"]}
+boundary_table/grid_r_extent_overflow.h5:
+  # Found by boundary_table_fuzz: the dataspace of /grid/r claims 7.9e18 elements.
   reader: boundary_table
   error: IoError
-  at: "/path"
-  expect: ["malformed boundary table"]
+  at: "/grid/r"
+  expect: ["dataset"]
   known_defect: >-
-    coupling/table/boundary_table_reader.cpp read_boundary_table: an H5::Exception from a corrupted
-    object is reported as "<file>: malformed boundary table: H5Gopen2 failed" without the object
-    (/path) being opened; reported to the coupling owner
+    common/h5.cpp read_any<T> (h5::read_doubles): allocates std::vector<T>(n) from the dataspace
+    extent without checking it against the stored size, so a corrupt extent throws
+    std::length_error (or std::bad_alloc) instead of IoError naming the dataset; reported to
+    the common owner

@@ -6,6 +6,7 @@
 #include <omp.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include "fdem/crater.hpp"
@@ -20,15 +21,16 @@ constexpr double kH = 1e-3;     // cell size [m]
 constexpr double kRho = 2630;   // [kg/m3]
 constexpr double kPb = 20e6;    // [Pa]
 
-// n^3 cells of size kH, fully jointed Macro-like granite, base fixed; "water" on zmax (or on
-// every boundary face) with the given field (empty: uniform kPb).
+// n^3 cells of size kH, fully jointed granite-like rock with joints too strong to break
+// here (1 GPa tension), so only the pre-cut cracks open and the geometry stays exact; base
+// fixed; "water" on zmax (or on every boundary face) with the given field (empty: uniform kPb).
 Model block(int n, bool water_everywhere, const PressureField& field = {}) {
   TetMesh mesh = testing::structured_box(n, n, n, n * kH, n * kH, n * kH);
   Model m;
   m.topo = build_topology(mesh, {});
   m.laws = {make_tet_law(kRho, 67.3e9, 0.27)};
   m.damping_ratio = {0.0};
-  m.joint_props = {{8.9e6, 22.9e6, 1.08, 0.1, 1.0, 673e9, 673e9}};
+  m.joint_props = {{1e9, 3e9, 1.08, 100.0, 1000.0, 673e9, 673e9}};
   PressureLoad w;
   w.name = "water";
   w.pressure = kPb;
@@ -112,7 +114,15 @@ TEST(CraterPressure, ClosedFullyWettedCavityHasNoNetForce) {
   std::vector<int32_t> all(sim.model().topo.joint_count());
   for (size_t j = 0; j < all.size(); ++j) all[j] = static_cast<int32_t>(j);
   sim.precut_joints(all);
-  sim.enable_fracture(settings(RemovalPolicy::Exposed, 5), CraterSettings{}, "water");
+  // Nothing is attached to a fixed body here, so every tet is a detached fragment: the free
+  // policy with a far limit keeps them all.
+  FractureSettings fs = settings(RemovalPolicy::Free, 5);
+  fs.removal.max_displacement = 1.0;
+  for (int k = 0; k < 3; ++k) {
+    fs.removal.region_min[k] = -1.0;
+    fs.removal.region_max[k] = 1.0;
+  }
+  sim.enable_fracture(fs, CraterSettings{}, "water");
   sim.run(20 * sim.dt());  // deforms the mesh a little under the pressure
   const Crater& c = *sim.crater();
   const SurfaceFaces& f = c.wetted().faces();
@@ -136,6 +146,8 @@ TEST(CraterPressure, ClosedFullyWettedCavityHasNoNetForce) {
     for (int k = 0; k < 3; ++k) total[k] += net[3 * t + k];
     worst = std::max(worst, std::hypot(net[3 * t], net[3 * t + 1], net[3 * t + 2]) / (kPb * area[t]));
   }
+  std::printf("closed cavity: worst per-tet |net| / (p A) %.3e, whole block %.3e\n", worst,
+              std::hypot(total[0], total[1], total[2]) / (kPb * area_sum));
   EXPECT_LT(worst, 1e-9);
   EXPECT_LT(std::hypot(total[0], total[1], total[2]) / (kPb * area_sum), 1e-9);
   // And the pressure is really there: a face carries p times its area.
@@ -238,6 +250,9 @@ TEST(CraterRemoval, PreCutSurfaceCubeRemovedByIsolatedAndExposedWithItsExactGeom
     EXPECT_NEAR(cm.width, kH, 1e-12 * kH);
     EXPECT_NEAR(cm.removed_volume, kH * kH * kH, 1e-12 * kH * kH * kH);
     EXPECT_NEAR(cm.removed_mass, kRho * kH * kH * kH, 1e-12 * kRho * kH * kH * kH);
+    std::printf("%s: removed %.6e m3, depth %.6e m, energy %.3e J, max audit residual %.3e\n",
+                std::string(removal_policy_name(p)).c_str(), cm.removed_volume, cm.max_depth,
+                r.removed_energy, r.max_relative);
     EXPECT_GE(r.removed_energy, 0.0);
     EXPECT_LT(r.max_relative, 0.02);  // the audit tolerance, removed energy included
     // The flooded void wets the faces the cube uncovered: its 4 sides and floor, 2 triangles

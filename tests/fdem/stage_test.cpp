@@ -71,8 +71,9 @@ TEST(FdemSettings, RejectsInconsistentJointStrengthAtItsLine) {
   EXPECT_THROW(common::Config::parse(typo, "case.yaml", root()), common::ConfigError);
 }
 
-TEST(FdemStage, RunsACaseAndWritesItsOutputs) {
-  const auto dir = std::filesystem::temp_directory_path() / "jetgroove_fdem_stage_test";
+// Runs the stage on case text in a fresh run folder; returns the folder.
+std::filesystem::path run_case(const std::string& text, const char* name) {
+  const auto dir = std::filesystem::temp_directory_path() / name;
   std::filesystem::remove_all(dir);
   coupling::BoundaryTable t;
   t.r = {0.0, 1e-3, 2e-3};
@@ -83,22 +84,78 @@ TEST(FdemStage, RunsACaseAndWritesItsOutputs) {
   t.nozzle_diameter = 1e-3;
   t.fit.shape = "synthetic";
   coupling::write_boundary_table(dir / "coupling" / "boundary_table.h5", t);
-  const auto cfg = common::Config::parse(kCase, "case.yaml", root());
+  const auto cfg = common::Config::parse(text, "case.yaml", root());
   common::StageContext ctx;
   ctx.case_name = "test";
   ctx.run_dir = dir;
   ctx.config = &cfg;
   run_stage(ctx);
+  return dir;
+}
+
+// crater.yaml is a flat map of metric -> number (the report and sweeps read it so).
+void expect_flat_crater_yaml(const std::filesystem::path& file) {
+  const std::string text = common::read_file(file);
+  int keys = 0;
+  for (size_t pos = 0; pos < text.size();) {
+    const size_t end = text.find('\n', pos);
+    const std::string line = text.substr(pos, end - pos);
+    pos = end == std::string::npos ? text.size() : end + 1;
+    if (line.empty() || line[0] == '#') continue;
+    const size_t colon = line.find(": ");
+    ASSERT_NE(colon, std::string::npos) << line;
+    size_t used = 0;
+    std::stod(line.substr(colon + 2), &used);
+    EXPECT_EQ(colon + 2 + used, line.size()) << line;
+    ++keys;
+  }
+  EXPECT_TRUE(text.find("\nmax_depth_m: ") != std::string::npos && text.find("\nend_time_s: ") != std::string::npos &&
+              text.find("\nfragment_count: ") != std::string::npos &&
+              text.find("\nbroken_tensile: ") != std::string::npos)
+      << text;
+  EXPECT_GT(keys, 15);
+}
+
+TEST(FdemStage, RunsACaseAndWritesItsOutputs) {
+  const auto dir = run_case(kCase, "jetgroove_fdem_stage_test");
   const auto out = dir / "fdem";
   for (const char* f : {"manifest.yaml", "energy.csv", "fdem.pvd", "fdem_00000.vtu",
-                        "fdem_joints.pvd", "fdem_joints_00001.vtu"})
+                        "fdem_joints.pvd", "fdem_joints_00001.vtu", "crater.yaml"})
     EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+  expect_flat_crater_yaml(out / "crater.yaml");
   const auto man = common::Manifest::read(out);
   ASSERT_TRUE(man.has_value());
   EXPECT_EQ(man->input_hashes.at("boundary_table.h5"),
             common::sha256_file(dir / "coupling" / "boundary_table.h5"));
   EXPECT_NE(man->notes.at("time_step").find("limited by"), std::string::npos);
   std::filesystem::remove_all(dir);
+}
+
+TEST(FdemStage, FractureBlockWritesCraterSeriesAndSurface) {
+  const std::string text = std::string(kCase) + "  fracture:\n    removal_policy: isolated\n";
+  const auto dir = run_case(text, "jetgroove_fdem_stage_fracture_test");
+  const auto out = dir / "fdem";
+  for (const char* f : {"crater.csv", "crater.yaml", "crater_profile.csv", "crater_surface.vtp"})
+    EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+  expect_flat_crater_yaml(out / "crater.yaml");
+  const std::string csv = common::read_file(out / "crater.csv");
+  EXPECT_EQ(csv.rfind("time_s,max_depth_m,width_m,removed_volume_m3,removed_mass_kg", 0), 0u) << csv;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(FdemSettings, FractureNeedsTheJetAndANamedPolicy) {
+  const std::string bad = std::string(kCase) + "  fracture:\n    removal_policy: loose\n";
+  EXPECT_THROW(parse_fdem_settings(common::Config::parse(bad, "case.yaml", root()).root().map("fdem")),
+               common::ConfigError);
+  std::string nojet = std::string(kCase) + "  fracture:\n    removal_policy: exposed\n";
+  nojet.replace(nojet.find("jet: true"), 9, "jet: false");
+  EXPECT_THROW(parse_fdem_settings(common::Config::parse(nojet, "case.yaml", root()).root().map("fdem")),
+               common::ConfigError);
+  const std::string ok = std::string(kCase) + "  fracture:\n    removal_policy: exposed\n";
+  const FdemSettings s = parse_fdem_settings(common::Config::parse(ok, "case.yaml", root()).root().map("fdem"));
+  EXPECT_TRUE(s.fracture_enabled);
+  EXPECT_EQ(s.fracture.removal.policy, RemovalPolicy::Exposed);
+  EXPECT_EQ(s.fracture.removal_interval, 100);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <iostream>
 #include <map>
 #include <set>
 #include <string>
@@ -46,6 +47,9 @@ struct Entry {
   std::string known_defect;         // non-empty: reader defect reported to its owner (skip)
   bool crashes = false;             // the known defect is a crash: do not even run it
 };
+
+// gtest prints parameters in failure lines; the file name says which entry.
+void PrintTo(const Entry& e, std::ostream* os) { *os << e.file; }
 
 std::vector<Entry> load_manifest() {
   std::vector<Entry> out;
@@ -144,6 +148,7 @@ TEST_P(BadInput, ReaderThrowsTheExpectedLocatedError) {
   for (const auto& f : fs::directory_iterator(out_dir)) left.push_back(f.path().filename().string());
   fs::remove_all(out_dir);
   const std::string bad = mismatch(e, o);
+  std::cout << "  " << e.file << " -> " << o.kind << ": " << o.message << "\n";  // the catalogue's messages, for review
   if (!e.known_defect.empty()) {
     // Still compared against the full expectation: once the reader is fixed this fails and the
     // known_defect note must go.
