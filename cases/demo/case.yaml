@@ -21,6 +21,7 @@ coupling:
   standoff: 3 mm
   shape: quadratic_force
   path: {kind: fixed}
+  time: {ramp: 5 us}   # demo: a fast rise so that 30 us of jetting shows cracking (physical ~0.1 ms)
 
 fdem:
   mesh:
@@ -41,7 +42,7 @@ fdem:
     g_ic: 0.1 N/m
     g_iic: 1 N/m
   time:
-    end_time: 20 us
+    end_time: 30 us
   equilibrium:
     max_time: 50 us
   loads:
