@@ -170,7 +170,7 @@ RunResult run_model(const FdemSettings& s, Model model, const std::filesystem::p
   const double w0 = omp_get_wtime();
   const CraterSettings crater_settings = resolve_crater(s.crater, model.topo);
   Simulation sim(std::move(model), s.solver);
-  if (s.fracture_enabled) sim.enable_fracture(s.fracture, crater_settings, "jet");
+  if (s.fracture_enabled) sim.enable_fracture(s.fracture, crater_settings, "jet", s.contact);
   RunResult r;
   r.time_step = sim.time_step();
   r.equilibrium_steps = sim.equilibrate(s.equilibrium);

@@ -195,7 +195,10 @@ KeySpec fdem_schema() {
   return KeySpec::map("fdem", "FDEM solid stage (docs/fdem.md)",
                       {mesh_schema(), material_schema(), joints_schema(), time_schema(),
                        equilibrium_schema(), loads_schema(), output_schema(),
-                       fracture_schema().optional()});
+                       fracture_schema().optional(),
+                       KeySpec::map("contact", "contact between tets with free faces (penalties and friction from fdem.fracture)",
+                                    {KeySpec::boolean("enabled", "switch contact on (needs fdem.fracture)").def("false")})
+                           .def("{}")});
 }
 
 FdemSettings parse_fdem_settings(const common::ConfigView& v) {
@@ -228,6 +231,9 @@ FdemSettings parse_fdem_settings(const common::ConfigView& v) {
                                  "(the boundary table's frame)");
   const auto o = v.map("output");
   s.output = {o.number("vtu_interval"), o.string("prefix"), o.number("crater_interval")};
+  s.contact = v.map("contact").boolean("enabled");
+  if (s.contact && !v.has("fracture"))
+    v.map("contact").fail("enabled", "contact needs the fdem.fracture block (penalties, friction)");
   if (v.has("fracture")) {
     s.fracture_enabled = true;
     s.fracture = parse_fracture_settings(v.map("fracture"));

@@ -88,6 +88,7 @@ struct FdemSettings {
   // Fracture-to-crater chain (`fdem.fracture`, docs/fdem.md "Crater"); off when absent.
   bool fracture_enabled = false;
   FractureSettings fracture;
+  bool contact = false;  // fdem.contact.enabled: contact between tets with free faces
   // Jet path and profile for the crater metrics: the stage sets the path from the boundary
   // table's jet axis; surface_z and an empty profile range are taken from the mesh.
   CraterSettings crater;

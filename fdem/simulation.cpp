@@ -53,12 +53,26 @@ Simulation::Simulation(Model model, SolverSettings settings)
 void Simulation::set_velocities(const std::vector<double>& v) {
   if (v.size() != v_.size()) throw common::InternalError("Simulation::set_velocities: expected 3N values");
   v_ = v;
+  initial_energy_ = kinetic_energy(m_.mass.data(), v_.data(), m_.topo.n_nodes, scratch_);
 }
 
 void Simulation::enable_fracture(const FractureSettings& fs, const CraterSettings& cs,
                                  const std::string& water_load, bool contact) {
   if (step_ != 0) throw common::InternalError("Simulation::enable_fracture after the first step");
   crater_ = std::make_unique<Crater>(m_, fs, cs, water_load, contact);
+  if (contact) {
+    // Contact stiffness per area is ~9.8 p_c / h for regular tets (docs/fdem.md, Contact
+    // interaction): the joint-penalty term of the step with p -> 9.8 p_c.
+    double young = 0.0, dt_c = std::numeric_limits<double>::infinity();
+    for (const auto& l : m_.laws) young = std::max(young, l.young);
+    const double pc = 9.8 * fs.normal_penalty_factor * young;
+    for (int32_t t = 0; t < m_.topo.tet_count(); ++t)
+      dt_c = std::min(dt_c, 0.1 * m_.geom.h[t] * std::sqrt(m_.laws[m_.tet_material[t]].rho / pc));
+    dt_c *= s_.safety_factor;
+    common::log_info("fdem") << "contact time step " << dt_c << " s"
+                             << (dt_c < dt_.dt ? " limits the step" : " does not limit the step");
+    dt_.dt = std::min(dt_.dt, dt_c);
+  }
   // The water load left m_.loads: its face slots must not keep stale forces.
   std::fill(f_face_.begin(), f_face_.end(), 0.0);
 }
@@ -194,7 +208,7 @@ EnergyAudit Simulation::make_audit(double ke_minus) {
   const int64_t nn = m_.topo.n_nodes;
   const double ke_plus = kinetic_energy(m_.mass.data(), v_.data(), m_.topo.n_nodes, scratch_);
   a.kinetic = 0.5 * (ke_minus + ke_plus);
-  a.external = sum_fixed_order(w_ext_.data(), nn, scratch_) -
+  a.external = initial_energy_ + sum_fixed_order(w_ext_.data(), nn, scratch_) -
                0.5 * sum_fixed_order(dw_ext_.data(), nn, scratch_);
   const double mdamp = sum_fixed_order(w_damp_.data(), nn, scratch_) -
                        0.5 * sum_fixed_order(dw_damp_.data(), nn, scratch_);

@@ -63,6 +63,7 @@ public:
   void enable_fracture(const FractureSettings& fs, const CraterSettings& cs,
                        const std::string& water_load = "jet", bool contact = false);
   // Sets the velocities [3N] [m/s] (initial conditions of impact tests); before the first step.
+  // Their kinetic energy enters the audit's external term as the initial energy.
   void set_velocities(const std::vector<double>& v);
   // Pre-cut cracks (initial flaws): every point of the listed joints becomes Broken with no
   // energy dissipated (compression penalty only). The chain sees them at its next refresh.
@@ -129,6 +130,7 @@ private:
   std::vector<double> diss_, e_joint_;             // [J]
   std::vector<double> scratch_;
   double energy_scale_ = 0.0;
+  double initial_energy_ = 0.0;  // kinetic energy given by set_velocities [J]
   std::vector<EnergyAudit> audits_;
   KernelTimes times_;
   std::unique_ptr<Crater> crater_;

@@ -8,3 +8,4 @@ jetgroove_add_test(NAME fdem_crater_test SOURCES crater_test.cpp LIBS fdem LABEL
 # Acceptance 6 (Macro block under the committed benchmark table): reads the golden table.
 jetgroove_add_test(NAME fdem_crater_block_test SOURCES crater_block_test.cpp LIBS fdem LABELS fdem fracture)
 target_compile_definitions(fdem_crater_block_test PRIVATE JETGROOVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+jetgroove_add_test(NAME fdem_contact_test SOURCES contact_test.cpp LIBS fdem LABELS fdem fracture)

@@ -3,7 +3,8 @@
 // (tests/regression/benchmark_nozzle/golden/boundary_table.h5) with its ramp shortened so the
 // full jet acts within the test time; the block must develop a crater with removed fragments
 // while the energy audit, removed energy included, stays below 2 %. The crater time series is
-// printed (depth, width, volume). Longer runs: JETGROOVE_FDEM_CRATER_END=<s> (docs/fdem.md).
+// printed (depth, width, volume). Longer runs: JETGROOVE_FDEM_CRATER_END=<s>, finer:
+// JETGROOVE_FDEM_CRATER_H=<m>, with contact: JETGROOVE_FDEM_CRATER_CONTACT=1 (docs/fdem.md).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -46,6 +47,7 @@ FdemSettings macro_block() {
   s.fracture.removal.policy = RemovalPolicy::Isolated;
   s.fracture.removal_interval = 100;
   s.output.crater_interval = 0.5e-6;
+  s.contact = std::getenv("JETGROOVE_FDEM_CRATER_CONTACT") != nullptr;  // documented variant
   return s;
 }
 
