@@ -41,7 +41,14 @@ std::vector<T> read_any(const H5::Group& g, const std::string& name, std::vector
     std::vector<hsize_t> d(space.getSimpleExtentNdims());
     space.getSimpleExtentDims(d.data());
     hsize_t n = 1;
-    for (auto x : d) n *= x;
+    for (auto x : d) n = x != 0 && n > (hsize_t(1) << 40) / x ? hsize_t(-1) : n * x;
+    // A corrupt header can declare far more elements than the file holds: check before allocating.
+    const hsize_t stored = ds.getStorageSize();
+    const bool chunked_or_compact = ds.getCreatePlist().getLayout() != H5D_CONTIGUOUS;
+    if (n == hsize_t(-1) || (!chunked_or_compact && stored < n * sizeof(T)))
+      throw IoError(cat(where(g), "/", name, ": dataset declares ", n == hsize_t(-1) ? std::string("an impossible number of")
+                                                                                    : std::to_string(n),
+                        " values but the file stores ", stored, " bytes (corrupt or truncated file)"));
     std::vector<T> v(n);
     if (n) ds.read(v.data(), type);
     if (dims) *dims = d;

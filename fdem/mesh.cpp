@@ -162,6 +162,8 @@ TetMesh read_msh(const std::filesystem::path& file) {
     gmsh::open(file.string());
   } catch (const std::exception& e) {
     throw common::IoError(cat(file.string(), ": gmsh cannot read it: ", e.what()));
+  } catch (const std::string& why) {  // gmsh 4.8 throws its error message as a std::string
+    throw common::IoError(cat(file.string(), ": gmsh cannot read it: ", why));
   } catch (...) {
     throw common::IoError(cat(file.string(), ": gmsh cannot read it"));
   }

@@ -17,7 +17,7 @@ const std::vector<Stage>& stages() {
       {"coupling", "profile fits, standoff decay, time/path -> boundary_table.h5",
        {"nozzle", "fluid", "coupling"}, {"cfd/pressure_profiles.h5"}, {}, "boundary_table.h5", true, coupling::run_stage},
       {"fdem", "FDEM granite model under the jet -> crater metrics",
-       {"fdem"}, {"coupling/boundary_table.h5"}, {"fdem.mesh.file"}, "manifest.yaml", false, fdem::run_stage},
+       {"fdem"}, {"coupling/boundary_table.h5"}, {"fdem.mesh.file"}, "crater.yaml", false, fdem::run_stage},
       {"report", "report.md / report.html with plots",
        {"case"}, {"cfd/manifest.yaml", "coupling/manifest.yaml", "fdem/manifest.yaml"}, {}, "report.html", false,
        run_report},

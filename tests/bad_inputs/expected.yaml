@@ -212,55 +212,31 @@ mesh/garbage.msh:
   error: IoError
   at: ""
   expect: ["gmsh cannot read it: ", "line 1: syntax error"]
-  known_defect: >-
-    fdem/mesh.cpp read_msh: gmsh 4.8 throws std::string, which the catch (...) branch turns into
-    "<file>: gmsh cannot read it" and drops gmsh's own reason (gmsh::logger::getLastError() has
-    it); reported to the fdem owner
 mesh/missing_node.msh:
   reader: mesh
   error: IoError
   at: ""
   expect: ["gmsh cannot read it: ", "Wrong node index 99"]
-  known_defect: >-
-    fdem/mesh.cpp read_msh: gmsh 4.8 throws std::string, which the catch (...) branch turns into
-    "<file>: gmsh cannot read it" and drops gmsh's own reason (gmsh::logger::getLastError() has
-    it); reported to the fdem owner
 mesh/unsupported_version.msh:
   reader: mesh
   error: IoError
   at: ""
   expect: ["gmsh cannot read it: ", "Unknown MSH file version 9.9"]
-  known_defect: >-
-    fdem/mesh.cpp read_msh: gmsh 4.8 throws std::string, which the catch (...) branch turns into
-    "<file>: gmsh cannot read it" and drops gmsh's own reason (gmsh::logger::getLastError() has
-    it); reported to the fdem owner
 mesh/truncated_nodes.msh:
   reader: mesh
   error: IoError
   at: ""
   expect: ["gmsh cannot read it: ", "Error loading"]
-  known_defect: >-
-    fdem/mesh.cpp read_msh: gmsh 4.8 throws std::string, which the catch (...) branch turns into
-    "<file>: gmsh cannot read it" and drops gmsh's own reason (gmsh::logger::getLastError() has
-    it); reported to the fdem owner
 mesh/truncated_elements.msh:
   reader: mesh
   error: IoError
   at: ""
   expect: ["gmsh cannot read it: ", "Error loading"]
-  known_defect: >-
-    fdem/mesh.cpp read_msh: gmsh 4.8 throws std::string, which the catch (...) branch turns into
-    "<file>: gmsh cannot read it" and drops gmsh's own reason (gmsh::logger::getLastError() has
-    it); reported to the fdem owner
 mesh/non_numeric_coordinate.msh:
   reader: mesh
   error: IoError
   at: ""
   expect: ["gmsh cannot read it: ", "Error loading"]
-  known_defect: >-
-    fdem/mesh.cpp read_msh: gmsh 4.8 throws std::string, which the catch (...) branch turns into
-    "<file>: gmsh cannot read it" and drops gmsh's own reason (gmsh::logger::getLastError() has
-    it); reported to the fdem owner
 
 # ---- found by fuzzing
 boundary_table/corrupt_path_group.h5:
@@ -273,8 +249,3 @@ boundary_table/grid_r_extent_overflow.h5:
   error: IoError
   at: "/grid/r"
   expect: ["dataset"]
-  known_defect: >-
-    common/h5.cpp read_any<T> (h5::read_doubles): allocates std::vector<T>(n) from the dataspace
-    extent without checking it against the stored size, so a corrupt extent throws
-    std::length_error (or std::bad_alloc) instead of IoError naming the dataset; reported to
-    the common owner

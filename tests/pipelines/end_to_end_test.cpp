@@ -27,8 +27,14 @@ fs::path fresh_runs(const std::string& name) {
 
 void expect_stage_outputs(const fs::path& run) {
   for (const char* f : {"cfd/pressure_profiles.h5", "coupling/boundary_table.h5", "fdem/energy.csv",
-                        "fdem/fdem.pvd", "report/report.md", "report/report.html"})
+                        "fdem/fdem.pvd", "fdem/crater.yaml", "report/report.md", "report/report.html"})
     EXPECT_TRUE(fs::exists(run / f)) << f;
+  // The crater metrics are a flat map of numbers (what reports and sweeps read).
+  const YAML::Node crater = YAML::LoadFile((run / "fdem" / "crater.yaml").string());
+  ASSERT_TRUE(crater.IsMap());
+  for (const auto& kv : crater) EXPECT_NO_THROW(kv.second.as<double>()) << kv.first.as<std::string>();
+  for (const char* k : {"max_depth_m", "width_m", "removed_volume_m3", "broken_joints"})
+    EXPECT_TRUE(crater[k]) << k;
   for (const char* stage : {"cfd", "coupling", "fdem", "report"}) {
     const YAML::Node m = YAML::LoadFile((run / stage / "manifest.yaml").string());
     EXPECT_EQ(m["stage"].as<std::string>(), stage);

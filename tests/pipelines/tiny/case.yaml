@@ -48,3 +48,5 @@ fdem:
       - faces: zmin
     confinement: [20 MPa, 20 MPa, 20 MPa]
     jet: true
+  fracture:
+    removal_policy: isolated
