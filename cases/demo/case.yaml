@@ -31,6 +31,7 @@ fdem:
     refined: [-1.5 mm, -1.5 mm, -2 mm, 1.5 mm, 1.5 mm, 0]
     h_fine: 0.4 mm
     transition: 1 mm
+    fracturable: [-1.5 mm, -1.5 mm, -2 mm, 1.5 mm, 1.5 mm, 0]   # joints under the jet only
   material:            # homogeneous Macro granite (PHYSICS.md section 4)
     density: 2630 kg/m3
     youngs_modulus: 67.3 GPa
@@ -51,4 +52,4 @@ fdem:
     confinement: [20 MPa, 20 MPa, 20 MPa]
     jet: true
   fracture:
-    removal_policy: isolated
+    removal_policy: exposed

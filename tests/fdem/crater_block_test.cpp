@@ -15,34 +15,14 @@
 #include "coupling/table/boundary_table.hpp"
 #include "coupling/table/jet_load.hpp"
 #include "fdem/model_builder.hpp"
+#include "fdem_test_util.hpp"
 
 namespace jetgroove::fdem {
 namespace {
 
 FdemSettings macro_block() {
-  FdemSettings s;
-  s.mesh.source = MeshSource::Box;
-  s.mesh.box.domain = {{-3e-3, -3e-3, -3e-3}, {3e-3, 3e-3, 0}};
-  s.mesh.box.refined = {{-1.6e-3, -1.6e-3, -1.6e-3}, {1.6e-3, 1.6e-3, 0}};
-  const char* h_env = std::getenv("JETGROOVE_FDEM_CRATER_H");
-  s.mesh.box.h_fine = h_env ? std::atof(h_env) : 0.3e-3;
-  s.mesh.box.h_coarse = 1.0e-3;
-  s.mesh.box.transition = 1e-3;
-  s.mesh.has_fracturable_box = true;
-  s.mesh.fracturable = s.mesh.box.refined;
-  s.material = {2630.0, 67.3e9, 0.27, 0.1};  // Macro row of PHYSICS.md 4
-  s.joints = {8.9e6, 22.9e6, 1.08, 0.1, 1.0, 10.0, 10.0};
   const char* end_env = std::getenv("JETGROOVE_FDEM_CRATER_END");
-  s.end_time = end_env ? std::atof(end_env) : 4e-6;
-  s.solver.audit_interval = 100;
-  s.solver.audit_tolerance = 0.5;  // measured and asserted below instead of stopping the run
-  s.solver.parallel_min = 1 << 28;  // one thread (results do not depend on it)
-  s.equilibrium = {true, 0.0, 1e-6, 1e-4, 0.0};
-  s.loads.has_confinement = true;
-  s.loads.confinement = {20e6, 20e6, 20e6};
-  s.loads.gravity = {0, 0, -9.81};
-  s.loads.constraints = {{"zmin", "xyz"}};
-  s.loads.jet = true;
+  FdemSettings s = testing::macro_jet_block("JETGROOVE_FDEM_CRATER_H", end_env ? std::atof(end_env) : 4e-6);
   s.fracture_enabled = true;
   s.fracture.removal.policy = RemovalPolicy::Isolated;
   s.fracture.removal_interval = 100;

@@ -4,7 +4,10 @@
 #include <cmath>
 #include <vector>
 
+#include <cstdlib>
+
 #include "fdem/mesh.hpp"
+#include "fdem/settings.hpp"
 
 namespace jetgroove::fdem::testing {
 
@@ -38,6 +41,36 @@ inline TetMesh structured_box(int nx, int ny, int nz, double lx, double ly, doub
           m.tet_tag.push_back(0);
         }
   return m;
+}
+
+// Homogeneous Macro granite block (PHYSICS.md 4) under the benchmark confinement (PHYSICS.md 5)
+// with the jet on: 6 mm cube, fracturable refined zone 3.2 mm wide and 1.6 mm deep. h_fine
+// [m] is read from the environment variable `h_env` when set (refinement studies), one thread
+// (results do not depend on it, and a shared 2-core machine makes OpenMP barriers expensive).
+inline FdemSettings macro_jet_block(const char* h_env, double end_time) {
+  FdemSettings s;
+  s.mesh.source = MeshSource::Box;
+  s.mesh.box.domain = {{-3e-3, -3e-3, -3e-3}, {3e-3, 3e-3, 0}};
+  s.mesh.box.refined = {{-1.6e-3, -1.6e-3, -1.6e-3}, {1.6e-3, 1.6e-3, 0}};
+  const char* h = std::getenv(h_env);
+  s.mesh.box.h_fine = h ? std::atof(h) : 0.3e-3;
+  s.mesh.box.h_coarse = 1.0e-3;
+  s.mesh.box.transition = 1e-3;
+  s.mesh.has_fracturable_box = true;
+  s.mesh.fracturable = s.mesh.box.refined;
+  s.material = {2630.0, 67.3e9, 0.27, 0.1};
+  s.joints = {8.9e6, 22.9e6, 1.08, 0.1, 1.0, 10.0, 10.0};
+  s.end_time = end_time;
+  s.solver.audit_interval = 100;
+  s.solver.audit_tolerance = 0.5;  // measured and asserted by the tests instead of stopping
+  s.solver.parallel_min = 1 << 28;
+  s.equilibrium = {true, 0.0, 1e-6, 1e-4, 0.0};
+  s.loads.has_confinement = true;
+  s.loads.confinement = {20e6, 20e6, 20e6};
+  s.loads.gravity = {0, 0, -9.81};
+  s.loads.constraints = {{"zmin", "xyz"}};
+  s.loads.jet = true;
+  return s;
 }
 
 }  // namespace jetgroove::fdem::testing

@@ -12,6 +12,7 @@
 
 #include "coupling/table/jet_load.hpp"
 #include "fdem/model_builder.hpp"
+#include "fdem_test_util.hpp"
 
 namespace jetgroove::fdem {
 namespace {
@@ -36,35 +37,8 @@ coupling::BoundaryTable synthetic_table() {
   return t;
 }
 
-FdemSettings macro_block() {
-  FdemSettings s;
-  s.mesh.source = MeshSource::Box;
-  s.mesh.box.domain = {{-3e-3, -3e-3, -3e-3}, {3e-3, 3e-3, 0}};
-  s.mesh.box.refined = {{-1.6e-3, -1.6e-3, -1.6e-3}, {1.6e-3, 1.6e-3, 0}};
-  // The refinement study (docs/fdem.md) reruns this test with a finer zone from the environment.
-  const char* h_env = std::getenv("JETGROOVE_FDEM_JET_H");
-  s.mesh.box.h_fine = h_env ? std::atof(h_env) : 0.3e-3;
-  s.mesh.box.h_coarse = 1.0e-3;
-  s.mesh.box.transition = 1e-3;
-  s.mesh.has_fracturable_box = true;
-  s.mesh.fracturable = s.mesh.box.refined;
-  s.material = {2630.0, 67.3e9, 0.27, 0.1};  // Macro row of PHYSICS.md 4
-  s.joints = {8.9e6, 22.9e6, 1.08, 0.1, 1.0, 10.0, 10.0};
-  s.end_time = 2.5e-6;
-  s.solver.safety_factor = 1.0;
-  s.solver.audit_interval = 100;
-  s.solver.audit_tolerance = 0.5;
-  // One thread: results do not depend on it (Simulation.BitwiseIdentical...), and a shared
-  // 2-core machine makes OpenMP barriers expensive.
-  s.solver.parallel_min = 1 << 28;
-  s.equilibrium = {true, 0.0, 1e-6, 1e-4, 0.0};
-  s.loads.has_confinement = true;
-  s.loads.confinement = {20e6, 20e6, 20e6};  // benchmark confinement (PHYSICS.md 5)
-  s.loads.gravity = {0, 0, -9.81};
-  s.loads.constraints = {{"zmin", "xyz"}};
-  s.loads.jet = true;
-  return s;
-}
+// The refinement study (docs/fdem.md) reruns this test with a finer zone from the environment.
+FdemSettings macro_block() { return testing::macro_jet_block("JETGROOVE_FDEM_JET_H", 2.5e-6); }
 
 TEST(JetBlock, MacroGraniteCracksCentredOnTheJetAxis) {
   const coupling::JetLoad jet = coupling::JetLoad::from_table(synthetic_table());
