@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/run_binary.hpp"
 #include "cfd/cfd_stage.hpp"
 #include "cfd/profiles/pressure_profiles.hpp"
 #include "common/error.hpp"
@@ -180,20 +181,7 @@ TEST(BadInputCatalogue, AtLeastFortyFilesAllCatalogued) {
     EXPECT_TRUE(reader_dirs.count(d)) << "no bad inputs for " << d;
 }
 
-struct BinaryRun {
-  int status;
-  std::string output;
-};
-
-BinaryRun run_binary(const std::string& args) {
-  const std::string cmd = std::string(JETGROOVE_BINARY) + " " + args + " 2>&1";
-  std::FILE* p = ::popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 512> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int rc = ::pclose(p);
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, out};
-}
+using test_support::run_binary;
 
 // The binary maps the same errors to exit status 1 (README "Exit codes") and prints the message.
 TEST(BadInputCatalogue, JetgrooveCheckExitsWithStatusOneOnEveryBadCase) {
@@ -201,7 +189,7 @@ TEST(BadInputCatalogue, JetgrooveCheckExitsWithStatusOneOnEveryBadCase) {
   for (const auto& e : manifest()) {
     if (e.reader != "case" || !e.known_defect.empty()) continue;
     ++n;
-    const BinaryRun r = run_binary("check " + (kDir / e.file).string());
+    const test_support::Outcome r = run_binary("check " + (kDir / e.file).string());
     EXPECT_EQ(r.status, 1) << e.file << ":\n" << r.output;
     for (const auto& f : e.expect) EXPECT_NE(r.output.find(f), std::string::npos) << e.file << " lacks \"" << f << "\":\n" << r.output;
   }
