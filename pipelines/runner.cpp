@@ -101,9 +101,9 @@ void run_one(const Stage& s, const common::StageContext& ctx, const fs::path& ca
 }  // namespace
 
 int run_case(const CaseFile& c, const RunOptions& o) {
-  const auto todo = selected(o);
+  const auto chosen = selected(o);
   std::string missing;
-  for (const Stage* s : todo)
+  for (const Stage* s : chosen)
     if (!s->run) missing += (missing.empty() ? "" : ", ") + s->name;
   if (!missing.empty())
     throw common::InternalError(cat("case ", c.name, ": stage(s) not yet available in this build: ", missing,
@@ -117,12 +117,12 @@ int run_case(const CaseFile& c, const RunOptions& o) {
   ctx.force = o.force;
   ctx.resume = o.resume;
   for (const auto& s : stages()) {  // stages before the selection must already be complete
-    if (&s == todo.front()) break;
+    if (&s == chosen.front()) break;
     if (!fs::exists(ctx.stage_dir(s.name) / "inputs.sha256"))
       throw common::ConfigError(cat("case ", c.name, ": stage ", s.name, " has not completed in ",
                                     ctx.stage_dir(s.name).string(), "; run it first (or drop --from/--only)"));
   }
-  for (const Stage* s : todo) run_one(*s, ctx, fs::path(o.runs_dir) / ".cache", o.force);
+  for (const Stage* s : chosen) run_one(*s, ctx, fs::path(o.runs_dir) / ".cache", o.force);
   common::log_info("run") << "results in " << ctx.run_dir.string();
   return 0;
 }
