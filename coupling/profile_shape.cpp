@@ -2,6 +2,8 @@
 // Levenberg-Marquardt for the super-Gaussian) and the fit-quality metrics.
 #include "coupling/profile_shape.hpp"
 
+#include "coupling/golden_section.hpp"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -163,19 +165,8 @@ double minimize_1d(F f, double lo, double hi) {
     y[i] = f(x[i]);
   }
   const int best = int(std::min_element(y.begin(), y.end()) - y.begin());
-  double a = x[std::max(0, best - 1)], b = x[std::min(n - 1, best + 1)];
-  const double g = (std::sqrt(5.0) - 1.0) / 2.0;
-  double c = b - g * (b - a), d = a + g * (b - a), fc = f(c), fd = f(d);
-  while (b - a > 1e-14 * b) {
-    if (fc < fd) {
-      b = d, d = c, fd = fc;
-      c = b - g * (b - a), fc = f(c);
-    } else {
-      a = c, c = d, fc = fd;
-      d = a + g * (b - a), fd = f(d);
-    }
-  }
-  return 0.5 * (a + b);
+  const double a = x[std::max(0, best - 1)], b = x[std::min(n - 1, best + 1)];
+  return golden_section(f, a, b, 1e-14);
 }
 
 ShapeFit one_width_fit(const IncrementProfile& p, const FitOptions& o, ShapeKind kind,

@@ -1,6 +1,8 @@
 // Standoff decay fit (peak law in log space, core length by a 1-D search) and width law.
 #include "coupling/standoff_decay.hpp"
 
+#include "coupling/golden_section.hpp"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -65,19 +67,8 @@ double search_x_c(const std::vector<double>& s, const std::vector<double>& ln_p0
     if (v < best) best = v, best_x = x;
   }
   const double step = std::pow(hi / lo, 1.0 / (m - 1));
-  double a = std::max(lo, best_x / step), b = std::min(hi, best_x * step);
-  const double g = (std::sqrt(5.0) - 1.0) / 2.0;
-  double c = b - g * (b - a), d = a + g * (b - a), fc = ssr(c), fd = ssr(d);
-  while (b - a > 1e-13 * b) {
-    if (fc < fd) {
-      b = d, d = c, fd = fc;
-      c = b - g * (b - a), fc = ssr(c);
-    } else {
-      a = c, c = d, fc = fd;
-      d = a + g * (b - a), fd = ssr(d);
-    }
-  }
-  return 0.5 * (a + b);
+  const double a = std::max(lo, best_x / step), b = std::min(hi, best_x * step);
+  return golden_section(ssr, a, b, 1e-13);
 }
 
 void check_series(const std::vector<double>& s, const std::vector<double>& p0) {
