@@ -1,5 +1,5 @@
 # bench: `jetgroove bench` benchmarks (not part of ctest). Sees every stage, like pipelines.
-add_library(bench STATIC bench.cpp machine_limits.cpp fdem_bench.cpp)
+add_library(bench STATIC bench.cpp machine_limits.cpp fdem_bench.cpp error_tables.cpp)
 target_link_libraries(bench PUBLIC common PRIVATE fdem fdem_fracture OpenMP::OpenMP_CXX)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
 set(_flags "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bt}}")
@@ -8,3 +8,6 @@ if(JETGROOVE_NATIVE)
 endif()
 target_compile_definitions(bench PRIVATE JETGROOVE_CXX_FLAGS="${_flags}")
 jetgroove_target_defaults(bench)
+add_executable(jetgroove-bench bench_main.cpp)
+target_link_libraries(jetgroove-bench PRIVATE bench)
+jetgroove_target_defaults(jetgroove-bench)

@@ -23,8 +23,10 @@ std::vector<BenchRow> machine_bench(const BenchOptions& o) {
   std::vector<BenchRow> rows;
   for (int t : o.threads) {
     BenchRow r{"machine", {{"threads", std::to_string(t)}}, {}};
-    r.figures["stream_triad_bytes_per_s"] = stream_triad_bytes_per_s(t, o.quick);
-    r.figures["peak_flops_per_s"] = peak_flops(t);
+    const MachineLimits& m = machine_limits(t, o.quick);
+    r.figures["stream_triad_bytes_per_s"] = m.stream_bytes_per_s;
+    r.figures["peak_flops_per_s"] = m.peak_flops_per_s;
+    r.figures["load_average_1min"] = load_average();
     common::log_info("bench") << "machine, " << t << " thread(s): STREAM triad "
                               << r.figures["stream_triad_bytes_per_s"] / 1e9 << " GB/s, peak "
                               << r.figures["peak_flops_per_s"] / 1e9 << " Gflop/s";
@@ -101,6 +103,10 @@ const std::vector<Benchmark>& benchmarks() {
       {"fdem_intact_step", "intact-phase step of a confined, fully jointed Macro block", fdem_benchmarks_step},
       {"contact_detection", "binned contact detection: cost per detection vs element count",
        fdem_benchmarks_detection},
+      {"fdem_halfspace_error", "table (a): half-space quadratic load, error vs element size vs time",
+       fdem_benchmarks_halfspace},
+      {"fdem_safety_factor", "table (d): time-step safety factor vs audit residual vs time",
+       fdem_benchmarks_safety},
   };
   return b;
 }

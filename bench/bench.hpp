@@ -36,9 +36,22 @@ std::string run_benchmarks(const BenchOptions& o);
 // FDEM benchmarks (fdem_bench.cpp).
 std::vector<BenchRow> fdem_benchmarks_step(const BenchOptions& o);
 std::vector<BenchRow> fdem_benchmarks_detection(const BenchOptions& o);
+// Run time against error tables (error_tables.cpp): (a) half-space, (d) safety factor.
+std::vector<BenchRow> fdem_benchmarks_halfspace(const BenchOptions& o);
+std::vector<BenchRow> fdem_benchmarks_safety(const BenchOptions& o);
 
 // Machine limits measured in the same run (machine_limits.cpp).
 double stream_triad_bytes_per_s(int threads, bool quick);  // [B/s]
 double peak_flops(int threads);                            // [flop/s], double-precision FMA
+struct MachineLimits {
+  double stream_bytes_per_s = 0.0;  // STREAM triad [B/s]
+  double peak_flops_per_s = 0.0;    // [flop/s]
+};
+// Measured once per thread count and run, then reused (the roofline of every kernel row).
+const MachineLimits& machine_limits(int threads, bool quick);
+// Fraction of the roofline min(peak, flops / bytes x bandwidth) that `seconds` achieves [-].
+double roofline_fraction(double flops, double bytes, double seconds, const MachineLimits& m);
+// The 1-minute load average now (/proc/loadavg) [-].
+double load_average();
 
 }  // namespace jetgroove::bench

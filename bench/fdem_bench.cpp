@@ -1,17 +1,22 @@
 // FDEM benchmarks: intact-phase step throughput of jointed granite blocks (1e4, 1e5, 1e6 tets)
-// at 1 and 2 threads, with the per-kernel split; contact detection cost growth.
+// at 1 and 2 threads, per-kernel split and roofline fractions, cost growth and memory per tet;
+// contact detection cost growth.
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <string>
 
 #include "bench/bench.hpp"
 #include "common/config.hpp"
 #include "common/log.hpp"
 #include "fdem/fracture/detection_benchmark.hpp"
+#include "fdem/joint_kernel.hpp"
 #include "fdem/mesh.hpp"
 #include "fdem/model_builder.hpp"
+#include "fdem/node_kernel.hpp"
 #include "fdem/settings.hpp"
 #include "fdem/simulation.hpp"
 
@@ -21,8 +26,10 @@ using common::cat;
 
 namespace {
 
-// Macro granite, every tet jointed, confined: the benchmark's intact phase. Box edge 10 mm;
-// h chosen so gmsh gives about `tets` tetrahedra (~7.4 per h^3, measured).
+constexpr double kBoxVolume = 1e-6;  // the 10 mm cube below [m3]
+constexpr double kBoxEdge = 1e-2;    // [m]
+
+// Macro granite, every tet jointed, confined: the benchmark's intact phase.
 fdem::FdemSettings block_settings(double h) {
   const std::string yaml = cat(R"(fdem:
   mesh: {source: box, domain: [-5e-3, -5e-3, -10e-3, 5e-3, 5e-3, 0], h_coarse: )", h, R"(}
@@ -40,41 +47,215 @@ fdem::FdemSettings block_settings(double h) {
   return fdem::parse_fdem_settings(cfg.root().map("fdem"));
 }
 
-BenchRow time_steps(const fdem::Model& model, const fdem::FdemSettings& s, int threads, int steps) {
+// Mesh size giving about `tets` tetrahedra in the box. gmsh's count, fitted on the session-1
+// runs (6.8e3 .. 6.1e5 tets): tets = c V / h^3 with c = 4.35 + 7.3 h / L (L the box edge:
+// boundary layers are denser). Solved by fixed-point iteration.
+double mesh_size_for(double tets) {
+  double h = std::cbrt(4.5 * kBoxVolume / tets);
+  for (int i = 0; i < 20; ++i) h = std::cbrt((4.35 + 7.3 * h / kBoxEdge) * kBoxVolume / tets);
+  return h;
+}
+
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
+// Solver state held by Simulation besides the model, per the array sizes in simulation.hpp:
+// per node x, v, 4 energy books (80 B); per tet 12 force slots, viscous work, strain energy
+// (112 B); per joint 18 force slots, 3 point states, dissipation, energy (232 B); per face 9
+// force slots (72 B).
+double solver_state_bytes(const fdem::Topology& t) {
+  return 80.0 * t.n_nodes + 112.0 * t.tet_count() +
+         (18 * 8.0 + fdem::kJointPoints * sizeof(fdem::JointPointState) + 16) * t.joint_count() +
+         72.0 * t.face_count();
+}
+
+struct KernelWork {  // bytes [B] and flops per step of one kernel
+  const char* name;
+  double bytes, flops, seconds;
+};
+
+void add_kernel_figures(BenchRow& r, const KernelWork& w, int steps, const MachineLimits& lim) {
+  const std::string n = w.name;
+  r.figures[n + "_time_per_step_s"] = w.seconds / steps;
+  r.figures[n + "_bytes_per_step_B"] = w.bytes;
+  r.figures[n + "_flops_per_step"] = w.flops;
+  r.figures[n + "_bandwidth_B_per_s"] = w.bytes * steps / w.seconds;
+  r.figures[n + "_roofline_fraction"] = roofline_fraction(w.flops * steps, w.bytes * steps, w.seconds, lim);
+}
+
+BenchRow time_steps(const fdem::Model& model, const fdem::FdemSettings& s, int threads,
+                    int steps, bool quick) {
+  const MachineLimits& lim = machine_limits(threads, quick);
   omp_set_num_threads(threads);
   fdem::Simulation sim(model, s.solver);
   for (int i = 0; i < 5; ++i) sim.step();  // warm-up: first touch, caches
+  const fdem::KernelTimes k0 = sim.kernel_times();
+  const double load0 = load_average(), c0 = cpu_seconds();
   const auto t0 = std::chrono::steady_clock::now();
-  for (int i = 0; i < steps; ++i) sim.step();
+  // Fastest step and fastest kernel calls: on a shared machine the mean carries the time the
+  // threads were descheduled, the minimum over the steps is close to the idle-machine figure.
+  double best[4] = {1e30, 1e30, 1e30, 1e30};  // step, tets, joints, nodes [s]
+  for (int i = 0; i < steps; ++i) {
+    const fdem::KernelTimes a = sim.kernel_times();
+    const auto s0 = std::chrono::steady_clock::now();
+    sim.step();
+    const double d = std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
+    const fdem::KernelTimes& b = sim.kernel_times();
+    const double now[4] = {d, b.tets - a.tets, b.joints - a.joints, b.nodes - a.nodes};
+    for (int q = 0; q < 4; ++q) best[q] = std::min(best[q], now[q]);
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const double T = model.topo.tet_count(), J = model.topo.joint_count(), N = model.topo.n_nodes;
+  const double cpu = cpu_seconds() - c0;
+  const fdem::Topology& topo = model.topo;
+  const double T = topo.tet_count(), J = topo.joint_count(), N = topo.n_nodes;
   BenchRow r{"fdem_intact_step", {{"threads", std::to_string(threads)}, {"tets", cat(int64_t(T))},
                                   {"joints", cat(int64_t(J))}, {"steps", std::to_string(steps)}}, {}};
   r.figures["time_per_step_s"] = wall / steps;
+  r.figures["cpu_time_per_step_s"] = cpu / steps;  // all threads, barrier spinning included
   r.figures["tet_updates_per_s"] = T * steps / wall;
-  r.figures["joint_point_updates_per_s"] = 3 * J * steps / wall;
+  r.figures["joint_point_updates_per_s"] = fdem::kJointPoints * J * steps / wall;
   r.figures["node_updates_per_s"] = N * steps / wall;
-  const auto& k = sim.kernel_times();
-  const double all = k.tets + k.joints + k.loads + k.nodes + k.audit + k.output;
-  for (auto [name, t] : {std::pair{"tets", k.tets}, {"joints", k.joints}, {"loads", k.loads}, {"nodes", k.nodes}})
-    r.figures[cat("share_", name)] = all > 0 ? t / all : 0.0;
+  r.figures["best_time_per_step_s"] = best[0];
+  r.figures["best_tet_updates_per_s"] = T / best[0];
+  r.figures["load_average_1min"] = 0.5 * (load0 + load_average());
+  r.figures["memory_per_tet_B"] = (fdem::model_memory_bytes(model) + solver_state_bytes(topo)) / T;
+  const fdem::KernelTimes& k = sim.kernel_times();
+  const KernelWork work[] = {
+      {"tets", fdem::kTetBytes * T, fdem::kTetFlops * T, k.tets - k0.tets},
+      {"joints", fdem::kJointIntactBytes * J, fdem::kJointIntactFlops * J, k.joints - k0.joints},
+      {"nodes", fdem::node_update_bytes(topo), fdem::node_update_flops(topo), k.nodes - k0.nodes}};
+  double bytes = 0.0;
+  for (int q = 0; q < 3; ++q) {
+    add_kernel_figures(r, work[q], steps, lim);
+    const std::string n = work[q].name;
+    r.figures[n + "_best_time_per_step_s"] = best[q + 1];
+    r.figures[n + "_best_roofline_fraction"] =
+        roofline_fraction(work[q].flops, work[q].bytes, best[q + 1], lim);
+    bytes += work[q].bytes;
+  }
+  r.figures["loads_time_per_step_s"] = (k.loads - k0.loads) / steps;
+  r.figures["bytes_per_step_B"] = bytes;
+  r.figures["bytes_per_tet_step_B"] = bytes / T;
   common::log_info("bench") << "fdem " << int64_t(T) << " tets, " << threads << " thread(s): "
                             << r.figures["tet_updates_per_s"] << " tet updates/s, " << wall / steps * 1e3
-                            << " ms/step";
+                            << " ms/step (best " << best[0] * 1e3 << ", cpu " << cpu / steps * 1e3
+                            << " ms/step; best joints " << best[2] * 1e3 << ", nodes " << best[3] * 1e3
+                            << ", tets " << best[1] * 1e3 << " ms), load "
+                            << r.figures["load_average_1min"];
   return r;
+}
+
+// The session-1 joint kernel (the element function per joint, all 18 slots, every state
+// written), kept as the reference the optimised kernel is measured against.
+void reference_joint_forces(const fdem::JointKernelView& k) {
+  for (int32_t j = 0; j < k.n_joints; ++j) {
+    const int32_t* n = k.joint_nodes + 6 * j;
+    double xl[18];
+    for (int a = 0; a < 6; ++a)
+      for (int c = 0; c < 3; ++c) xl[3 * a + c] = k.x[3 * n[a] + c];
+    fdem::JointEval ev{0.0, 0.0};
+    fdem::joint_forces(xl, k.h[j], k.props[k.prop[j]], k.state + fdem::kJointPoints * j,
+                       k.f_slot + 18 * int64_t(j), &ev);
+    k.dissipated[j] += ev.dissipated;
+  }
+}
+
+// One thread, the model at its confined first-step state (intact, elastic): fastest of
+// `reps` calls of the optimised and of the reference joint kernel.
+BenchRow joint_kernel_ab(const fdem::Model& model, const std::vector<double>& x, int reps) {
+  const int32_t nj = model.topo.joint_count();
+  std::vector<fdem::JointPointState> st(fdem::kJointPoints * size_t(nj), fdem::kIntactJointPoint);
+  std::vector<double> f(18 * size_t(nj), 0.0), diss(nj, 0.0);
+  fdem::JointKernelView k;
+  k.n_joints = nj;
+  k.joint_nodes = model.topo.joint_nodes.data();
+  k.h = model.joint_h.data();
+  k.prop = model.joint_prop.data();
+  k.props = model.joint_props.data();
+  k.x = x.data();
+  k.state = st.data();
+  k.f_slot = f.data();
+  k.dissipated = diss.data();
+  k.parallel_min = 1 << 30;  // serial
+  double best_new = 1e30, best_ref = 1e30;
+  for (int r = 0; r < reps; ++r) {
+    auto t0 = std::chrono::steady_clock::now();
+    fdem::joint_forces_all(k);
+    auto t1 = std::chrono::steady_clock::now();
+    reference_joint_forces(k);
+    auto t2 = std::chrono::steady_clock::now();
+    best_new = std::min(best_new, std::chrono::duration<double>(t1 - t0).count());
+    best_ref = std::min(best_ref, std::chrono::duration<double>(t2 - t1).count());
+  }
+  BenchRow r{"fdem_joint_kernel", {{"threads", "1"}, {"joints", cat(nj)}, {"reps", cat(reps)}}, {}};
+  r.figures["joint_ns_per_joint"] = 1e9 * best_new / nj;
+  r.figures["reference_ns_per_joint"] = 1e9 * best_ref / nj;
+  r.figures["speedup_over_reference"] = best_ref / best_new;
+  r.figures["joint_point_updates_per_s"] = fdem::kJointPoints * nj / best_new;
+  common::log_info("bench") << "joint kernel, " << nj << " joints, 1 thread: "
+                            << r.figures["joint_ns_per_joint"] << " ns/joint, reference "
+                            << r.figures["reference_ns_per_joint"] << " ns/joint";
+  return r;
+}
+
+// Least-squares slope of log(y) against log(x).
+double log_log_slope(const std::vector<double>& x, const std::vector<double>& y) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  const double n = double(x.size());
+  for (size_t i = 0; i < x.size(); ++i) {
+    const double lx = std::log(x[i]), ly = std::log(y[i]);
+    sx += lx, sy += ly, sxx += lx * lx, sxy += lx * ly;
+  }
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+void add_growth_rows(std::vector<BenchRow>& rows, const std::vector<int>& threads) {
+  for (int t : threads) {
+    std::vector<double> tets, wall, cpu, speed1;
+    for (const auto& r : rows)
+      if (r.benchmark == "fdem_intact_step" && r.params.count("tets") &&
+          r.params.at("threads") == std::to_string(t)) {
+        tets.push_back(std::stod(r.params.at("tets")));
+        wall.push_back(r.figures.at("time_per_step_s"));
+        cpu.push_back(r.figures.at("cpu_time_per_step_s"));
+      }
+    if (tets.size() < 2) continue;
+    rows.push_back({"fdem_intact_step", {{"threads", std::to_string(t)}, {"fit", "log-log over tets"}},
+                    {{"time_per_step_exponent", log_log_slope(tets, wall)},
+                     {"cpu_time_per_step_exponent", log_log_slope(tets, cpu)}}});
+  }
+  if (threads.size() < 2) return;
+  const size_t n = rows.size();
+  for (size_t i = 0; i < n; ++i)  // speed-up of the last thread count over the first
+    for (size_t j = 0; j < n; ++j)
+      if (rows[i].params.count("tets") && rows[j].params.count("tets") &&
+          rows[i].params.at("tets") == rows[j].params.at("tets") &&
+          rows[i].params.at("threads") == std::to_string(threads.front()) &&
+          rows[j].params.at("threads") == std::to_string(threads.back()))
+        rows[j].figures["speedup_over_1_thread"] =
+            rows[i].figures.at("time_per_step_s") / rows[j].figures.at("time_per_step_s");
 }
 
 std::vector<BenchRow> fdem_step_bench(const BenchOptions& o) {
   std::vector<BenchRow> rows;
   const int saved = omp_get_max_threads();
   for (double tets : o.quick ? std::vector<double>{1e4, 1e5} : std::vector<double>{1e4, 1e5, 1e6}) {
-    const fdem::FdemSettings s = block_settings(std::cbrt(7.4 * 1e-6 / tets));
+    const fdem::FdemSettings s = block_settings(mesh_size_for(tets));
     fdem::TetMesh mesh = fdem::make_mesh(s.mesh);
     const fdem::Model model = fdem::build_model(s, mesh);
     const int steps = int(std::clamp(2e7 / tets, 10.0, 400.0));
-    for (int t : o.threads) rows.push_back(time_steps(model, s, t, steps));
+    for (int t : o.threads) rows.push_back(time_steps(model, s, t, steps, o.quick));
+    if (tets <= 1e5) {  // in cache and the acceptance size: the joint kernel vs its reference
+      fdem::Simulation sim(model, s.solver);
+      sim.step();
+      rows.push_back(joint_kernel_ab(model, sim.x(), 20));
+    }
   }
   omp_set_num_threads(saved);
+  add_growth_rows(rows, o.threads);
   return rows;
 }
 

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <fstream>
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -59,6 +61,28 @@ double peak_flops(int threads) {
   (void)sink;
   const double flops_per_thread = 2.0 * double(iters / kLanes * 8) * kLanes;
   return flops_per_thread * threads / best;
+}
+
+const MachineLimits& machine_limits(int threads, bool quick) {
+  static std::map<int, MachineLimits> cache;
+  auto it = cache.find(threads);
+  if (it == cache.end())
+    it = cache.emplace(threads, MachineLimits{stream_triad_bytes_per_s(threads, quick),
+                                              peak_flops(threads)}).first;
+  return it->second;
+}
+
+double roofline_fraction(double flops, double bytes, double seconds, const MachineLimits& m) {
+  if (!(seconds > 0.0) || !(bytes > 0.0)) return 0.0;
+  const double attainable = std::min(m.peak_flops_per_s, flops / bytes * m.stream_bytes_per_s);
+  return flops / seconds / attainable;
+}
+
+double load_average() {
+  std::ifstream in("/proc/loadavg");
+  double l = 0.0;
+  in >> l;
+  return l;
 }
 
 }  // namespace jetgroove::bench

@@ -1,4 +1,5 @@
-// Stage driver: caching, the worker pool over standoffs, progress, outputs and manifest.
+// Stage driver: the worker pool over standoffs, progress, outputs and manifest (skipping
+// unchanged inputs is the pipeline runner's job).
 #include "cfd/cfd_stage.hpp"
 
 #include <algorithm>
@@ -65,17 +66,6 @@ common::Manifest new_manifest(const common::NozzleSetting& n, const CfdSettings&
   m.versions = common::base_versions();
   m.outputs["profiles"] = "pressure_profiles.h5";
   return m;
-}
-
-// True (and says so) if the stage directory holds a complete result for this cache key.
-bool up_to_date(const fs::path& stage_dir, const common::Manifest& want) {
-  const auto old = common::Manifest::read(stage_dir);
-  if (!old || old->status != "complete" || old->cache_key() != want.cache_key()) return false;
-  if (!fs::exists(stage_dir / "pressure_profiles.h5")) return false;
-  common::log_info("cfd") << "up to date: " << (stage_dir / "pressure_profiles.h5").string()
-                          << " matches the inputs (cache key " << want.cache_key().substr(0, 12)
-                          << "); reusing it (--force reruns)";
-  return true;
 }
 
 }  // namespace
@@ -223,11 +213,10 @@ void plot_profiles(const fs::path& png, const ProfileSet& set) {
 
 }  // namespace
 
-void run_cfd(const common::NozzleSetting& n, const CfdSettings& s, const fs::path& stage_dir, int jobs, bool force,
+void run_cfd(const common::NozzleSetting& n, const CfdSettings& s, const fs::path& stage_dir, int jobs,
              const std::vector<std::string>& defaults_used) {
   common::Manifest m = new_manifest(n, s);
   m.defaults_used = defaults_used;
-  if (!force && up_to_date(stage_dir, m)) return;
   const auto t0 = std::chrono::steady_clock::now();
   const fs::path h5 = stage_dir / "pressure_profiles.h5";
   if (s.source == CfdSource::Import) {
@@ -268,7 +257,7 @@ void run_stage(const common::StageContext& ctx) {
   std::vector<std::string> defaults;
   for (const auto& d : ctx.config->defaults_used())
     if (d.rfind("cfd.", 0) == 0) defaults.push_back(d);
-  run_cfd(n, s, ctx.stage_dir("cfd"), ctx.jobs, ctx.force, defaults);
+  run_cfd(n, s, ctx.stage_dir("cfd"), ctx.jobs, defaults);
 }
 
 }  // namespace jetgroove::cfd

@@ -13,15 +13,14 @@
 
 namespace jetgroove::cfd {
 
-// Runs the stage for the case in ctx (reads the `nozzle`, `fluid` and `cfd` blocks).
-// Reuses the previous result when the cache key (settings + input hashes) is unchanged,
-// unless ctx.force.
+// Runs the stage for the case in ctx (reads the `nozzle`, `fluid` and `cfd` blocks). Always
+// does the work: skipping unchanged inputs is the pipeline runner's input-hash cache.
 void run_stage(const common::StageContext& ctx);
 
 // The same with the settings already parsed (benchmarks, tests).
 // defaults_used: dotted keys that took their defaults (recorded in the manifest).
 void run_cfd(const common::NozzleSetting& nozzle, const CfdSettings& settings, const std::filesystem::path& stage_dir,
-             int jobs, bool force, const std::vector<std::string>& defaults_used = {});
+             int jobs, const std::vector<std::string>& defaults_used = {});
 
 // `jetgroove cfd import FILE`: reads .csv / .raw / .vtp profiles into out_h5.
 void import_profiles(const std::filesystem::path& in, const std::filesystem::path& out_h5,

@@ -167,14 +167,6 @@ common::Manifest base_manifest(const common::StageContext& ctx, const CouplingSe
   return m;
 }
 
-bool up_to_date(const common::Manifest& fresh, const fs::path& dir) {
-  const auto old = common::Manifest::read(dir);
-  if (!old || old->status != "complete" || old->cache_key() != fresh.cache_key()) return false;
-  for (const auto& [name, rel] : old->outputs)
-    if (!fs::exists(dir / rel)) return false;
-  return true;
-}
-
 void add_notes(common::Manifest& m, const CouplingResult& res, const cfd::ProfileSet& set) {
   const DecayFit& d = res.model.decay;
   m.notes["profiles_source"] = set.source;
@@ -201,10 +193,6 @@ void run_stage(const common::StageContext& ctx) {
     throw common::IoError(cat(profiles_file.string(), ": missing; run the cfd stage first "
                               "(or `jetgroove cfd import`)"));
   common::Manifest m = base_manifest(ctx, s, profiles_file);
-  if (!ctx.force && up_to_date(m, out_dir)) {
-    common::log_info("coupling") << "up to date (" << (out_dir / "manifest.yaml").string() << ")";
-    return;
-  }
   const cfd::ProfileSet set = cfd::read_profiles(profiles_file);
   check_nozzle(set.nozzle, nozzle, profiles_file);
   const auto t1 = clock::now();

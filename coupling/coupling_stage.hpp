@@ -47,8 +47,8 @@ std::map<std::string, std::string> write_coupling_outputs(
 // common::base_versions() plus VTK and Eigen: recorded in manifests and golden sets.
 std::map<std::string, std::string> coupling_versions();
 
-// Stage entry point used by the runner. Skips the work (and says so) when the manifest's
-// cache key matches and ctx.force is false. Throws ConfigError / IoError / NumericsError.
+// Stage entry point used by the runner. Always does the work (skipping unchanged inputs is the
+// runner's input-hash cache). Throws ConfigError / IoError / NumericsError.
 void run_stage(const common::StageContext& ctx);
 
 }  // namespace jetgroove::coupling

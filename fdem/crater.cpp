@@ -80,10 +80,17 @@ Crater::Crater(Model& m, const FractureSettings& fs, const CraterSettings& cs,
     for (double e : m.geom.h) h += e / static_cast<double>(nt);
     for (const auto& l : m.laws) young = std::max(young, l.young);
     const double mu = fs_.friction ? *fs_.friction : (m.joint_props.empty() ? 0.0 : m.joint_props[0].tan_phi);
+    excluded_.assign(nj, 1);
+    paired_.reserve(nj);
     det_.emplace(m.topo.tet_nodes, m.topo.n_nodes, m.topo.joint_tets, fs_.buffer_factor * h);
     cf_.emplace(m.topo.tet_nodes, m.topo.n_nodes,
                 ContactLaw{fs_.normal_penalty_factor * young, fs_.tangential_penalty_factor * young, mu,
                            fs_.normal_damping});
+    tet_vertex_.resize(m.topo.tet_nodes.size());
+    for (size_t k = 0; k < tet_vertex_.size(); ++k)
+      tet_vertex_[k] = m.topo.node_origin[m.topo.tet_nodes[k]];
+    groups_.emplace(m.topo.tet_nodes, m.topo.n_nodes, m.topo.joint_tets);
+    refresh_groups();
     refresh_participants(m);
   }
   common::log_info("fdem") << "fracture: " << active_.size() << " wetted faces from load \""
@@ -99,9 +106,64 @@ void Crater::refresh_participants(const Model& m) {
 }
 
 void Crater::contact_forces(const std::vector<double>& x, const std::vector<double>& v, double dt) {
-  if (det_->update(x, participant_, intact_)) cf_->set_pairs(det_->pairs());
-  cf_->compute(x, v, dt);
+  if (det_->update(x, participant_, excluded_)) cf_->set_pairs(det_->pairs());
+  const ContactTotals t = cf_->compute(x, v, dt);
+  contact_diss_ += t.dissipated + t.damping_dissipated;
+  contact_damp_ += t.damping_dissipated;
   p_minus_ = cf_->power(v);
+}
+
+// The hand-over. A joint whose points are all Broken keeps its compression in the joint law
+// (same k_n as intact: the normal stiffness does not change at failure) and gets Coulomb
+// friction from a bonded entry; its two tets stay out of potential contact, so nothing is
+// counted twice. Once all its points are open, the broken law's force and energy are exactly
+// zero: the joint is switched off and the faces go to potential contact, which starts at zero
+// force too. Joints of removed tets leave the list. Returns true if the list changed.
+bool Crater::update_pairing(const Model& m, const CraterSolverArrays& a) {
+  const size_t mid = paired_.size();
+  paired_.insert(paired_.end(), newly_broken_.begin(), newly_broken_.end());
+  const auto split = paired_.begin() + static_cast<std::ptrdiff_t>(mid);
+  std::inplace_merge(paired_.begin(), split, paired_.end());
+  bool changed = !newly_broken_.empty();
+  std::erase_if(paired_, [&](int32_t j) {
+    if (joint_off_[j]) {  // a tet of it was removed
+      excluded_[j] = 0;
+      return changed = true;
+    }
+    double xl[18];
+    const int32_t* n = &m.topo.joint_nodes[6 * static_cast<size_t>(j)];
+    for (int k = 0; k < 6; ++k)
+      for (int d = 0; d < 3; ++d) xl[3 * k + d] = a.x[3 * n[k] + d];
+    if (!bonded_open(xl)) return false;
+    joint_off_[j] = 1;
+    excluded_[j] = 0;
+    a.e_joint[j] = 0.0;  // exactly 0 already (open broken joint), and no longer evaluated
+    std::fill_n(a.f_joint.begin() + 18 * static_cast<size_t>(j), 18, 0.0);
+    ++handed_over_;
+    return changed = true;
+  });
+  return changed;
+}
+
+void Crater::rebuild_bonded(const Model& m, const std::vector<double>& x) {
+  bonded_.resize(paired_.size());
+  for (size_t q = 0; q < paired_.size(); ++q) {
+    const int32_t j = paired_[q];
+    const JointProps& p = m.joint_props[m.joint_prop[j]];
+    BondedFace& b = bonded_[q];
+    b.joint = j;
+    std::copy_n(&m.topo.joint_nodes[6 * static_cast<size_t>(j)], 6, b.nodes);
+    b.kn = p.normal_penalty / m.joint_h[j];
+    b.kt = p.tangential_penalty / m.joint_h[j];
+    b.mu = fs_.friction ? *fs_.friction : p.tan_phi;
+  }
+  cf_->set_bonded(bonded_, x);
+  refresh_groups();
+}
+
+void Crater::refresh_groups() {
+  groups_->refresh(excluded_, removed_);
+  det_->set_groups(tet_vertex_, groups_->label());
 }
 
 void Crater::book_contact_work(const std::vector<double>& v, double dt) {
@@ -164,6 +226,11 @@ double Crater::refresh(Model& m, const CraterSolverArrays& a) {
   if (broke || events_ != before) {
     rebuild_active();
     if (cf_) refresh_participants(m);
+  }
+  if (cf_ && update_pairing(m, a)) {
+    rebuild_bonded(m, a.x);
+  } else if (cf_ && events_ != before) {
+    refresh_groups();  // a removal can split a component
   }
   return e;
 }

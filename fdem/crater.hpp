@@ -17,7 +17,13 @@
 #include "fdem/fracture/wetted_surface.hpp"
 #include "fdem/model.hpp"
 
+namespace H5 {
+class Group;  // checkpoint state (below)
+}
+
 namespace jetgroove::fdem {
+
+struct CraterJournal;  // checkpoint state (fdem/simulation.hpp)
 
 // The solver arrays a refresh reads and edits (views into Simulation's state).
 struct CraterSolverArrays {
@@ -47,6 +53,16 @@ public:
   // After the node update: power at v_{n+1/2}; contact work += -(P- + P+) / 2 dt.
   void book_contact_work(const std::vector<double>& v, double dt);
   bool contact() const { return cf_.has_value(); }
+  // Joints whose tets are kept out of potential contact [J]: 1 = intact, or broken with its
+  // faces still paired (the joint law keeps their compression, bonded friction adds Coulomb
+  // friction); 0 = handed over to contact (broken and opened: the joint is switched off).
+  const std::vector<uint8_t>& contact_excluded() const { return excluded_; }
+  const std::vector<int32_t>& paired_joints() const { return paired_; }  // sorted ids
+  int32_t handed_over() const { return handed_over_; }  // joints handed over so far
+  // Cumulative friction + contact damping dissipation and contact damping alone [J] (the
+  // audit's contact term contains them, plus the stored contact energy).
+  double contact_dissipated() const { return contact_diss_; }
+  double contact_damping_dissipated() const { return contact_damp_; }
   const ContactForces* contact_forces_state() const { return cf_ ? &*cf_ : nullptr; }
   // Work done against the contact forces up to step n (half of step n's increment) [J] =
   // stored contact energy + friction and damping dissipation.
@@ -55,8 +71,11 @@ public:
   // Every step: pressure forces of the active wetted faces into slots() at x [3N] [m],
   // load time t [s]. Allocation-free.
   void pressure_forces(const double* x, double t);
-  // True on the steps where refresh() must run (every fracture.removal_interval steps).
-  bool due(int64_t step) const { return (step + 1) % fs_.removal_interval == 0; }
+  // True on the steps where refresh() must run: the first step when contact is on (pre-cut
+  // joints get their pairing and friction from the start), then every removal_interval steps.
+  bool due(int64_t step) const {
+    return (step == 0 && cf_) || (step + 1) % fs_.removal_interval == 0;
+  }
   // Finds joints broken since the last call, grows the wetted surface, refreshes the fragments
   // and removes those the policy selects: removed tets are flagged (tet_skip), their nodes held
   // (m.fixed) at rest, their slots zeroed, their joints switched off (joint_skip), boundary
@@ -76,6 +95,16 @@ public:
   int32_t broken_joints() const { return n_broken_; }
   const FractureSettings& settings() const { return fs_; }
 
+  // --- Checkpoint state: definitions in fdem/crater_state.cpp (reliability helper) ---
+  // Appends what refresh() changed since the journal's last entry (joints newly broken, tets
+  // newly removed, the openings used), so that load_state can rebuild the wetted surface.
+  void journal_refresh(CraterJournal& journal) const;
+  // The chain's state into g (ConfigError with contact on: its state is not saved yet) and
+  // back, into a Crater just constructed from the same model and settings.
+  void save_state(H5::Group& g) const;
+  void load_state(const H5::Group& g, const CraterJournal& journal);
+  // --- end checkpoint state ---
+
   // Everything reported at time t [s] from the current state (refreshes the fragment table).
   CraterRecord record(const Model& m, const std::vector<double>& x,
                       const std::vector<JointPointState>& js, double t);
@@ -86,12 +115,22 @@ private:
   double apply_removal(Model& m, const CraterSolverArrays& a);
 
   void refresh_participants(const Model& m);
+  bool update_pairing(const Model& m, const CraterSolverArrays& a);
+  void rebuild_bonded(const Model& m, const std::vector<double>& x);
+  void refresh_groups();
 
   FractureSettings fs_;
   CraterSettings cs_;
   std::optional<ContactDetector> det_;
   std::optional<ContactForces> cf_;
   std::vector<uint8_t> participant_;  // [T]
+  std::vector<uint8_t> excluded_;     // [J] 1 = kept out of potential contact
+  std::vector<int32_t> paired_;       // broken joints with paired faces, sorted
+  std::vector<BondedFace> bonded_;    // their friction entries (scratch)
+  std::optional<Fragments> groups_;   // components over bonded joints (contact exclusion)
+  std::vector<int32_t> tet_vertex_;   // [4T] mesh vertex of each tet corner
+  int32_t handed_over_ = 0;
+  double contact_diss_ = 0.0, contact_damp_ = 0.0;  // [J]
   double contact_work_ = 0.0, last_contact_dw_ = 0.0, p_minus_ = 0.0;  // [J], [J], [W]
   PressureLoad water_;           // the water load (field or uniform x scale)
   WettedSurface w_;

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <mutex>
+#include <string>
 #include <unordered_map>
 
 #include "common/error.hpp"
@@ -96,6 +97,38 @@ void require_positive(double v, const char* what) {
     throw common::ConfigError(cat("fdem mesh: ", what, " must be a positive length [m], got ", v));
 }
 
+int add_box_field(const BoxMeshSpec& s) {
+  require_positive(s.h_fine, "h_fine");
+  const int f = gmsh::model::mesh::field::add("Box");
+  gmsh::model::mesh::field::setNumber(f, "VIn", s.h_fine);
+  gmsh::model::mesh::field::setNumber(f, "VOut", s.h_coarse);
+  const char* keys[6] = {"XMin", "YMin", "ZMin", "XMax", "YMax", "ZMax"};
+  for (int k = 0; k < 3; ++k) {
+    gmsh::model::mesh::field::setNumber(f, keys[k], s.refined.lo[k]);
+    gmsh::model::mesh::field::setNumber(f, keys[k + 3], s.refined.hi[k]);
+  }
+  gmsh::model::mesh::field::setNumber(f, "Thickness", s.transition);
+  return f;
+}
+
+// Size h inside the cylinder, growing linearly with the distance d outside it (the larger of
+// the radial and axial excesses) up to h_coarse at d = transition: a MathEval field, because
+// gmsh's Cylinder field has no transition layer.
+int add_cylinder_field(const BoxMeshSpec& s) {
+  const CylinderRefinement& c = s.cylinder;
+  require_positive(c.h, "cylinder h");
+  require_positive(c.transition, "cylinder transition");
+  require_positive(c.z_hi - c.z_lo, "cylinder height");
+  const std::string d =
+      cat("Max(Max(Sqrt((x-(", c.x, "))^2+(y-(", c.y, "))^2)-", c.radius, ",0),Max(Max((", c.z_lo,
+          ")-z,z-(", c.z_hi, ")),0))");
+  const std::string size =
+      cat("Min(", s.h_coarse, ",", c.h, "+(", s.h_coarse - c.h, ")*", d, "/", c.transition, ")");
+  const int f = gmsh::model::mesh::field::add("MathEval");
+  gmsh::model::mesh::field::setString(f, "F", size);
+  return f;
+}
+
 }  // namespace
 
 TetMesh generate_box_mesh(const BoxMeshSpec& s) {
@@ -111,17 +144,16 @@ TetMesh generate_box_mesh(const BoxMeshSpec& s) {
   set_mesh_options();
   const auto& r = s.refined;
   const bool refine = r.hi[0] > r.lo[0] && r.hi[1] > r.lo[1] && r.hi[2] > r.lo[2];
-  if (refine) {
-    require_positive(s.h_fine, "h_fine");
-    const int f = gmsh::model::mesh::field::add("Box");
-    gmsh::model::mesh::field::setNumber(f, "VIn", s.h_fine);
-    gmsh::model::mesh::field::setNumber(f, "VOut", s.h_coarse);
-    const char* keys[6] = {"XMin", "YMin", "ZMin", "XMax", "YMax", "ZMax"};
-    for (int k = 0; k < 3; ++k) {
-      gmsh::model::mesh::field::setNumber(f, keys[k], r.lo[k]);
-      gmsh::model::mesh::field::setNumber(f, keys[k + 3], r.hi[k]);
+  const bool cylinder = s.cylinder.radius > 0.0;
+  if (refine || cylinder) {
+    std::vector<double> fields;
+    if (refine) fields.push_back(add_box_field(s));
+    if (cylinder) fields.push_back(add_cylinder_field(s));
+    int f = static_cast<int>(fields[0]);
+    if (fields.size() > 1) {
+      f = gmsh::model::mesh::field::add("Min");
+      gmsh::model::mesh::field::setNumbers(f, "FieldsList", fields);
     }
-    gmsh::model::mesh::field::setNumber(f, "Thickness", s.transition);
     gmsh::model::mesh::field::setAsBackgroundMesh(f);
   } else {
     gmsh::option::setNumber("Mesh.MeshSizeMin", s.h_coarse);

@@ -25,15 +25,28 @@ struct Box3 {
   bool contains(const double* p, double tol = 0.0) const;
 };
 
+// Optional finer zone around a vertical (jet) axis: size h inside the cylinder of `radius`
+// about (x, y) for z in [z_lo, z_hi], growing linearly to the box sizes over `transition`.
+// Makes the mesh near the axis finer without refining the whole box (radius 0 = none).
+struct CylinderRefinement {
+  double x = 0.0, y = 0.0;    // [m] axis
+  double radius = 0.0;        // [m]
+  double z_lo = 0.0, z_hi = 0.0;  // [m]
+  double h = 0.0;             // [m] target edge length inside
+  double transition = 0.0;    // [m]
+};
+
 // Box domain meshed with element size `h_coarse`, refined to `h_fine` inside `refined`
-// (a gmsh Box field with a transition layer of `transition` [m]). A refined box with zero
-// volume means a uniform mesh of size h_coarse.
+// (a gmsh Box field with a transition layer of `transition` [m]), and to cylinder.h inside
+// `cylinder` if its radius is > 0 (the smaller size wins). A refined box with zero volume and
+// no cylinder means a uniform mesh of size h_coarse.
 struct BoxMeshSpec {
   Box3 domain;              // [m]
   Box3 refined;             // [m]
   double h_coarse = 0.0;    // [m] target edge length outside the refined zone
   double h_fine = 0.0;      // [m] target edge length inside it
   double transition = 0.0;  // [m] width over which the size grows from h_fine to h_coarse
+  CylinderRefinement cylinder;
 };
 
 // Disc (Brazilian test): axis along z, centre at the origin, z from 0 to thickness.

@@ -38,6 +38,28 @@ void finish_model(Model& m) {
   for (auto& l : m.loads) l.prepare();
 }
 
+namespace {
+template <class T>
+double bytes_of(const std::vector<T>& v) {
+  return static_cast<double>(v.size() * sizeof(T));
+}
+double bytes_of(const Incidence& inc) { return bytes_of(inc.offset) + bytes_of(inc.slot); }
+}  // namespace
+
+double model_memory_bytes(const Model& m) {
+  const Topology& t = m.topo;
+  double b = bytes_of(t.x0) + bytes_of(t.node_origin) + bytes_of(t.tet_nodes) +
+             bytes_of(t.tet_zone) + bytes_of(t.tet_tag) + bytes_of(t.joint_nodes) +
+             bytes_of(t.joint_tets) + bytes_of(t.face_nodes) + bytes_of(t.face_tet) +
+             bytes_of(t.tet_inc) + bytes_of(t.joint_inc) + bytes_of(t.face_inc);
+  b += bytes_of(m.geom.dm_inv) + bytes_of(m.geom.volume) + bytes_of(m.geom.h);
+  b += bytes_of(m.tet_material) + bytes_of(m.tet_grain) + bytes_of(m.joint_prop) +
+       bytes_of(m.joint_h) + bytes_of(m.mass) + bytes_of(m.fixed);
+  for (const auto& l : m.loads)
+    b += bytes_of(l.faces) + bytes_of(l.qp_xyz) + bytes_of(l.qp_p);
+  return b;
+}
+
 std::vector<double> viscous_coefficients(const Model& m) {
   bool any = false;
   for (double xi : m.damping_ratio) any = any || xi > 0.0;

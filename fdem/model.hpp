@@ -32,6 +32,10 @@ struct Model {
 // (tet_material must be set, or is set to 0 everywhere if empty). Validates sizes.
 void finish_model(Model& m);
 
+// Bytes held by the model's arrays (topology, geometry, materials, masses, loads' face
+// lists) [B]; the solver state is counted separately (bench, docs/fdem.md Performance).
+double model_memory_bytes(const Model& m);
+
 // Viscous coefficient per tet eta = xi 2 h sqrt(E rho) [Pa s]; empty if every xi is 0.
 std::vector<double> viscous_coefficients(const Model& m);
 

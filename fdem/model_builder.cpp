@@ -1,17 +1,18 @@
-// Model construction from settings and the shared run driver (see model_builder.hpp).
+// Model construction from settings, with the granite microstructure when asked (see model_builder.hpp).
 #include "fdem/model_builder.hpp"
-
-#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <memory>
+#include <numeric>
+#include <sstream>
 
 #include "common/error.hpp"
 #include "common/files.hpp"
 #include "common/log.hpp"
-#include "fdem/crater.hpp"
+#include "fdem/granite/granite_model.hpp"
 #include "fdem/node_kernel.hpp"
-#include "fdem/output.hpp"
 
 namespace jetgroove::fdem {
 
@@ -88,27 +89,121 @@ void add_loads(const FdemSettings& s, const PressureField& jet, Model& m) {
 }
 
 // The joint law dissipates exactly G only below a critical joint length (docs/fdem.md, Joint
-// law); say how many joints exceed it at the most compressive confinement.
+// law); say how many joints exceed it (each its own row's) at the most compressive confinement.
 void log_brittle_joints(const Model& m, const FdemSettings& s) {
   double sn_min = 0.0;
   if (s.loads.has_confinement)
     for (double c : s.loads.confinement) sn_min = std::min(sn_min, -c);
-  const double crit = joint_critical_length(m.joint_props[0], sn_min);
+  std::vector<double> crit(m.joint_props.size());
+  for (size_t k = 0; k < crit.size(); ++k) crit[k] = joint_critical_length(m.joint_props[k], sn_min);
   int32_t over = 0;
   double hmax = 0.0;
-  for (double h : m.joint_h) {
-    over += h > crit;
-    hmax = std::max(hmax, h);
+  for (size_t j = 0; j < m.joint_h.size(); ++j) {
+    over += m.joint_h[j] > crit[m.joint_prop[j]];
+    hmax = std::max(hmax, m.joint_h[j]);
   }
   auto line = over > 0 ? common::log_warn("fdem") : common::log_info("fdem");
-  line << "joint critical length " << crit << " m (exact fracture energy below it, at sigma_n >= "
-       << sn_min << " Pa); " << over << " of " << m.joint_h.size()
-       << " joints are longer (largest h " << hmax << " m) and behave brittle";
+  line << "joint critical length " << *std::min_element(crit.begin(), crit.end())
+       << " m (smallest over the joint rows; exact fracture energy below it, at sigma_n >= " << sn_min
+       << " Pa); " << over << " of " << m.joint_h.size() << " joints are longer than their row's (largest h "
+       << hmax << " m) and behave brittle";
+}
+
+// The jet field seen from a frame moved by (dx, dy): its axis lands on the targeted location.
+// The buffer grows once per load size (the field is called with the same n every step).
+PressureField shifted_field(const PressureField& f, double dx, double dy) {
+  if (!f || (dx == 0.0 && dy == 0.0)) return f;
+  auto buf = std::make_shared<std::vector<double>>();
+  return [f, dx, dy, buf](const double* xyz, std::size_t n, double t, double* p) {
+    if (buf->size() < 3 * n) buf->resize(3 * n);
+    double* y = buf->data();
+    for (std::size_t i = 0; i < n; ++i) {
+      y[3 * i] = xyz[3 * i] - dx;
+      y[3 * i + 1] = xyz[3 * i + 1] - dy;
+      y[3 * i + 2] = xyz[3 * i + 2];
+    }
+    f(y, n, t, p);
+  };
+}
+
+// Joint rows in sound/flaw pairs (2k, 2k + 1), one pair per (library row, penalty modulus).
+void set_granite_joint_props(const FdemSettings& s, const GraniteModel& g, Model& m) {
+  const auto& jt = m.topo.joint_tets;
+  const auto& rows = g.rows;
+  std::vector<int32_t> sound(rows.rows.size());
+  std::iota(sound.begin(), sound.end(), 0);
+  for (size_t r = 0; r < rows.rows.size(); ++r)
+    if (rows.flaw_row[r] >= 0) sound[rows.flaw_row[r]] = static_cast<int32_t>(r);
+  const double pn = s.joints.normal_penalty_factor, pt = s.joints.tangential_penalty_factor;
+  std::map<std::pair<int32_t, double>, int32_t> pair_of;
+  m.joint_props.clear();
+  m.joint_prop.assign(jt.size() / 2, 0);
+  for (size_t j = 0; j < jt.size() / 2; ++j) {
+    const int32_t base = sound[g.joints.row[j]];
+    const double e = std::max(g.tets.youngs_modulus[jt[2 * j]], g.tets.youngs_modulus[jt[2 * j + 1]]);
+    auto [it, added] = pair_of.try_emplace({base, e}, static_cast<int32_t>(m.joint_props.size() / 2));
+    if (added) {
+      const int32_t flaw = rows.flaw_row[base] >= 0 ? rows.flaw_row[base] : base;
+      m.joint_props.push_back(to_joint_props(rows.rows[base], e, pn, pt));
+      m.joint_props.push_back(to_joint_props(rows.rows[flaw], e, pn, pt));
+      validate_joint_props(m.joint_props.back(), cat("fdem.granite joint row \"", rows.names[flaw], "\""));
+    }
+    m.joint_prop[j] = 2 * it->second + (g.joints.flaw[j] ? 1 : 0);
+  }
+}
+
+// Legends of the integer arrays in the .vtu files, and the jet placement, as YAML.
+std::string granite_legends(const FdemSettings& s, const GraniteBuild& b) {
+  std::ostringstream os;
+  os.precision(9);
+  os << "jet_axis_m: [" << b.jet_axis[0] << ", " << b.jet_axis[1] << "]\njet_offset_m: [" << b.jet_offset[0]
+     << ", " << b.jet_offset[1] << "]  # shift from the boundary table's axis\n"
+     << "vtu_legend:\n  material: {0: macro";
+  const auto& lib = s.granite.library;
+  for (size_t k = 0; k < lib.minerals.size(); ++k) os << ", " << k + 1 << ": " << lib.minerals[k].name;
+  os << "}\n  mineral: {-1: macro";
+  for (size_t k = 0; k < lib.minerals.size(); ++k) os << ", " << k << ": " << lib.minerals[k].name;
+  os << "}\n  zone: {0: microstructure, 1: macro_jointed, 2: continuum}\n  role: {";
+  for (int r = 0; r < kJointRoleCount; ++r) os << (r ? ", " : "") << r << ": " << joint_role_name(static_cast<JointRole>(r));
+  os << "}\n  flaw: {0: sound, 1: flaw}\n";
+  return os.str();
+}
+
+// Per-tet mineral properties, per-joint role/flaw rows and the jet placement from fdem.granite.
+void apply_granite(const FdemSettings& s, Model& m, GraniteBuild& b) {
+  std::vector<double> centroids, volumes;
+  tet_centroids_and_volumes(m.topo.x0, m.topo.tet_nodes, centroids, volumes);
+  const GraniteModel g = build_granite_model(s.granite, centroids, m.topo.joint_tets, volumes);
+  const auto& lib = s.granite.library;
+  for (const auto& row : lib.minerals) {
+    m.laws.push_back(make_tet_law(row.solid.density, row.solid.youngs_modulus, row.solid.poisson_ratio));
+    m.damping_ratio.push_back(s.material.damping_ratio);
+  }
+  m.tet_material.resize(g.tets.mineral.size());
+  int32_t continuum = 0;
+  for (size_t t = 0; t < g.tets.mineral.size(); ++t) {
+    m.tet_material[t] = g.tets.mineral[t] + 1;
+    continuum += g.tet_grain[t] >= 0 && m.topo.tet_zone[t] == static_cast<uint8_t>(Zone::Continuum);
+  }
+  m.tet_grain = g.tet_grain;
+  if (continuum > 0)
+    common::log_warn("granite") << continuum << " microstructure tets lie in the continuum zone (outside "
+                                << "fdem.mesh.fracturable): their grain boundaries carry no joints";
+  set_granite_joint_props(s, g, m);
+  b.enabled = true;
+  b.jet_axis[0] = g.jet.x;
+  b.jet_axis[1] = g.jet.y;
+  if (s.loads.jet) {
+    b.jet_offset[0] = g.jet.x - s.crater.path_origin[0];
+    b.jet_offset[1] = g.jet.y - s.crater.path_origin[1];
+  }
+  b.summary = granite_summary(g, s.granite) + granite_legends(s, b);
+  common::log_info("granite") << "microstructure of fdem.granite:\n" << b.summary;
 }
 
 }  // namespace
 
-Model build_model(const FdemSettings& s, const TetMesh& mesh, const PressureField& jet) {
+Model build_model(const FdemSettings& s, const TetMesh& mesh, const PressureField& jet, GraniteBuild* granite) {
   Model m;
   m.topo = build_topology(mesh, zones(s, mesh));
   const MaterialSettings& ms = s.material;
@@ -119,8 +214,12 @@ Model build_model(const FdemSettings& s, const TetMesh& mesh, const PressureFiel
                     js.normal_penalty_factor * ms.youngs_modulus,
                     js.tangential_penalty_factor * ms.youngs_modulus}};
   if (s.jointed) validate_joint_props(m.joint_props[0], "fdem.joints");
+  GraniteBuild local;
+  GraniteBuild& gb = granite ? *granite : local;
+  gb = GraniteBuild{};
+  if (s.granite_enabled) apply_granite(s, m, gb);
   for (int d = 0; d < 3; ++d) m.gravity[d] = s.loads.gravity[d];
-  add_loads(s, jet, m);
+  add_loads(s, shifted_field(jet, gb.jet_offset[0], gb.jet_offset[1]), m);
   finish_model(m);
   if (s.jointed) log_brittle_joints(m, s);
   for (const auto& c : s.loads.constraints) {
@@ -131,106 +230,53 @@ Model build_model(const FdemSettings& s, const TetMesh& mesh, const PressureFiel
   return m;
 }
 
-namespace {
-
-// Surface height and profile range from the mesh when the settings leave them open.
-CraterSettings resolve_crater(CraterSettings c, const Topology& topo) {
-  double zmax = -1e300, lo = 1e300, hi = -1e300;
-  const double dx = c.path_direction[0], dy = c.path_direction[1];
-  const double len = std::hypot(dx, dy);
-  for (int32_t i = 0; i < topo.n_nodes; ++i) {
-    const double* p = &topo.x0[3 * i];
-    zmax = std::max(zmax, p[2]);
-    const double s = len > 0 ? ((p[0] - c.path_origin[0]) * dx + (p[1] - c.path_origin[1]) * dy) / len : 0.0;
-    lo = std::min(lo, s);
-    hi = std::max(hi, s);
-  }
-  c.surface_z = zmax;
-  if (!(c.profile_end > c.profile_start)) {
-    c.profile_start = lo;
-    c.profile_end = hi;
-  }
-  return c;
+std::vector<int32_t> tet_zone_labels(const Model& m) {
+  std::vector<int32_t> z(m.topo.tet_count());
+  for (int32_t t = 0; t < m.topo.tet_count(); ++t)
+    z[t] = m.tet_grain[t] >= 0 ? 0 : m.topo.tet_zone[t] == static_cast<uint8_t>(Zone::Continuum) ? 2 : 1;
+  return z;
 }
 
-// crater.csv rows (rewritten whole at each row, so an aborted run keeps its history).
-struct CraterLog {
-  std::filesystem::path file;
-  std::string text = crater_csv_header();
-  void add(const CraterRecord& r) {
-    text += crater_csv_row(r);
-    if (!file.empty()) common::write_file_atomic(file, text);
-  }
-};
+std::vector<int32_t> tet_mineral_labels(const Model& m) {
+  std::vector<int32_t> k(m.topo.tet_count());
+  for (int32_t t = 0; t < m.topo.tet_count(); ++t) k[t] = m.tet_grain[t] >= 0 ? m.tet_material[t] - 1 : -1;
+  return k;
+}
 
-}  // namespace
-
-RunResult run_model(const FdemSettings& s, Model model, const std::filesystem::path& out_dir,
-                    const std::function<void(const Simulation&)>& inspect) {
-  const double w0 = omp_get_wtime();
-  const CraterSettings crater_settings = resolve_crater(s.crater, model.topo);
-  Simulation sim(std::move(model), s.solver);
-  if (s.fracture_enabled) sim.enable_fracture(s.fracture, crater_settings, "jet", s.contact);
-  RunResult r;
-  r.time_step = sim.time_step();
-  r.equilibrium_steps = sim.equilibrate(s.equilibrium);
-  std::unique_ptr<OutputSeries> out;
-  if (!out_dir.empty()) {
-    out = std::make_unique<OutputSeries>(out_dir, s.output.prefix);
-    out->write(sim);
+std::vector<uint8_t> joint_role_labels(const Model& m) {
+  const auto& jt = m.topo.joint_tets;
+  std::vector<uint8_t> r(jt.size() / 2);
+  for (size_t j = 0; j < r.size(); ++j) {
+    const int32_t a = jt[2 * j], b = jt[2 * j + 1], ga = m.tet_grain[a], gb = m.tet_grain[b];
+    JointRole role = JointRole::Macro;
+    if (ga >= 0 && gb >= 0)
+      role = ga == gb                                    ? JointRole::IntraGrain
+             : m.tet_material[a] == m.tet_material[b] ? JointRole::SameMineralBoundary
+                                                        : JointRole::GrainBoundary;
+    else if (ga >= 0 || gb >= 0)
+      role = JointRole::Interface;
+    r[j] = static_cast<uint8_t>(role);
   }
-  auto write = [&](Simulation& x) {
-    const double t0 = omp_get_wtime();
-    out->write(x);
-    x.add_output_time(omp_get_wtime() - t0);
-  };
-  auto steps_of = [&](double interval) {
-    return interval > 0.0 ? std::max<int64_t>(1, std::lround(interval / sim.dt())) : 0;
-  };
-  const int64_t every = steps_of(s.output.vtu_interval), crater_every = steps_of(s.output.crater_interval);
-  CraterLog clog;
-  if (out) clog.file = out_dir / "crater.csv";
-  int32_t events = 0;
-  auto crater_row = [&]() {
-    if (Crater* c = sim.crater()) clog.add(c->record(sim.model(), sim.x(), sim.joint_state(), sim.time()));
-  };
-  crater_row();
-  sim.run(s.end_time, [&](const Simulation&) {
-    if (out && every > 0 && sim.step_count() % every == 0) write(sim);
-    if (Crater* c = sim.crater()) {
-      const bool removal = crater_every == 0 && c->removal_events() != events;
-      if (removal || (crater_every > 0 && sim.step_count() % crater_every == 0)) crater_row();
-      events = c->removal_events();
-    }
-  }, (out && every > 0) || sim.crater() ? 1 : 0);
-  crater_row();
-  if (out) {
-    write(sim);
-    write_energy_csv(out_dir / "energy.csv", sim.audits());
-    r.outputs = out->files();
-    r.outputs.push_back("energy.csv");
-    Crater* c = sim.crater();
-    const CraterRecord last = c ? c->record(sim.model(), sim.x(), sim.joint_state(), sim.time())
-                                : joint_record(sim.joint_state(), sim.time());
-    write_crater_outputs(out_dir, last, c ? c->removed_energy() : 0.0);
-    r.outputs.push_back("crater.yaml");
-    r.outputs.push_back("crater_profile.csv");
-    if (c) {
-      write_faces_vtp(out_dir / "crater_surface.vtp", c->wetted().faces(), c->active_faces(), sim.x(),
-                      c->wetted().wetted());
-      r.outputs.push_back("crater.csv");
-      r.outputs.push_back("crater_surface.vtp");
-    }
-  }
-  r.steps = sim.step_count();
-  if (!sim.audits().empty()) r.final_audit = sim.audits().back();
-  for (const auto& a : sim.audits()) r.max_relative_residual = std::max(r.max_relative_residual, a.relative);
-  r.timing_table = sim.timing_table();
-  common::log_info("fdem") << sim.thermo_line();
-  common::log_info("fdem") << "timing per kernel:\n" << r.timing_table;
-  if (inspect) inspect(sim);
-  r.wall_s = omp_get_wtime() - w0;
   return r;
+}
+
+std::vector<uint8_t> joint_flaw_labels(const Model& m, const std::vector<uint8_t>& roles) {
+  std::vector<uint8_t> f(roles.size());
+  for (size_t j = 0; j < f.size(); ++j)
+    f[j] = is_microstructure_role(static_cast<JointRole>(roles[j])) && (m.joint_prop[j] & 1) ? 1 : 0;
+  return f;
+}
+
+void shift_crater_path(FdemSettings& s, const GraniteBuild& g) {
+  s.crater.path_origin[0] += g.jet_offset[0];
+  s.crater.path_origin[1] += g.jet_offset[1];
+}
+
+std::string write_granite_yaml(const std::filesystem::path& out_dir, const GraniteBuild& g) {
+  if (!g.enabled) return "";
+  std::filesystem::create_directories(out_dir);
+  common::write_file_atomic(out_dir / "granite.yaml", "# fdem.granite as realised (model_builder.hpp)\n" + g.summary);
+  return "granite.yaml";
 }
 
 }  // namespace jetgroove::fdem

@@ -17,6 +17,20 @@ inline void gather(const Incidence& inc, const double* f, int32_t i, double s[3]
   }
 }
 
+// Joint slot s = 6 j + c: the joint kernel writes face B only (c >= 3); a face-A slot reads
+// the negated force of its pair partner 6 j + c + 3 (equal and opposite, bitwise).
+inline void gather_joint(const Incidence& inc, const double* f, int32_t i, double s[3]) {
+  for (int32_t p = inc.offset[i]; p < inc.offset[i + 1]; ++p) {
+    const int32_t slot = inc.slot[p];
+    const bool face_a = slot % 6 < 3;
+    const double* fs = f + 3 * static_cast<int64_t>(face_a ? slot + 3 : slot);
+    const double sign = face_a ? -1.0 : 1.0;
+    s[0] += sign * fs[0];
+    s[1] += sign * fs[1];
+    s[2] += sign * fs[2];
+  }
+}
+
 constexpr int64_t kBlock = 4096;  // reduction block: fixed, so sums do not depend on threads
 
 }  // namespace
@@ -29,7 +43,7 @@ void node_update(const NodeKernelView& k, double dt) {
     const double m = k.mass[i];
     double fi[3] = {0, 0, 0}, fl[3] = {m * k.gravity[0], m * k.gravity[1], m * k.gravity[2]};
     gather(*k.tet_inc, k.f_tet, i, fi);
-    if (k.f_joint) gather(*k.joint_inc, k.f_joint, i, fi);
+    if (k.f_joint) gather_joint(*k.joint_inc, k.f_joint, i, fi);
     gather(*k.face_inc, k.f_face, i, fl);
     if (k.f_wet) gather(*k.wet_inc, k.f_wet, i, fl);
     if (k.f_contact)
@@ -37,10 +51,11 @@ void node_update(const NodeKernelView& k, double dt) {
         for (int d = 0; d < 3; ++d) fi[d] += k.f_contact[3 * static_cast<int64_t>(k.c_slot[p]) + d];
     double wext = 0.0, wdamp = 0.0;
     const uint8_t fx = k.fixed[i];
+    const double dt_m = dt / m;  // one division per node, not one per component
     for (int d = 0; d < 3; ++d) {
       const double vo = k.v[3 * i + d];
       // semi-implicit damping: v_new = (v_old (1 - c dt/2) + a dt) / (1 + c dt/2)
-      double vn = (vo * a1 + (fi[d] + fl[d]) / m * dt) * a2;
+      double vn = (vo * a1 + (fi[d] + fl[d]) * dt_m) * a2;
       if (fx & (1u << d)) vn = 0.0;
       const double vm = 0.5 * (vo + vn);
       wext += fl[d] * vm * dt;
@@ -48,11 +63,28 @@ void node_update(const NodeKernelView& k, double dt) {
       k.v[3 * i + d] = vn;
       k.x[3 * i + d] += vn * dt;
     }
-    k.w_ext[i] += wext;
-    k.w_damp[i] += wdamp;
+    // Skipping a zero increment changes nothing (the books are never -0) and saves the
+    // write-back of two arrays for the unloaded interior nodes.
+    if (wext != 0.0) k.w_ext[i] += wext;
+    if (wdamp != 0.0) k.w_damp[i] += wdamp;
     if (k.dw_ext) k.dw_ext[i] = wext;
     if (k.dw_damp) k.dw_damp[i] = wdamp;
   }
+}
+
+// Per node: 3 x 2 offsets (12 B, each read once), mass, flags, x and v read and written
+// (105 B); per slot its id and 3 forces (28 B); w_ext read and written at loaded nodes only
+// (boundary-face slots, counted per slot: an upper bound). Flops: per node 3 for gravity and
+// 16 per component; per slot 3 adds (joint slots 6: the sign).
+double node_update_bytes(const Topology& t) {
+  const double slots = static_cast<double>(t.tet_inc.slot.size() + t.joint_inc.slot.size() +
+                                           t.face_inc.slot.size());
+  return t.n_nodes * (12.0 + 8 + 1 + 48 + 48) + 28.0 * slots + 16.0 * t.face_inc.slot.size();
+}
+
+double node_update_flops(const Topology& t) {
+  return t.n_nodes * (3.0 + 3 * 16) + 3.0 * t.tet_inc.slot.size() +
+         6.0 * t.joint_inc.slot.size() + 3.0 * t.face_inc.slot.size();
 }
 
 double sum_fixed_order(const double* a, int64_t n, std::vector<double>& part) {

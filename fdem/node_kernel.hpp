@@ -18,7 +18,7 @@ struct NodeKernelView {
   const Incidence* joint_inc = nullptr;
   const Incidence* face_inc = nullptr;
   const double* f_tet = nullptr;    // [12T] tet corner forces [N]
-  const double* f_joint = nullptr;  // [18J] joint node forces [N]
+  const double* f_joint = nullptr;  // [18J] joint forces [N]; face-B half (JointKernelView)
   const double* f_face = nullptr;   // [9F] pressure forces on face nodes [N]
   const Incidence* wet_inc = nullptr;  // optional: wetted-surface slots (fracture chain)
   const double* f_wet = nullptr;    // [9 NF] water pressure forces on face nodes [N]
@@ -42,6 +42,11 @@ struct NodeKernelView {
 // Work uses the mid-step velocity (v_old + v_new) / 2, which makes the kinetic energy
 // telescope exactly in the audit.
 void node_update(const NodeKernelView& k, double dt);
+
+// Work of one node_update over the topology's incidence lists without contact, for the
+// bench's roofline (formulas in node_kernel.cpp).
+double node_update_bytes(const Topology& t);  // [B]
+double node_update_flops(const Topology& t);  // [flop]
 
 // Deterministic sums: fixed blocks independent of the thread count, blocks added in order.
 // scratch holds the block sums; it grows once and is reused (no allocation in steady state).

@@ -17,6 +17,7 @@
 #include "common/error.hpp"
 #include "common/files.hpp"
 #include "common/log.hpp"
+#include "fdem/model_builder.hpp"
 
 namespace jetgroove::fdem {
 
@@ -89,6 +90,8 @@ void write_tets(const Simulation& sim, const std::filesystem::path& file) {
   auto stress = array("stress", 6, t.tet_count()), vm = array("von_mises", 1, t.tet_count());
   auto dam = array("damage", 1, t.tet_count());
   auto mat = iarray("material", t.tet_count()), grain = iarray("grain", t.tet_count());
+  auto mineral = iarray("mineral", t.tet_count()), zone = iarray("zone", t.tet_count());
+  const std::vector<int32_t> minerals = tet_mineral_labels(m), zones = tet_zone_labels(m);
   for (int32_t e = 0; e < t.tet_count(); ++e) {
     vtkIdType ids[4];
     for (int c = 0; c < 4; ++c) ids[c] = t.tet_nodes[4 * e + c];
@@ -98,16 +101,21 @@ void write_tets(const Simulation& sim, const std::filesystem::path& file) {
     dam->SetValue(e, dmg[e]);
     mat->SetValue(e, m.tet_material[e]);
     grain->SetValue(e, m.tet_grain[e]);
+    mineral->SetValue(e, minerals[e]);
+    zone->SetValue(e, zones[e]);
   }
   g->GetPointData()->AddArray(disp);
   g->GetPointData()->AddArray(vel);
   for (auto a : {stress.Get(), vm.Get(), dam.Get()}) g->GetCellData()->AddArray(a);
   g->GetCellData()->AddArray(mat);
   g->GetCellData()->AddArray(grain);
+  g->GetCellData()->AddArray(mineral);
+  g->GetCellData()->AddArray(zone);
   write_grid(g, file);
 }
 
-// Joints as triangles on their current mid-surface; state per joint.
+// Joints as triangles on their current mid-surface; state (status 0 intact, 1 softening,
+// 2 broken), damage, opening, material row, role and flaw flag per joint.
 void write_joints(const Simulation& sim, const std::filesystem::path& file) {
   const Topology& t = sim.model().topo;
   const int32_t nj = t.joint_count();
@@ -119,7 +127,9 @@ void write_joints(const Simulation& sim, const std::filesystem::path& file) {
   const std::vector<double> jd = sim.joint_damage();
   auto dam = array("damage", 1, nj), open = array("opening", 1, nj);
   auto status = iarray("status", nj), mode = iarray("failure_mode", nj);
-  auto prop = iarray("joint_material", nj);
+  auto prop = iarray("joint_material", nj), role = iarray("role", nj), flaw = iarray("flaw", nj);
+  const std::vector<uint8_t> roles = joint_role_labels(sim.model());
+  const std::vector<uint8_t> flaws = joint_flaw_labels(sim.model(), roles);
   const auto& st = sim.joint_state();
   for (int32_t j = 0; j < nj; ++j) {
     double gap = 0.0;
@@ -142,6 +152,8 @@ void write_joints(const Simulation& sim, const std::filesystem::path& file) {
     status->SetValue(j, s);
     mode->SetValue(j, md);
     prop->SetValue(j, sim.model().joint_prop[j]);
+    role->SetValue(j, roles[j]);
+    flaw->SetValue(j, flaws[j]);
   }
   g->SetPoints(pts);
   g->GetCellData()->AddArray(dam);
@@ -149,6 +161,8 @@ void write_joints(const Simulation& sim, const std::filesystem::path& file) {
   g->GetCellData()->AddArray(status);
   g->GetCellData()->AddArray(mode);
   g->GetCellData()->AddArray(prop);
+  g->GetCellData()->AddArray(role);
+  g->GetCellData()->AddArray(flaw);
   write_grid(g, file);
 }
 

@@ -1,6 +1,6 @@
 // fdem output: VTK XML .vtu + .pvd series for ParaView (tets with displacement, velocity,
-// stress, von Mises, material, grain, damage; joints as a surface mesh with their state) and
-// the energy/counters CSV.
+// stress, von Mises, material, grain, mineral, zone, damage; joints as a surface mesh with
+// their state, damage, role and flaw flag; legends in model_builder.hpp) and the energy CSV.
 #pragma once
 #include <filesystem>
 #include <string>

@@ -2,7 +2,10 @@
 #include "fdem/settings.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <utility>
 
+#include "common/log.hpp"
 #include "fdem/joints/joint_element.hpp"
 
 namespace jetgroove::fdem {
@@ -58,7 +61,18 @@ KeySpec time_schema() {
        KeySpec::integer("audit_interval", "steps between energy audits").min(1).def("100"),
        KeySpec::number("audit_tolerance", "", "stop if |energy residual| exceeds this fraction of the energy scale").positive().def("0.02"),
        KeySpec::number("mass_damping", "1/s", "mass-proportional damping during loading").non_negative().def("0"),
-       KeySpec::number("thermo_interval", "s", "wall time between thermo lines").positive().def("10")});
+       KeySpec::number("thermo_interval", "s", "wall time between thermo lines").positive().def("10"),
+       KeySpec::integer("finite_check_interval", "steps between non-finite checks of positions and velocities (0 = off; 1 names the kernel exactly)").min(0).def("1")});
+}
+
+// fdem.checkpoint (reliability helper): checkpoints of the loading phase.
+KeySpec checkpoint_schema() {
+  return KeySpec::map(
+      "checkpoint", "HDF5 checkpoints of the loading phase in <stage dir>/checkpoints; a rerun resumes from the newest (docs/reliability.md)",
+      {KeySpec::boolean("enabled", "write checkpoints").def("true"),
+       KeySpec::integer("interval_steps", "steps between checkpoints (0 = by wall time only)").min(0).def("0"),
+       KeySpec::number("wall_interval", "s", "wall time between checkpoints (0 = by steps only)").non_negative().def("600")})
+      .def("{}");
 }
 
 KeySpec equilibrium_schema() {
@@ -189,13 +203,50 @@ LoadSettings parse_loads(const common::ConfigView& v) {
   return l;
 }
 
+// fdem.granite: the microstructure needs joints, and the Macro block (fdem.material, fdem.joints)
+// is the material library's Macro row, so the two cannot disagree.
+void parse_granite_block(const common::ConfigView& v, FdemSettings& s) {
+  const common::ConfigView g = v.map("granite");
+  s.granite_enabled = true;
+  s.granite = parse_granite(g, g.loc("material_file").file);
+  if (!s.jointed) v.map("joints").fail("enabled", "fdem.granite needs joints (joints.enabled: true)");
+  const SolidRow& ms = s.granite.library.macro_solid;
+  const JointRow& mj = s.granite.library.macro_joint;
+  const std::pair<const char*, std::array<double, 2>> mat[] = {
+      {"density", {s.material.density, ms.density}},
+      {"youngs_modulus", {s.material.youngs_modulus, ms.youngs_modulus}},
+      {"poisson_ratio", {s.material.poisson_ratio, ms.poisson_ratio}}};
+  const std::pair<const char*, std::array<double, 2>> jnt[] = {
+      {"tensile_strength", {s.joints.tensile_strength, mj.tensile_strength}},
+      {"cohesion", {s.joints.cohesion, mj.cohesion}}, {"tan_phi", {s.joints.tan_phi, mj.tan_phi}},
+      {"g_ic", {s.joints.g_ic, mj.g_ic}}, {"g_iic", {s.joints.g_iic, mj.g_iic}}};
+  auto check = [&](const common::ConfigView& block, const char* key, std::array<double, 2> a) {
+    if (std::abs(a[0] - a[1]) > 1e-9 * std::abs(a[1]))
+      block.fail(key, common::cat("with fdem.granite this is the Macro block: expected the Macro row of ",
+                                  s.granite.material_file.string(), " (", a[1], "), got ", a[0]));
+  };
+  for (const auto& [key, a] : mat) check(v.map("material"), key, a);
+  for (const auto& [key, a] : jnt) check(v.map("joints"), key, a);
+  const GrainBox& r = s.granite.microstructure.region;
+  if (s.mesh.source == MeshSource::Box) {
+    const Box3& d = s.mesh.box.domain;
+    for (int k = 0; k < 3; ++k)
+      if (r.lo[k] < d.lo[k] - 1e-12 || r.hi[k] > d.hi[k] + 1e-12)
+        g.map("region").fail("size", "expected the microstructure region inside fdem.mesh.domain");
+    if (s.loads.jet && std::abs(r.hi[2] - d.hi[2]) > 1e-9 * (d.hi[2] - d.lo[2]))
+      g.map("region").fail("center", common::cat("with loads.jet the region's top face is the jetted surface: "
+                                                 "expected its top at z = ", d.hi[2], " m, got ", r.hi[2], " m"));
+  }
+}
+
 }  // namespace
 
 KeySpec fdem_schema() {
   return KeySpec::map("fdem", "FDEM solid stage (docs/fdem.md)",
                       {mesh_schema(), material_schema(), joints_schema(), time_schema(),
-                       equilibrium_schema(), loads_schema(), output_schema(),
+                       equilibrium_schema(), loads_schema(), output_schema(), checkpoint_schema(),
                        fracture_schema().optional(),
+                       granite_schema().optional(),
                        KeySpec::map("contact", "contact between tets with free faces (penalties and friction from fdem.fracture)",
                                     {KeySpec::boolean("enabled", "switch contact on (needs fdem.fracture)").def("false")})
                            .def("{}")});
@@ -222,6 +273,7 @@ FdemSettings parse_fdem_settings(const common::ConfigView& v) {
   s.solver.audit_tolerance = t.number("audit_tolerance");
   s.solver.mass_damping = t.number("mass_damping");
   s.solver.thermo_interval = t.number("thermo_interval");
+  s.solver.finite_check_interval = static_cast<int>(t.integer("finite_check_interval"));
   const auto e = v.map("equilibrium");
   s.equilibrium = {e.boolean("enabled"), e.number("damping"), e.number("ke_tolerance"),
                    e.number("max_time"), e.number("min_time")};
@@ -231,6 +283,8 @@ FdemSettings parse_fdem_settings(const common::ConfigView& v) {
                                  "(the boundary table's frame)");
   const auto o = v.map("output");
   s.output = {o.number("vtu_interval"), o.string("prefix"), o.number("crater_interval")};
+  const auto ck = v.map("checkpoint");
+  s.checkpoint = {ck.boolean("enabled"), ck.integer("interval_steps"), ck.number("wall_interval")};
   s.contact = v.map("contact").boolean("enabled");
   if (s.contact && !v.has("fracture"))
     v.map("contact").fail("enabled", "contact needs the fdem.fracture block (penalties, friction)");
@@ -242,6 +296,7 @@ FdemSettings parse_fdem_settings(const common::ConfigView& v) {
       v.map("fracture").fail("removal_policy", "fdem.fracture needs loads.jet: the jet load is "
                                                "the water on the wetted surface");
   }
+  if (v.has("granite")) parse_granite_block(v, s);
   return s;
 }
 

@@ -7,8 +7,10 @@
 #include <vector>
 
 #include "common/config.hpp"
+#include "fdem/checkpoint.hpp"
 #include "fdem/fracture/crater_metrics.hpp"
 #include "fdem/fracture/fracture_settings.hpp"
+#include "fdem/granite/granite_settings.hpp"
 #include "fdem/mesh.hpp"
 #include "fdem/simulation.hpp"
 
@@ -89,9 +91,14 @@ struct FdemSettings {
   bool fracture_enabled = false;
   FractureSettings fracture;
   bool contact = false;  // fdem.contact.enabled: contact between tets with free faces
+  CheckpointSettings checkpoint;  // fdem.checkpoint (docs/reliability.md)
   // Jet path and profile for the crater metrics: the stage sets the path from the boundary
   // table's jet axis; surface_z and an empty profile range are taken from the mesh.
   CraterSettings crater;
+  // Granite microstructure (`fdem.granite`, docs/fdem.md "Granite"); homogeneous when absent.
+  // fdem.material / fdem.joints stay the Macro block and must equal the library's Macro row.
+  bool granite_enabled = false;
+  GraniteSettings granite;
 };
 
 common::KeySpec fdem_schema();

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 
 #include "common/error.hpp"
@@ -89,6 +90,7 @@ void Simulation::precut_joints(const std::vector<int32_t>& joints) {
 void Simulation::refresh_crater() {
   const double t0 = omp_get_wtime();
   crater_->refresh(m_, CraterSolverArrays{x_, v_, f_tet_, f_joint_, f_face_, e_tet_, e_joint_, jstate_});
+  crater_->journal_refresh(journal_);  // what a restart replays (crater_state.cpp)
   times_.fracture += omp_get_wtime() - t0;
 }
 
@@ -189,6 +191,10 @@ void Simulation::step() {
   if (crater_ && crater_->contact()) crater_->book_contact_work(v_, dt_.dt);
   ++step_;
   if (!frozen_time_) t_ += dt_.dt;
+  if (s_.finite_check_interval > 0 && step_ % s_.finite_check_interval == 0) {
+    if (!state_finite()) throw_nonfinite();
+    last_finite_check_ = step_;
+  }
   if (audit_step) {
     const double t0 = omp_get_wtime();
     audits_.push_back(make_audit(ke_minus));
@@ -263,6 +269,64 @@ void Simulation::check_audit(const EnergyAudit& a) const {
             ", fracture ", a.fracture, ", damping ", a.damping, ", removed ", a.removed, " J; ",
             dt_.describe(),
             "); the time step is probably too large"));
+}
+
+namespace {
+// Branch-free and vectorisable: a double is NaN or Inf exactly when its exponent bits are all set.
+bool all_finite(const std::vector<double>& a) {
+  constexpr uint64_t kExponent = 0x7ff0000000000000ull;
+  uint64_t bad = 0;
+  for (double e : a) {
+    uint64_t bits;
+    std::memcpy(&bits, &e, sizeof bits);
+    bad |= static_cast<uint64_t>((bits & kExponent) == kExponent);
+  }
+  return bad == 0;
+}
+}  // namespace
+
+bool Simulation::state_finite() const { return all_finite(x_) && all_finite(v_); }
+
+namespace {
+// Index of the first non-finite value in a[0, n), or -1.
+int64_t first_nonfinite(const double* a, size_t n) {
+  for (size_t i = 0; i < n; ++i)
+    if (!std::isfinite(a[i])) return static_cast<int64_t>(i);
+  return -1;
+}
+}  // namespace
+
+// Names the first kernel, in step order, whose output holds a non-finite value: its inputs
+// (x, v of the step) were finite at the last check, so with a check every step it is the
+// origin; with a longer interval the value may have spread from an earlier step.
+void Simulation::throw_nonfinite() const {
+  struct Where {
+    const char* kernel;
+    const char* item;
+    const double* data;
+    size_t n;
+    int per;
+  };
+  std::vector<Where> w = {{"tets", "tet", f_tet_.data(), f_tet_.size(), 12},
+                          {"joints", "joint", f_joint_.data(), f_joint_.size(), 18},
+                          {"loads", "boundary face", f_face_.data(), f_face_.size(), 9}};
+  if (crater_) {
+    w.push_back({"loads", "wetted face (water on the crater)", crater_->slots(), 9 * crater_->wetted().faces().tet.size(), 9});
+    if (const ContactForces* cf = crater_->contact_forces_state())
+      w.push_back({"contact", "contact pair", cf->slots().data(), cf->slots().size(), 24});
+  }
+  w.push_back({"nodes", "node (velocity)", v_.data(), v_.size(), 3});
+  w.push_back({"nodes", "node (position)", x_.data(), x_.size(), 3});
+  std::string found = "no non-finite value located";
+  for (const Where& k : w) {
+    const int64_t i = first_nonfinite(k.data, k.n);
+    if (i < 0) continue;
+    found = cat("kernel ", k.kernel, ", ", k.item, " ", i / k.per, " (value ", k.data[i], ")");
+    break;
+  }
+  throw NonFiniteError(cat("fdem: non-finite state at step ", step_, ", t = ", t_, " s: ", found,
+                           "; the state was finite at step ", last_finite_check_,
+                           " (checked every ", s_.finite_check_interval, " steps; ", dt_.describe(), ")"));
 }
 
 EnergyAudit Simulation::audit_now() {

@@ -9,9 +9,14 @@
 #include <string>
 #include <vector>
 
+#include "common/error.hpp"
 #include "fdem/crater.hpp"
 #include "fdem/model.hpp"
 #include "fdem/time_step.hpp"
+
+namespace H5 {
+class Group;
+}
 
 namespace jetgroove::fdem {
 
@@ -25,6 +30,27 @@ struct SolverSettings {
   // a loaded machine far more. The result is the same either way (gather assembly). Tets and
   // joints count 1 each; nodes and faces, ~5x cheaper, count 1/4.
   int32_t parallel_min = 4096;
+  // Non-finite guard: x and v are checked every this many steps (0 = off). A check is one
+  // vectorised pass over 6N doubles, ~0.5 % of a step (docs/reliability.md); 1 names the kernel
+  // that produced the first non-finite value exactly, a longer interval names the first kernel
+  // with a non-finite output at the step of detection (the value may have spread).
+  int finite_check_interval = 1;
+};
+
+// The non-finite guard found a NaN or Inf (message: step, kernel, index).
+class NonFiniteError : public common::NumericsError {
+public:
+  using common::NumericsError::NumericsError;
+};
+
+// What the crater chain changed, refresh by refresh, so the wetted surface (which keeps only
+// the result of its incremental updates) can be rebuilt exactly on restart. Entry e covers
+// broken_ids[broken_off[e], broken_off[e+1]) and removed_ids[removed_off[e], ...).
+struct CraterJournal {
+  std::vector<uint8_t> broken, removed;         // [J], [T] what the entries cover so far
+  std::vector<int32_t> broken_off{0}, broken_ids, removed_off{0}, removed_ids;
+  std::vector<int32_t> aperture_entry;           // entries that recorded the openings
+  std::vector<double> apertures;                 // [J per such entry] [m]
 };
 
 struct EquilibriumSettings {
@@ -100,6 +126,13 @@ public:
   void set_dt(double dt);
   // Sets mass damping for the following steps [1/s].
   void set_mass_damping(double c) { mass_damping_ = c; }
+  // Non-finite guard: true when every position and velocity is finite (O(N)).
+  bool state_finite() const;
+  // Checkpoints (definitions in fdem/checkpoint.cpp): the full state into g / back from g.
+  // load_state needs a Simulation built from the same model and settings, with fracture
+  // enabled the same way, before its first step; it replaces the equilibrium phase.
+  void save_state(H5::Group& g) const;
+  void load_state(const H5::Group& g);
   // Books wall time spent writing output (done outside the class) for the timing table [s].
   void add_output_time(double seconds) { times_.output += seconds; }
 
@@ -111,6 +144,7 @@ private:
   void check_audit(const EnergyAudit& a) const;
   void count_joints(EnergyAudit& a) const;
   double default_equilibrium_damping() const;
+  [[noreturn]] void throw_nonfinite() const;
 
   Model m_;
   SolverSettings s_;
@@ -134,6 +168,8 @@ private:
   std::vector<EnergyAudit> audits_;
   KernelTimes times_;
   std::unique_ptr<Crater> crater_;
+  CraterJournal journal_;
+  int64_t last_finite_check_ = 0;  // step of the last passing non-finite check
   double wall_start_ = 0.0, last_thermo_ = 0.0;
 };
 

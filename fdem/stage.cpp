@@ -13,6 +13,7 @@
 #include "common/manifest.hpp"
 #include "coupling/table/jet_load.hpp"
 #include "fdem/model_builder.hpp"
+#include "fdem/run_model.hpp"
 #include "fdem/settings.hpp"
 
 namespace jetgroove::fdem {
@@ -45,13 +46,14 @@ void run_stage(const common::StageContext& ctx) {
   std::unique_ptr<coupling::JetLoad> jet;
   if (s.loads.jet) jet = std::make_unique<coupling::JetLoad>(coupling::JetLoad::open(table));
   common::Manifest man = make_manifest(ctx, s, table);
-  if (!ctx.force) {
-    const auto old = common::Manifest::read(out);
-    if (old && old->cache_key() == man.cache_key()) {
-      common::log_info("fdem") << "up to date (" << out.string() << "/manifest.yaml); skipped";
-      return;
-    }
-  }
+  // Checkpoints of the loading phase; a rerun after an interruption continues from the newest
+  // (the runner keeps the stage directory when the inputs are the same and sets ctx.resume).
+  CheckpointOptions ck;
+  ck.dir = out / "checkpoints";
+  ck.settings = s.checkpoint;
+  ck.identity.config_sha256 = common::sha256_hex(ctx.config->resolved_yaml("fdem"));
+  if (s.loads.jet) ck.identity.table_sha256 = man.input_hashes.at("boundary_table.h5");
+  ck.resume = ctx.force ? ResumeMode::Never : ctx.resume ? ResumeMode::Required : ResumeMode::Auto;
   PressureField field;
   if (jet) {
     // Crater path: the jet axis at t = 0 and its direction over the run (x for a fixed jet).
@@ -65,15 +67,27 @@ void run_stage(const common::StageContext& ctx) {
     };
   }
   const TetMesh mesh = make_mesh(s.mesh);
-  RunResult r = run_model(s, build_model(s, mesh, field), out);
+  // fdem.granite: the jet field is shifted onto the targeted axis; the crater path follows.
+  GraniteBuild granite;
+  Model model = build_model(s, mesh, field, &granite);
+  shift_crater_path(s, granite);
+  const std::string granite_yaml = write_granite_yaml(out, granite);
+  RunResult r = run_model(s, std::move(model), out, {}, ck);
   man.timings_s["total"] = r.wall_s;
   for (const auto& f : r.outputs) man.outputs[f] = f;
+  if (!granite_yaml.empty()) {
+    man.outputs[granite_yaml] = granite_yaml;
+    man.notes["jet_axis_m"] = common::cat(granite.jet_axis[0], ", ", granite.jet_axis[1]);
+  }
   man.notes["time_step"] = r.time_step.describe();
   man.notes["steps"] = std::to_string(r.steps);
   man.notes["equilibrium_steps"] = std::to_string(r.equilibrium_steps);
   man.notes["max_relative_energy_residual"] = common::cat(r.max_relative_residual);
   man.notes["broken_joints"] = std::to_string(r.final_audit.broken_joints);
+  if (r.resumed_from_step >= 0) man.notes["resumed_from_step"] = std::to_string(r.resumed_from_step);
   man.write(out);
+  // The run is complete: its checkpoints are no longer needed (and are large).
+  std::filesystem::remove_all(ck.dir);
 }
 
 }  // namespace jetgroove::fdem

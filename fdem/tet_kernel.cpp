@@ -82,6 +82,19 @@ inline void scatter_piola(const double P[9], const double* dmi, double v0, doubl
   for (int k = 0; k < 3; ++k) f[k] -= s[k];
 }
 
+// Same as scatter_piola into zeroed slots, written directly (one pass over the 12 slots).
+inline void store_piola(const double P[9], const double* dmi, double v0, double* f) {
+  double s[3] = {0, 0, 0};
+  for (int c = 0; c < 3; ++c)
+    for (int k = 0; k < 3; ++k) {
+      const double h = -v0 * (P[3 * k] * dmi[3 * c] + P[3 * k + 1] * dmi[3 * c + 1] +
+                              P[3 * k + 2] * dmi[3 * c + 2]);
+      f[3 * (c + 1) + k] = h;
+      s[k] += h;
+    }
+  for (int k = 0; k < 3; ++k) f[k] = -s[k];
+}
+
 // Munjiza viscous stress sigma_d = eta D, D = sym(dF/dt F^-1); adds its forces to f and
 // returns the dissipated power J V0 eta D:D [W].
 inline double viscous_forces(const TetKernelView& k, int32_t t, const double F[9], double* f) {
@@ -149,8 +162,7 @@ void tet_forces(const TetKernelView& k, double dt) {
     svk_stress(F, law, E, S);
     matmul(F, S, P);
     double* f = k.f_slot + 12 * t;
-    for (int i = 0; i < 12; ++i) f[i] = 0.0;
-    scatter_piola(P, dmi, k.volume[t], f);
+    store_piola(P, dmi, k.volume[t], f);
     if (k.eta) k.visc_work[t] += viscous_forces(k, t, F, f) * dt;
     if (k.energy) {
       const double tr = E[0] + E[4] + E[8];

@@ -46,6 +46,13 @@ struct TetKernelView {
   const uint8_t* skip = nullptr;       // [T] nonzero = removed: nothing written; null = none
 };
 
+// Work per tet and call of tet_forces without damping, for the bench's roofline: reads 4
+// node ids, Dm^-1, volume, material (100 B) and 4 positions (96 B, counted in full), writes
+// 12 force components (96 B plus 96 B write-allocate). Flops: F 54, Green strain 63, SVK
+// stress 17, P = F S 45, corner forces 66.
+constexpr double kTetBytes = 16 + 72 + 8 + 4 + 4 * 24 + 2 * 12 * 8;  // [B]
+constexpr double kTetFlops = 54 + 63 + 17 + 45 + 66;                 // [flop]
+
 // Writes every tet's corner forces (elastic + viscous) into f_slot; OpenMP over tets.
 void tet_forces(const TetKernelView& k, double dt);
 

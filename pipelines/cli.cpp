@@ -9,7 +9,9 @@
 #include "common/error.hpp"
 #include "common/nozzle.hpp"
 #include "coupling/regression.hpp"
+#include "fdem/brazilian.hpp"
 #include "common/log.hpp"
+#include "pipelines/calibrate.hpp"
 #include "pipelines/case_file.hpp"
 #include "pipelines/runner.hpp"
 #include "pipelines/stages.hpp"
@@ -71,8 +73,16 @@ int cmd_sweep(const Args& a) {
     emit_snakemake(s, a.get("emit-snakemake"), self);
     return 0;
   }
-  run_sweep_local(s, a.get_int("jobs", 1), self);
+  if (!a.flag("compare")) run_sweep_local(s, a.get_int("jobs", 1), self);
   write_comparison(s);
+  return 0;
+}
+
+int cmd_calibrate(const Args& a) {
+  if (a.positional().size() != 1)
+    throw common::ConfigError("jetgroove calibrate: expected one CALIBRATION.yaml (see --help)");
+  const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+  run_calibration(a.positional()[0], a.get("runs-dir", "runs"), a.get_int("jobs", 1), self);
   return 0;
 }
 
@@ -98,7 +108,14 @@ int cmd_cfd(const Args& a) {
   return run_single_stage(a, "cfd", "cfd");
 }
 int cmd_couple(const Args& a) { return run_single_stage(a, "couple", "coupling"); }
-int cmd_fdem(const Args& a) { return run_single_stage(a, "fdem", "fdem"); }
+int cmd_fdem(const Args& a) {
+  // `jetgroove fdem brazilian FILE`: the Brazilian-disc virtual test (fdem/brazilian.hpp).
+  if (!a.positional().empty() && a.positional()[0] == "brazilian") {
+    if (a.positional().size() != 2) throw common::ConfigError("jetgroove fdem brazilian: expected one FILE.yaml");
+    return fdem::brazilian_command(a.positional()[1], a.get("runs-dir", "runs"));
+  }
+  return run_single_stage(a, "fdem", "fdem");
+}
 int cmd_report(const Args& a) { return run_single_stage(a, "report", "report"); }
 
 int cmd_regress(const Args& a) {
@@ -148,7 +165,9 @@ const std::vector<Command>& commands() {
       {"couple", "run the coupling stage (fits, decay, boundary table)", "jetgroove couple CASE [options]",
        "Reads runs/<case>/cfd/pressure_profiles.h5, writes runs/<case>/coupling/.", kStageOptions, cmd_couple},
       {"fdem", "run the FDEM stage", "jetgroove fdem CASE [options]",
-       "Reads runs/<case>/coupling/boundary_table.h5, writes runs/<case>/fdem/.", kStageOptions, cmd_fdem},
+       "Reads runs/<case>/coupling/boundary_table.h5, writes runs/<case>/fdem/.\n"
+       "`jetgroove fdem brazilian FILE.yaml`: Brazilian-disc test (docs/fdem.md), results in runs/brazilian/<file>/.",
+       kStageOptions, cmd_fdem},
       {"report", "write runs/<case>/report/report.{md,html}", "jetgroove report CASE [options]",
        "Collects the outputs of the earlier stages into one report.", kStageOptions, cmd_report},
       {"regress", "compare a run's pressure profiles, fits and maps with a golden set",
@@ -162,8 +181,16 @@ const std::vector<Command>& commands() {
        "DIR/Snakefile instead, whose rules call the stage commands (snakemake --cores 2 runs it).",
        {{"jobs", "N", "concurrent runs (default 1)"},
         {"emit-snakemake", "DIR", "write a Snakemake workflow to DIR instead of running"},
+        {"compare", "", "only write the comparison table from the runs already made"},
         {"runs-dir", "DIR", "where run directories go (default runs)"}},
        cmd_sweep},
+      {"calibrate", "fit one case input so that a crater output hits a target",
+       "jetgroove calibrate CALIBRATION.yaml [options]",
+       "Bracketing search (safeguarded regula falsi) over pipeline runs of the base case, each input value\n"
+       "run once per seed (cached stages are shared). Writes runs/<name>/calibration.{csv,yaml,png}: the\n"
+       "run table, the fitted value with the scatter of the per-seed solutions, and a plot.",
+       {{"jobs", "N", "concurrent runs (default 1)"}, {"runs-dir", "DIR", "where run directories go (default runs)"}},
+       cmd_calibrate},
       {"bench", "run the benchmarks, results to bench/results/", "jetgroove bench [--quick] [--filter NAME]",
        "Measures kernel throughput against the machine's measured roofline (STREAM triad, peak FMA)\n"
        "and writes bench/results/<date>-<host>.md and .json.",

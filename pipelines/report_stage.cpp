@@ -1,5 +1,5 @@
 // Report sections: nozzle setting, CFD profiles, fits and decay, pressure maps, crater
-// metrics and history, energy audit, wall time per stage.
+// metrics and history, crater section and depth profile, energy audit, wall time per stage.
 #include "pipelines/report_stage.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -11,11 +11,14 @@
 #include <sstream>
 
 #include "cfd/profiles/pressure_profiles.hpp"
+#include "common/error.hpp"
 #include "common/files.hpp"
 #include "common/log.hpp"
 #include "common/manifest.hpp"
 #include "common/nozzle.hpp"
 #include "common/plot.hpp"
+#include "pipelines/crater_section.hpp"
+#include "pipelines/pressure_map_plot.hpp"
 #include "pipelines/report_document.hpp"
 
 namespace jetgroove::pipelines {
@@ -97,7 +100,7 @@ void cfd_section(ReportDocument& doc, const fs::path& run) {
   }
 }
 
-void coupling_section(ReportDocument& doc, const fs::path& run) {
+void coupling_section(ReportDocument& doc, const fs::path& run, const fs::path& out) {
   doc.heading("Jet load: fits, standoff decay, pressure map");
   const fs::path dir = run / "coupling";
   const Csv fits = read_csv(dir / "fits.csv");
@@ -117,6 +120,15 @@ void coupling_section(ReportDocument& doc, const fs::path& run) {
   if (fs::exists(dir / "maps"))
     for (const auto& e : fs::directory_iterator(dir / "maps"))
       if (e.path().extension() == ".png") doc.image(e.path(), "Pressure map " + e.path().stem().string());
+  if (!fs::exists(dir / "boundary_table.h5")) return;
+  try {
+    const fs::path png = out / "pressure_map.png";
+    plot_pressure_map(dir / "boundary_table.h5", png);
+    doc.image(png, "Pressure map of the boundary table: p - Pb at full load over radius and effective standoff "
+                   "(a crater face at depth h below the surface sees the row s = standoff + h)");
+  } catch (const common::ExternalToolError& e) {
+    common::log_warn("report") << "pressure map left out: " << e.what();
+  }
 }
 
 void crater_history_plot(const fs::path& csv_path, const fs::path& png) {
@@ -149,7 +161,7 @@ void fdem_section(ReportDocument& doc, const fs::path& run, const fs::path& out)
     crater_history_plot(dir / "crater.csv", out / "crater_history.png");
     if (fs::exists(out / "crater_history.png")) doc.image(out / "crater_history.png", "Crater depth and width vs time");
   }
-  for (const char* f : {"crater_section.png", "depth_profile.png", "microstructure.png"})
+  for (const char* f : {"microstructure.png"})
     if (fs::exists(dir / f)) doc.image(dir / f, fs::path(f).stem().string());
   const Csv e = read_csv(dir / "energy.csv");
   const int rel = e.column("relative_residual");
@@ -161,6 +173,67 @@ void fdem_section(ReportDocument& doc, const fs::path& run, const fs::path& out)
     doc.paragraph(cat("Energy audit: ", e.rows.size(), " audits, largest relative residual ", num(worst, 3),
                       "; the last audit:"));
     doc.table({"quantity", "value"}, rows);
+  }
+}
+
+// Jet axis at the start and the horizontal direction of the path. The granite jet target
+// shifts the table's axis; the fdem stage records where it landed (granite.yaml).
+struct AxisLine {
+  double x = 0, y = 0, dx = 1, dy = 0;
+  bool traverse = false;
+};
+
+AxisLine jet_axis_line(const common::StageContext& ctx) {
+  AxisLine a;
+  const auto path = ctx.config->root().map("coupling").map("path");
+  const auto& start = path.numbers("start");
+  a.x = start[0], a.y = start[1];
+  a.dx = std::cos(path.number("heading")), a.dy = std::sin(path.number("heading"));
+  a.traverse = path.string("kind") != "fixed";
+  const fs::path granite = ctx.stage_dir("fdem") / "granite.yaml";
+  if (fs::exists(granite)) {
+    const YAML::Node g = YAML::LoadFile(granite.string());
+    if (g["jet_axis_m"] && g["jet_axis_m"].size() == 2)
+      a.x = g["jet_axis_m"][0].as<double>(), a.y = g["jet_axis_m"][1].as<double>();
+  }
+  return a;
+}
+
+// Crater cross section through the jet axis (from crater_surface.vtp) and the depth profile
+// along the path (crater_profile.csv). Plots are diagnostics: a failure only warns.
+void crater_geometry_section(ReportDocument& doc, const common::StageContext& ctx, const fs::path& out) {
+  const fs::path dir = ctx.stage_dir("fdem");
+  const AxisLine a = jet_axis_line(ctx);
+  try {
+    if (fs::exists(dir / "crater_surface.vtp")) {
+      const CraterSection cut = crater_section(dir / "crater_surface.vtp", a.x, a.y, a.dx, a.dy);
+      common::PlotSeries line{"wetted surface at the end", {}, {}, "-"};
+      for (size_t i = 0; i < cut.s.size(); ++i) line.x.push_back(cut.s[i] * 1e3), line.y.push_back(cut.z[i] * 1e3);
+      common::PlotSpec spec{"Crater cross section through the jet axis", "distance along the path direction [mm]",
+                            "z [mm] (original surface 0)", false, false, {line}};
+      if (cut.segments > 0) {
+        common::plot_png(out / "crater_section.png", spec);
+        doc.image(out / "crater_section.png",
+                  cat("Vertical section through the jet axis at (", num(a.x * 1e3), ", ", num(a.y * 1e3),
+                      ") mm along (", num(a.dx, 3), ", ", num(a.dy, 3), "): where it cuts the final wetted surface "
+                      "(crater walls, open cracks and the top face)"));
+      }
+    }
+    const Csv prof = read_csv(dir / "crater_profile.csv");
+    const int s = prof.column("s_m"), d = prof.column("depth_m");
+    if (s >= 0 && d >= 0 && !prof.rows.empty()) {
+      common::PlotSeries line{"", {}, {}, "-"};
+      for (const auto& r : prof.rows) line.x.push_back(r[s] * 1e3), line.y.push_back(-r[d] * 1e3);
+      common::PlotSpec spec{a.traverse ? "Crater depth along the jet path" : "Crater depth along x through the axis",
+                            "distance along the path from the start [mm]", "- depth [mm]", false, false, {line}};
+      common::plot_png(out / "depth_profile.png", spec);
+      doc.image(out / "depth_profile.png",
+                a.traverse ? "Depth profile along the path: deepest removed point per bin along the traverse"
+                           : "Deepest removed point per bin along the path direction (side view of the crater)");
+    }
+  } catch (const common::Error& e) {
+    common::log_warn("report") << "crater section plots left out: " << e.what();
+    doc.paragraph(cat("Crater section plots left out: ", e.what()));
   }
 }
 
@@ -193,8 +266,9 @@ void run_report(const common::StageContext& ctx) {
                     ctx.case_file.string(), "."));
   nozzle_section(doc, ctx);
   cfd_section(doc, ctx.run_dir);
-  coupling_section(doc, ctx.run_dir);
+  coupling_section(doc, ctx.run_dir, out);
   fdem_section(doc, ctx.run_dir, out);
+  crater_geometry_section(doc, ctx, out);
   timing_section(doc, ctx.run_dir);
   common::write_file_atomic(out / "report.md", doc.markdown(out));
   common::write_file_atomic(out / "report.html", doc.html());

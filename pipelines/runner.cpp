@@ -1,6 +1,9 @@
 // Runs the selected stages in order, each in runs/<case>/<stage>/; skips a stage whose inputs
-// are unchanged and restores shareable stages (cfd, coupling) from runs/.cache/ by input hash.
+// (case blocks, upstream files, code revision) are unchanged and restores shareable stages
+// (cfd, coupling) from runs/.cache/ by input hash. This is the only result cache.
 #include "pipelines/runner.hpp"
+
+#include <unistd.h>
 
 #include <chrono>
 #include <sstream>
@@ -47,6 +50,9 @@ std::string string_at(const common::Value& root, const std::string& dotted) {
 std::string stage_inputs(const Stage& s, const common::StageContext& ctx) {
   std::ostringstream os;
   os << "stage " << s.name << "\n";
+  // The code that makes the result is an input too: a new revision invalidates the cache.
+  const auto versions = common::base_versions();
+  os << "jetgroove " << versions.at("jetgroove") << " git " << versions.at("git_revision") << "\n";
   for (const auto& b : s.blocks) os << "[" << b << "]\n" << ctx.config->resolved_yaml(b);
   for (const auto& in : s.inputs) {
     const fs::path p = ctx.run_dir / in;
@@ -59,41 +65,76 @@ std::string stage_inputs(const Stage& s, const common::StageContext& ctx) {
   return os.str();
 }
 
-bool up_to_date(const fs::path& dir, const std::string& key) {
+bool up_to_date(const fs::path& dir, const Stage& s, const std::string& key) {
   const fs::path marker = dir / "inputs.sha256";
-  if (!fs::exists(marker) || !fs::exists(dir / "manifest.yaml")) return false;
-  const std::string text = common::read_file(marker);
-  return text.rfind(key, 0) == 0;
+  if (!fs::exists(marker) || !fs::exists(dir / "manifest.yaml") || !fs::exists(dir / s.output)) return false;
+  return common::read_file(marker).rfind(key, 0) == 0;
 }
 
-void copy_tree(const fs::path& from, const fs::path& to) {
-  fs::create_directories(to);
-  fs::copy(from, to, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+// Publishes a finished stage directory under runs/.cache/<stage>/<key>/: copied to a private
+// temporary name, then renamed, so a concurrent run (sweep workers, Snakemake jobs) never
+// restores a half-copied entry. If another run published the same key first, ours is dropped.
+void publish_to_cache(const fs::path& dir, const fs::path& cached) {
+  const fs::path tmp = cached.parent_path() / cat(".tmp-", cached.filename().string(), "-", ::getpid());
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  fs::copy(dir, tmp, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  std::error_code ec;
+  fs::rename(tmp, cached, ec);
+  if (ec) fs::remove_all(tmp);
 }
 
-void run_one(const Stage& s, const common::StageContext& ctx, const fs::path& cache_root, bool force) {
+void restore_from_cache(const fs::path& cached, const fs::path& dir) {
+  const fs::path tmp = dir.parent_path() / cat(".tmp-", dir.filename().string(), "-", ::getpid());
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  fs::copy(cached, tmp, fs::copy_options::recursive);
+  fs::remove_all(dir);
+  fs::rename(tmp, dir);
+}
+
+// Before running: an interrupted run with the same inputs (inputs.pending holds its key) keeps
+// its directory, so a stage that checkpoints (fdem) continues from there; anything else
+// (changed inputs, --force) starts from an empty directory, so no stale output or checkpoint
+// of other inputs survives. Returns true when resuming.
+bool prepare_stage_dir(const fs::path& dir, const std::string& key, bool force) {
+  const fs::path pending = dir / "inputs.pending";
+  const bool resume = !force && fs::exists(pending) && common::read_file(pending).rfind(key, 0) == 0;
+  if (!resume) fs::remove_all(dir);
+  fs::create_directories(dir);
+  fs::remove(dir / "inputs.sha256");  // an interrupted rerun must not look complete
+  common::write_file_atomic(pending, key + "\n");
+  return resume;
+}
+
+void run_one(const Stage& s, common::StageContext ctx, const fs::path& cache_root, bool force) {
   const fs::path dir = ctx.stage_dir(s.name);
   const std::string inputs = stage_inputs(s, ctx);
   const std::string key = common::sha256_hex(inputs);
-  if (!force && up_to_date(dir, key)) {
+  if (!force && up_to_date(dir, s, key)) {
     common::log_info("run") << "stage " << s.name << ": inputs unchanged, skipped (--force reruns it)";
     return;
   }
   const fs::path cached = cache_root / s.name / key;
   if (!force && s.shared_cache && fs::exists(cached / "inputs.sha256")) {
-    fs::remove_all(dir);
-    copy_tree(cached, dir);
+    restore_from_cache(cached, dir);
     common::log_info("run") << "stage " << s.name << ": same inputs as a cached run, reused " << cached.string();
     return;
   }
-  fs::remove(dir / "inputs.sha256");  // an interrupted rerun must not look complete
+  const bool resume = prepare_stage_dir(dir, key, force);
+  ctx.resume = ctx.resume || resume;
   const auto t0 = std::chrono::steady_clock::now();
-  common::log_info("run") << "stage " << s.name << ": " << s.summary;
+  common::log_info("run") << "stage " << s.name << ": " << s.summary
+                          << (resume ? " (interrupted run with the same inputs: its directory is kept)" : "");
   s.run(ctx);
   if (!fs::exists(dir / s.output))
     throw common::InternalError(cat("stage ", s.name, " finished without writing ", (dir / s.output).string()));
   common::write_file_atomic(dir / "inputs.sha256", key + "\n" + inputs);
-  if (s.shared_cache) copy_tree(dir, cached);
+  fs::remove(dir / "inputs.pending");
+  if (s.shared_cache) {
+    fs::create_directories(cache_root / s.name);
+    publish_to_cache(dir, cached);
+  }
   const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   common::log_info("run") << "stage " << s.name << " done in " << common::format_duration(dt);
 }

@@ -10,8 +10,11 @@
 namespace jetgroove::pipelines {
 
 struct SweepParameter {
-  std::string key;                  // dotted case-file key path, e.g. "granite.di"
-  std::vector<std::string> values;  // YAML scalars substituted verbatim
+  std::string key;                  // dotted case-file key path, e.g. "fdem.granite.defect_intensity"
+  std::vector<std::string> values;  // YAML values substituted verbatim
+  // Keys set together with this one, value by value (same count): one grid axis, e.g. the
+  // back pressure and the confinement of a hydrostatic cell. Not part of the variant name.
+  std::vector<std::pair<std::string, std::vector<std::string>>> linked;
 };
 
 struct SweepVariant {

@@ -32,7 +32,7 @@ fdem:
     h_fine: 0.4 mm
     transition: 1 mm
     fracturable: [-1.5 mm, -1.5 mm, -2 mm, 1.5 mm, 1.5 mm, 0]   # joints under the jet only
-  material:            # homogeneous Macro granite (PHYSICS.md section 4)
+  material:            # Macro granite around the microstructure (PHYSICS.md section 4)
     density: 2630 kg/m3
     youngs_modulus: 67.3 GPa
     poisson_ratio: 0.27
@@ -42,6 +42,12 @@ fdem:
     tan_phi: 1.08
     g_ic: 0.1 N/m
     g_iic: 1 N/m
+  granite:             # a small Sidobre microstructure block filling the fracturable zone
+    material_file: ../materials/sidobre.yaml
+    region: {center: [0, 0, -1 mm], size: [3 mm, 3 mm, 2 mm]}
+    seed: 1
+    defect_intensity: 0.3
+    jet_target: {location: feldspar_center}
   time:
     end_time: 30 us
   equilibrium:

@@ -1,6 +1,6 @@
 // cfd_bench: runs the cfd stage for a case file holding `nozzle`, `fluid` and `cfd` blocks
 // and prints the validation figures (docs/validation.md, section CFD).
-//   cfd_bench CASE.yaml OUT_DIR [--jobs N] [--force] [--mesh LEVEL] [--standoffs 3,4 (mm)]
+//   cfd_bench CASE.yaml OUT_DIR [--jobs N] [--mesh LEVEL] [--standoffs 3,4 (mm)]
 //   cfd_bench subset IN.h5 OUT_BASE --standoffs 3,4   (writes OUT_BASE.h5 and OUT_BASE.csv)
 #include <cmath>
 #include <cstdio>
@@ -26,7 +26,6 @@ namespace {
 struct Args {
   fs::path case_file, out_dir;
   int jobs = 1;
-  bool force = false;
   std::string mesh;
   std::vector<double> standoffs;  // [m]
 };
@@ -41,7 +40,6 @@ Args parse_args(int argc, char** argv) {
       return argv[++i];
     };
     if (s == "--jobs") a.jobs = std::stoi(next());
-    else if (s == "--force") a.force = true;
     else if (s == "--mesh") a.mesh = next();
     else if (s == "--standoffs") {
       std::istringstream in(next());
@@ -49,7 +47,7 @@ Args parse_args(int argc, char** argv) {
     } else pos.push_back(s);
   }
   if (pos.size() != 2)
-    throw common::ConfigError("usage: cfd_bench CASE.yaml OUT_DIR [--jobs N] [--force] [--mesh coarse|medium|fine] "
+    throw common::ConfigError("usage: cfd_bench CASE.yaml OUT_DIR [--jobs N] [--mesh coarse|medium|fine] "
                               "[--standoffs 3,4 (mm)]");
   a.case_file = pos[0];
   a.out_dir = pos[1];
@@ -113,7 +111,7 @@ int run(int argc, char** argv) {
   cfd::CfdSettings s = cfd::parse_cfd_settings(cfg.root().map("cfd"));
   if (!a.mesh.empty()) s.mesh_level = a.mesh;
   if (!a.standoffs.empty()) s.standoffs = a.standoffs;
-  cfd::run_cfd(n, s, a.out_dir, a.jobs, a.force, cfg.defaults_used());
+  cfd::run_cfd(n, s, a.out_dir, a.jobs, cfg.defaults_used());
   const cfd::ProfileSet set = cfd::read_profiles(a.out_dir / "pressure_profiles.h5");
   const auto m = common::Manifest::read(a.out_dir);
   const std::string text = report(n, set, *m);

@@ -2,7 +2,8 @@
 # and interaction, fragments, wetted surface, crater metrics). Depends only on common; the
 # fdem solver calls it through plain arrays.
 add_library(fdem_fracture STATIC
-  contact_detector.cpp contact_potential.cpp contact_forces.cpp fragments.cpp removal_policy.cpp wetted_surface.cpp
+  bonded_friction.cpp contact_detector.cpp contact_potential.cpp contact_forces.cpp fragments.cpp
+  removal_policy.cpp wetted_surface.cpp
   crater_metrics.cpp crater_report.cpp detection_benchmark.cpp fracture_settings.cpp)
 target_include_directories(fdem_fracture PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fdem_fracture PUBLIC common OpenMP::OpenMP_CXX)

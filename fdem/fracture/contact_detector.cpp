@@ -99,10 +99,29 @@ bool ContactDetector::excluded(int32_t a, int32_t b, std::span<const uint8_t> jo
   for (int i = 0; i < 4; ++i)
     for (int k = 0; k < 4; ++k)
       if (na[i] == nb[k]) return true;
-  if (joint_intact.empty()) return false;
-  for (int32_t s = joint_off_[a]; s < joint_off_[a + 1]; ++s)
-    if (joint_other_[s] == b && joint_intact[joint_of_[s]]) return true;
+  bool joined = false;  // by a joint that is not intact (handed over to contact)
+  if (!joint_intact.empty())
+    for (int32_t s = joint_off_[a]; s < joint_off_[a + 1]; ++s) {
+      if (joint_other_[s] != b) continue;
+      if (joint_intact[joint_of_[s]]) return true;
+      joined = true;
+    }
+  if (joined || group_.empty() || group_[a] < 0 || group_[a] != group_[b]) return false;
+  const int32_t* va = &tet_vertex_[4 * a];
+  const int32_t* vb = &tet_vertex_[4 * b];
+  for (int i = 0; i < 4; ++i)
+    for (int k = 0; k < 4; ++k)
+      if (va[i] == vb[k]) return true;
   return false;
+}
+
+void ContactDetector::set_groups(std::span<const int32_t> tet_vertex, std::span<const int32_t> group) {
+  if (!group.empty() && (group.size() != static_cast<size_t>(n_tets_) ||
+                         tet_vertex.size() != 4 * static_cast<size_t>(n_tets_)))
+    throw common::InternalError("ContactDetector::set_groups: expected 4T vertex ids and T labels");
+  tet_vertex_.assign(tet_vertex.begin(), tet_vertex.end());
+  group_.assign(group.begin(), group.end());
+  forced_ = true;
 }
 
 void ContactDetector::build_boxes(std::span<const double> x) {

@@ -11,7 +11,8 @@ namespace jetgroove::fdem {
 
 // Candidate pairs (a, b), a < b, are all pairs of participating tets whose axis-aligned
 // boxes, each inflated by buffer/2 on every side, overlap (box separation <= buffer), that
-// share no node and are not joined by an intact joint. The list stays complete until some
+// share no node and are not joined by an intact (bonded) joint; with set_groups, also not
+// vertex neighbours of the same group joined by no joint (see set_groups). The list stays complete until some
 // node has moved more than buffer/2 from its position at the last detection.
 class ContactDetector {
 public:
@@ -30,6 +31,13 @@ public:
               std::span<const uint8_t> joint_intact);
   // Call when the participant flags or joint states changed (a joint broke, tets removed).
   void request_detection() { forced_ = true; }
+  // Excludes the pairs that share a mesh vertex and the same group label without a joint
+  // between them: tets around a vertex held together by bonded joints overlap only by the
+  // joints' penalty compliance, and that compression belongs to the joints (counting it in
+  // contact too stiffens the rock). A pair joined by a joint follows the joint's flag.
+  // tet_vertex: [4T] mesh vertex of each corner (Topology::node_origin of its node); group:
+  // [T] label (-1 = none, e.g. removed), e.g. components over bonded joints. Empty = off.
+  void set_groups(std::span<const int32_t> tet_vertex, std::span<const int32_t> group);
 
   // [2P] sorted by (a, b), a < b: deterministic and independent of the thread count.
   const std::vector<int32_t>& pairs() const { return pairs_; }
@@ -53,6 +61,7 @@ private:
   double displacement(std::span<const double> x) const;
 
   std::vector<int32_t> tet_nodes_;  // [4T] copy of the connectivity
+  std::vector<int32_t> tet_vertex_, group_;  // [4T], [T] (set_groups; empty = off)
   int32_t n_nodes_ = 0, n_tets_ = 0;
   double buffer_ = 0.0;
   // tet -> joints (CSR, built once)

@@ -41,29 +41,67 @@ void ContactForces::set_pairs(std::span<const int32_t> pairs) {
     if (o < no && ((int64_t(old_pairs_[2 * o]) << 32) | uint32_t(old_pairs_[2 * o + 1])) == key)
       std::copy_n(&old_ft_[3 * o], 3, &ft_[3 * p]);
   }
-  slots_.assign(24 * np, 0.0);
   diss_.assign(np, 0.0);
   ddiss_.assign(np, 0.0);
-  power_.assign(np, 0.0);
   state_.assign(np, 0);
+  size_slots();
   build_incidence();
 }
 
+void ContactForces::set_bonded(std::span<const BondedFace> faces, std::span<const double> x) {
+  if (x.size() != 3 * static_cast<size_t>(n_nodes_))
+    throw common::InternalError("ContactForces::set_bonded: x must be 3N long");
+  for (size_t q = 1; q < faces.size(); ++q)
+    if (faces[q - 1].joint >= faces[q].joint)
+      throw common::InternalError("ContactForces::set_bonded: entries must be sorted by joint");
+  for (const BondedFace& b : faces)
+    for (int32_t id : b.nodes)
+      if (id < 0 || id >= n_nodes_)
+        throw common::InternalError("ContactForces::set_bonded: node id out of range");
+  old_bonded_.swap(bonded_);
+  old_anchor_.swap(anchor_);
+  bonded_.assign(faces.begin(), faces.end());
+  anchor_.assign(9 * bonded_.size(), 0.0);
+  size_t o = 0;  // both lists sorted by joint id: one merge pass carries the anchors
+  for (size_t q = 0; q < bonded_.size(); ++q) {
+    while (o < old_bonded_.size() && old_bonded_[o].joint < bonded_[q].joint) ++o;
+    if (o < old_bonded_.size() && old_bonded_[o].joint == bonded_[q].joint) {
+      std::copy_n(&old_anchor_[9 * o], 9, &anchor_[9 * q]);
+      continue;
+    }
+    double xl[18];  // a new entry starts anchored where it is: zero friction force
+    for (int a = 0; a < 6; ++a)
+      for (int d = 0; d < 3; ++d) xl[3 * a + d] = x[3 * bonded_[q].nodes[a] + d];
+    bonded_slip(xl, &anchor_[9 * q]);
+  }
+  bdiss_.assign(bonded_.size(), 0.0);
+  bstate_.assign(bonded_.size(), 0);
+  size_slots();
+  build_incidence();
+}
+
+void ContactForces::size_slots() {
+  const size_t n = 8 * pairs_.size() / 2 + 6 * bonded_.size();
+  slots_.assign(3 * n, 0.0);
+  power_.assign(pairs_.size() / 2 + bonded_.size(), 0.0);
+}
+
+int32_t ContactForces::slot_node(size_t s) const {
+  const size_t pair_slots = 4 * pairs_.size();
+  if (s < pair_slots) return tet_nodes_[4 * pairs_[2 * (s / 8) + (s % 8) / 4] + s % 4];
+  const size_t b = s - pair_slots;
+  return bonded_[b / 6].nodes[b % 6];
+}
+
 void ContactForces::build_incidence() {
-  const size_t np = pairs_.size() / 2;
+  const size_t n = slots_.size() / 3;
   std::fill(inc_off_.begin(), inc_off_.end(), 0);
-  for (size_t p = 0; p < np; ++p)
-    for (int s = 0; s < 2; ++s)
-      for (int c = 0; c < 4; ++c) ++inc_off_[tet_nodes_[4 * pairs_[2 * p + s] + c] + 1];
+  for (size_t s = 0; s < n; ++s) ++inc_off_[slot_node(s) + 1];
   for (int32_t i = 0; i < n_nodes_; ++i) inc_off_[i + 1] += inc_off_[i];
-  inc_slot_.resize(8 * np);
+  inc_slot_.resize(n);
   cursor_.assign(inc_off_.begin(), inc_off_.end() - 1);
-  for (size_t p = 0; p < np; ++p)  // increasing slot order, so each node's list is sorted
-    for (int s = 0; s < 2; ++s)
-      for (int c = 0; c < 4; ++c) {
-        const int32_t node = tet_nodes_[4 * pairs_[2 * p + s] + c];
-        inc_slot_[cursor_[node]++] = static_cast<int32_t>(8 * p + 4 * s + c);
-      }
+  for (size_t s = 0; s < n; ++s)  // increasing slot order, so each node's list is sorted
+    inc_slot_[cursor_[slot_node(s)]++] = static_cast<int32_t>(s);
 }
 
 ContactTotals ContactForces::compute(std::span<const double> x, std::span<const double> v,
@@ -83,10 +121,22 @@ ContactTotals ContactForces::compute(std::span<const double> x, std::span<const 
         va[3 * c + d] = v[3 * na[c] + d];
         vb[3 * c + d] = v[3 * nb[c] + d];
       }
-    const PairEval ev = contact_pair(xa, xb, va, vb, dt, law_, &ft_[3 * p], &slots_[24 * p]);
+    double* f = &slots_[24 * static_cast<size_t>(p)];
+    const PairEval ev = contact_pair(xa, xb, va, vb, dt, law_, &ft_[3 * p], f);
     diss_[p] = ev.dissipated;
     ddiss_[p] = ev.damping_dissipated;
     state_[p] = static_cast<uint8_t>((ev.touching ? 1 : 0) | (ev.slipping ? 2 : 0));
+  }
+  const int32_t nq = bonded_count();
+  double* bslots = slots_.data() + 24 * static_cast<size_t>(np);
+#pragma omp parallel for schedule(static) if(nq >= kParallelMinCheap)
+  for (int32_t q = 0; q < nq; ++q) {
+    double xl[18];
+    for (int a = 0; a < 6; ++a)
+      for (int d = 0; d < 3; ++d) xl[3 * a + d] = x[3 * bonded_[q].nodes[a] + d];
+    const BondedEval ev = bonded_friction(xl, bonded_[q], &anchor_[9 * q], bslots + 18 * q);
+    bdiss_[q] = ev.dissipated;
+    bstate_[q] = static_cast<uint8_t>((ev.touching ? 1 : 0) | (ev.slipping ? 2 : 0));
   }
   ContactTotals t;  // serial sums in pair order: independent of the thread count
   for (int32_t p = 0; p < np; ++p) {
@@ -94,6 +144,11 @@ ContactTotals ContactForces::compute(std::span<const double> x, std::span<const 
     t.damping_dissipated += ddiss_[p];
     t.touching += state_[p] & 1;
     t.slipping += (state_[p] >> 1) & 1;
+  }
+  for (int32_t q = 0; q < nq; ++q) {
+    t.dissipated += bdiss_[q];
+    t.bonded_touching += bstate_[q] & 1;
+    t.bonded_slipping += (bstate_[q] >> 1) & 1;
   }
   return t;
 }
@@ -113,20 +168,23 @@ void ContactForces::gather(std::span<double> f) const {
 double ContactForces::power(std::span<const double> v) {
   if (v.size() != 3 * static_cast<size_t>(n_nodes_))
     throw common::InternalError("ContactForces::power: v must be 3N long");
-  const int32_t np = pair_count();
-#pragma omp parallel for schedule(static) if(np >= kParallelMinCheap)
-  for (int32_t p = 0; p < np; ++p) {
+  // Entry e (pairs, then bonded joints) owns a contiguous run of slots: 8 or 6 nodes.
+  const int32_t np = pair_count(), ne = np + bonded_count();
+#pragma omp parallel for schedule(static) if(ne >= kParallelMinCheap)
+  for (int32_t e = 0; e < ne; ++e) {
+    const size_t ue = static_cast<size_t>(e), unp = static_cast<size_t>(np);
+    const size_t first = e < np ? 8 * ue : 8 * unp + 6 * (ue - unp);
+    const size_t count = e < np ? 8 : 6;
     double w = 0.0;
-    for (int s = 0; s < 2; ++s)
-      for (int c = 0; c < 4; ++c) {
-        const int32_t node = tet_nodes_[4 * pairs_[2 * p + s] + c];
-        const double* f = &slots_[24 * p + 12 * s + 3 * c];
-        w += f[0] * v[3 * node] + f[1] * v[3 * node + 1] + f[2] * v[3 * node + 2];
-      }
-    power_[p] = w;
+    for (size_t s = first; s < first + count; ++s) {
+      const int32_t node = slot_node(s);
+      const double* f = &slots_[3 * s];
+      w += f[0] * v[3 * node] + f[1] * v[3 * node + 1] + f[2] * v[3 * node + 2];
+    }
+    power_[e] = w;
   }
   double sum = 0.0;
-  for (int32_t p = 0; p < np; ++p) sum += power_[p];
+  for (int32_t e = 0; e < ne; ++e) sum += power_[e];
   return sum;
 }
 

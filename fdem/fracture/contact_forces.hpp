@@ -1,11 +1,12 @@
-// Contact forces of a detected pair list: per-pair force slots (8 nodes x 3) for gather
-// assembly, per-pair friction history carried across detections while a pair persists, and
-// the node -> slot incidence the solver gathers through.
+// Contact forces of a detected pair list (per-pair force slots, 8 nodes x 3) and of the paired
+// broken joints' friction (6 nodes x 3 each), for gather assembly; friction history carried
+// while a pair or joint persists; the node -> slot incidence the solver gathers through.
 #pragma once
 #include <cstdint>
 #include <span>
 #include <vector>
 
+#include "fdem/fracture/bonded_friction.hpp"
 #include "fdem/fracture/contact_potential.hpp"
 
 namespace jetgroove::fdem {
@@ -15,6 +16,8 @@ struct ContactTotals {
   int32_t slipping = 0;     // pairs at the Coulomb limit
   double dissipated = 0.0;  // friction work of this evaluation [J]
   double damping_dissipated = 0.0;  // normal damping work of this evaluation [J]
+  int32_t bonded_touching = 0;  // paired broken joints in compression
+  int32_t bonded_slipping = 0;  // ... at the Coulomb limit somewhere
 };
 
 class ContactForces {
@@ -26,8 +29,12 @@ public:
   // present in the previous list is kept, new pairs start at zero. Rebuilds the incidence.
   // Allocates only when the list grew beyond its previous capacity.
   void set_pairs(std::span<const int32_t> pairs);
-  // Evaluates every pair at positions x [3N] [m] and velocities v [3N] [m/s] over the step
-  // dt [s] into the slots. Parallel over pairs, no allocation.
+  // Adopts the paired broken joints [Q] sorted by joint id (friction only: their normal
+  // compression stays with the joint law), at positions x [3N] [m]: entries already present
+  // keep their slip anchors, new ones start at zero force. Rebuilds the incidence.
+  void set_bonded(std::span<const BondedFace> faces, std::span<const double> x);
+  // Evaluates every pair and every bonded joint at positions x [3N] [m] and velocities v
+  // [3N] [m/s] over the step dt [s] into the slots. Parallel over pairs, no allocation.
   ContactTotals compute(std::span<const double> x, std::span<const double> v, double dt);
   // f [3N] += contact force of every node [N], summed over its slots in increasing slot order
   // (independent of the thread count).
@@ -38,17 +45,23 @@ public:
   double power(std::span<const double> v);
 
   int32_t pair_count() const { return static_cast<int32_t>(pairs_.size() / 2); }
+  int32_t bonded_count() const { return static_cast<int32_t>(bonded_.size()); }
+  const std::vector<BondedFace>& bonded() const { return bonded_; }
+  const std::vector<double>& bonded_anchors() const { return anchor_; }  // [9Q] [m]
   const std::vector<int32_t>& pairs() const { return pairs_; }  // [2P]
-  // [24P] slot s = 8 p + k, k < 4 the corners of tet pairs[2p], k >= 4 of pairs[2p+1] [N]
+  // [24P + 18Q] slot s = 8 p + k, k < 4 the corners of tet pairs[2p], k >= 4 of pairs[2p+1];
+  // then slot 8P + 6 q + k for node k of bonded entry q [N]
   const std::vector<double>& slots() const { return slots_; }
   const std::vector<double>& friction_history() const { return ft_; }  // [3P] on tet a [N]
   // Node -> slot lists (CSR over N nodes, slot ids increasing within a node).
   const std::vector<int32_t>& incidence_offset() const { return inc_off_; }  // [N+1]
-  const std::vector<int32_t>& incidence_slot() const { return inc_slot_; }  // [8P]
+  const std::vector<int32_t>& incidence_slot() const { return inc_slot_; }  // [8P + 6Q]
   const ContactLaw& law() const { return law_; }
 
 private:
   void build_incidence();
+  void size_slots();
+  int32_t slot_node(size_t s) const;  // node of slot s
 
   std::vector<int32_t> tet_nodes_;
   int32_t n_nodes_;
@@ -60,6 +73,10 @@ private:
   std::vector<double> ddiss_;        // [P] damping work per pair [J]
   std::vector<double> power_;        // [P] scratch of power() [W]
   std::vector<uint8_t> state_;       // [P] bit 0 touching, bit 1 slipping
+  std::vector<BondedFace> bonded_, old_bonded_;  // [Q]
+  std::vector<double> anchor_, old_anchor_;      // [9Q] slip anchors [m]
+  std::vector<double> bdiss_;                    // [Q] friction work per entry [J]
+  std::vector<uint8_t> bstate_;                  // [Q] bit 0 touching, bit 1 slipping
   std::vector<int32_t> inc_off_, inc_slot_, cursor_;
 };
 

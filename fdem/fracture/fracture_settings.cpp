@@ -13,7 +13,7 @@ common::KeySpec fracture_schema() {
   for (const RemovalPolicyEntry& e : removal_policies()) policies.emplace_back(e.name);
   return KeySpec::map(
       "fracture", "contact, wetted surface, fragment removal (docs/fdem.md, Contact, wetted surface and fragments)",
-      {KeySpec::number("normal_penalty_factor", "", "contact p_n / E (distributed potential)").positive().def("10"),
+      {KeySpec::number("normal_penalty_factor", "", "contact p_n / E (distributed potential; stiffness ~8-10 p_n / h)").positive().def("1"),
        KeySpec::number("tangential_penalty_factor", "", "contact p_t / E (k_t = p_t A / h)").positive().def("10"),
        KeySpec::number("friction", "", "Coulomb coefficient mu of contacts (absent: the joints' tan_phi)").non_negative().optional(),
        KeySpec::number("normal_damping", "Pa s/m", "contact viscous normal damping c (force -c A v_n)").non_negative().def("0"),

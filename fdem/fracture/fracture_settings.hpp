@@ -12,8 +12,9 @@ namespace jetgroove::fdem {
 
 struct FractureSettings {
   // Contact penalties as multiples of the Young's modulus of the tets, like the joints':
-  // p [Pa] = factor * E.
-  double normal_penalty_factor = 10.0;      // p_n / E [-]
+  // p [Pa] = factor * E. The face-face contact stiffness per area is ~8-10 p_n / h, so the
+  // normal default 1 matches the joints' default 10 E / h (and does not limit the step).
+  double normal_penalty_factor = 1.0;       // p_n / E [-]
   double tangential_penalty_factor = 10.0;  // p_t / E [-]
   std::optional<double> friction;           // mu [-]; absent = the joints' tan(phi)
   double normal_damping = 0.0;              // contact viscous normal damping c [Pa s/m]

@@ -14,29 +14,59 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 }
 
+std::vector<KeySpec> brazilian_test_keys() {
+  return {KeySpec::number("diameter", "m", "disc diameter D").positive(),
+          KeySpec::number("thickness", "m", "disc thickness t").positive(),
+          KeySpec::number("platen_speed", "m/s", "closing speed of each platen (show quasi-static: halve it)").positive(),
+          KeySpec::number("ramp_time", "s", "smooth start of the platen speed").non_negative().def("10 us"),
+          KeySpec::number("contact_width", "m", "platen cushion: contact width at the reference force pi D t T_macro / 2; "
+                                                "0: D / 8").non_negative().def("0"),
+          KeySpec::number("mesh_size", "m", "target tet edge length").positive(),
+          KeySpec::boolean("half_thickness", "model half the thickness with a symmetry roller (force x 2)").def("true"),
+          KeySpec::number("stop_fraction", "", "stop once the force falls below this fraction of the peak").fraction().def("0.5"),
+          KeySpec::number("max_displacement", "m", "stop at this platen displacement in any case; 0: D / 20")
+              .non_negative()
+              .def("0"),
+          KeySpec::number("safety_factor", "", "time-step safety factor").positive().def("1"),
+          KeySpec::number("joint_free_cap", "m", "height of the continuum (joint-free) caps under the platens, so "
+                                                 "contact crushing cannot start the failure; 0: joints everywhere")
+              .non_negative()
+              .def("0")};
+}
+
 KeySpec brazilian_schema() {
-  return KeySpec::map(
-      "brazilian", "Brazilian-disc virtual test (indirect tensile strength 2P / (pi D t))",
-      {KeySpec::number("diameter", "m", "disc diameter D").positive(),
-       KeySpec::number("thickness", "m", "disc thickness t").positive(),
-       KeySpec::number("platen_speed", "m/s", "closing speed of each platen (show quasi-static: halve it)").positive(),
-       KeySpec::number("ramp_time", "s", "smooth start of the platen speed").non_negative().def("0"),
-       KeySpec::number("platen_width", "m", "flat contact width of each platen; 0: line contact").non_negative().def("0"),
-       KeySpec::number("mesh_size", "m", "target tet edge length").positive(),
-       KeySpec::boolean("microstructure", "true: the granite block's microstructure fills the disc; false: Macro")});
+  return KeySpec::map("brazilian", "Brazilian-disc virtual test (indirect tensile strength 2P / (pi D t))",
+                      brazilian_test_keys());
 }
 
 BrazilianSpec parse_brazilian(const common::ConfigView& v) {
-  BrazilianSpec s{v.number("diameter"),    v.number("thickness"), v.number("platen_speed"), v.number("ramp_time"),
-                  v.number("platen_width"), v.number("mesh_size"), v.boolean("microstructure")};
+  BrazilianSpec s;
+  s.diameter = v.number("diameter");
+  s.thickness = v.number("thickness");
+  s.platen_speed = v.number("platen_speed");
+  s.ramp_time = v.number("ramp_time");
+  s.contact_width = v.number("contact_width") > 0.0 ? v.number("contact_width") : s.diameter / 8.0;
+  s.mesh_size = v.number("mesh_size");
+  s.half_thickness = v.boolean("half_thickness");
+  s.stop_fraction = v.number("stop_fraction");
+  s.max_displacement = v.number("max_displacement") > 0.0 ? v.number("max_displacement") : s.diameter / 20.0;
+  s.safety_factor = v.number("safety_factor");
+  s.joint_free_cap = v.number("joint_free_cap");
+  if (s.joint_free_cap >= s.diameter / 3.0)
+    v.fail("joint_free_cap", cat("expected caps below D/3 = ", s.diameter / 3.0, " m (the central third must crack)"));
   if (s.thickness >= s.diameter)
     v.fail("thickness", cat("a Brazilian disc is thinner than its diameter (ISRM: t ~ D/2), got t = ", s.thickness,
                             " m for D = ", s.diameter, " m"));
-  if (s.platen_width >= 0.25 * s.diameter)
-    v.fail("platen_width", cat("expected a platen contact narrower than D/4 = ", 0.25 * s.diameter, " m"));
+  if (s.contact_width >= 0.25 * s.diameter)
+    v.fail("contact_width", cat("expected a platen contact narrower than D/4 = ", 0.25 * s.diameter, " m"));
   if (s.mesh_size > s.diameter / 10.0)
     v.fail("mesh_size", cat("expected at least 10 elements across the disc (<= ", s.diameter / 10.0, " m)"));
   return s;
+}
+
+double cushion_stiffness(double force, double diameter, double thickness, double width) {
+  const double b = 0.5 * width;
+  return 3.0 * force * 0.5 * diameter / (2.0 * thickness * b * b * b);
 }
 
 double platen_velocity(const BrazilianSpec& s, double t) {

@@ -1,7 +1,9 @@
-// Set-up pieces of the Brazilian-disc virtual test (`jetgroove fdem brazilian`) that need no
-// solver: disc and platen parameters, the platen displacement schedule, the indirect tensile
-// strength 2P / (pi D t), and the checks of the result (central-third cracking, quasi-static).
+// Set-up pieces of the Brazilian-disc virtual test (`jetgroove fdem brazilian`, fdem/brazilian.hpp)
+// that need no solver: disc and platen parameters, the platen schedule and cushion, the indirect
+// tensile strength 2P / (pi D t), and the checks of the result (central-third cracking, quasi-static).
 #pragma once
+#include <vector>
+
 #include "common/config.hpp"
 
 namespace jetgroove::fdem {
@@ -12,14 +14,27 @@ struct BrazilianSpec {
   double thickness = 0.0;     // t [m] (5 mm)
   double platen_speed = 0.0;  // closing speed of each platen [m/s]
   double ramp_time = 0.0;     // [s] the speed ramps smoothly from 0 over this time (no impact wave)
-  double platen_width = 0.0;  // [m] flat contact width of each platen (0: line contact)
+  double contact_width = 0.0; // [m] contact width of each cushioned platen at the reference peak force
   double mesh_size = 0.0;     // [m] target tet edge length
   bool microstructure = false;  // true: granite microstructure in the disc; false: homogeneous Macro
+  bool half_thickness = true;   // model z in [0, t/2] with a symmetry roller on z = 0 (force x 2)
+  double stop_fraction = 0.5;   // stop once the force falls below this fraction of the peak [-]
+  double max_displacement = 0.0;  // [m] stop at this platen displacement in any case
+  double safety_factor = 1.0;     // time-step safety factor [-]
+  double joint_free_cap = 0.0;    // [m] height of the joint-free (continuum) caps under the platens
 };
 
-// Declaration of the `brazilian:` block and its parser (cross-checks: t < D, platen_width < D / 4).
+// Declaration of the `brazilian:` block's test keys (the case file, fdem/brazilian.hpp, adds the
+// material and study keys) and its parser (cross-checks: t < D, contact_width < D / 4, >= 10
+// tets across D); `microstructure` is left to the caller.
+std::vector<common::KeySpec> brazilian_test_keys();
 common::KeySpec brazilian_schema();
 BrazilianSpec parse_brazilian(const common::ConfigView& view);
+
+// Stiffness per area of a platen cushion [Pa/m] whose contact with the disc is w wide under the
+// force P [N]: a rigid flat pressed by delta into the cushion sees a parabolic penetration
+// delta - x^2 / (2 R) over |x| < b = w / 2, so P = (2/3) k t b^3 / R, k = 3 P R / (2 t b^3).
+double cushion_stiffness(double force, double diameter, double thickness, double width);
 
 // Displacement of each platen toward the centre at time t [s] -> [m]. The speed rises as a
 // half cosine v (1 - cos(pi t / T)) / 2 over the ramp T, then stays v, so

@@ -143,7 +143,7 @@ KeySpec composition_schema(const std::string& key, const std::string& doc) {
       .at_least(1);
 }
 
-KeySpec material_schema() {
+KeySpec material_library_schema() {
   KeySpec mineral = KeySpec::map_list(
       "minerals", "crystal rows: rho, E, nu for the tetrahedra, joint rows for joints inside a crystal", [] {
         std::vector<KeySpec> k{KeySpec::string("name", "mineral name, e.g. quartz")};
@@ -191,7 +191,7 @@ std::vector<MineralShare> parse_composition(const std::vector<ConfigView>& items
 }
 
 MaterialLibrary parse_material_library(const std::string& text, const std::string& file_name) {
-  const auto cfg = common::Config::parse(text, file_name, material_schema());
+  const auto cfg = common::Config::parse(text, file_name, material_library_schema());
   const ConfigView root = cfg.root();
   MaterialLibrary lib;
   lib.file = file_name;

@@ -70,7 +70,7 @@ struct MaterialLibrary {
 };
 
 // KeySpec of a material file (root map) and of a composition list (shared with the case block).
-common::KeySpec material_schema();
+common::KeySpec material_library_schema();
 common::KeySpec composition_schema(const std::string& key, const std::string& doc);
 
 // Loads and validates a material file; throws common::ConfigError with file:line:col on a

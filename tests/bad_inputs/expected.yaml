@@ -249,3 +249,18 @@ boundary_table/grid_r_extent_overflow.h5:
   error: IoError
   at: "/grid/r"
   expect: ["dataset"]
+
+# ---- fdem checkpoints: fdem::read_checkpoint into the 6-tet simulation of
+# tests/reliability/tiny_simulation.hpp, identity "bad-inputs-case" (written by make_h5_bad_inputs)
+checkpoint/truncated.h5:
+  {reader: checkpoint, error: IoError, at: "", expect: ["cannot open as HDF5"]}
+checkpoint/future_version.h5:
+  {reader: checkpoint, error: IoError, at: "", expect: ["checkpoint schema version 99, this jetgroove reads version 1 only"]}
+checkpoint/another_case.h5:
+  {reader: checkpoint, error: ConfigError, at: "", expect: ["checkpoint of another case: its fdem block hash another-case differs from this case's bad-inputs-case"]}
+checkpoint/not_a_checkpoint.h5:
+  {reader: checkpoint, error: IoError, at: "", expect: ["not a jetgroove fdem checkpoint (attribute schema)"]}
+checkpoint/missing_positions.h5:
+  {reader: checkpoint, error: IoError, at: "/simulation", expect: ['missing dataset "x"']}
+checkpoint/another_model.h5:
+  {reader: checkpoint, error: IoError, at: "/simulation/v", expect: ["expected 24 values, found 9 (checkpoint of another model?)"]}

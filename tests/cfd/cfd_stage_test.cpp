@@ -1,4 +1,4 @@
-// The stage driver without OpenFOAM: `source: import`, caching by input hash, --force.
+// The stage driver without OpenFOAM: `source: import`, manifest hashes, outputs follow the inputs.
 #include "cfd/cfd_stage.hpp"
 
 #include <gtest/gtest.h>
@@ -17,11 +17,11 @@ namespace {
 
 common::NozzleSetting nozzle() { return {1e-3, 2e-3, 240e6, 20e6, 1007, 1.0e-3}; }
 
-fs::file_time_type stamp(const fs::path& p) { return fs::last_write_time(p); }
-
 }  // namespace
 
-TEST(CfdStage, ImportSourceIsCachedByContentHash) {
+// The stage itself always does the work (the pipeline runner decides what to skip); the
+// manifest records what the runner's and a reader's provenance checks need.
+TEST(CfdStage, ImportSourceRecordsItsHashAndFollowsTheInputs) {
   const fs::path dir = fs::temp_directory_path() / "jetgroove_cfd_stage";
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -32,31 +32,23 @@ TEST(CfdStage, ImportSourceIsCachedByContentHash) {
   s.import_file = csv;
   const fs::path stage = dir / "cfd";
 
-  cfd::run_cfd(nozzle(), s, stage, 1, false);
+  cfd::run_cfd(nozzle(), s, stage, 1);
   const fs::path h5 = stage / "pressure_profiles.h5";
   ASSERT_TRUE(fs::exists(h5));
   const auto m = common::Manifest::read(stage);
   ASSERT_TRUE(m.has_value());
   EXPECT_EQ(m->input_hashes.at("import_file"), common::sha256_file(csv));
-  const auto first = stamp(h5);
-
-  cfd::run_cfd(nozzle(), s, stage, 1, false);  // unchanged inputs: reused, not rewritten
-  EXPECT_EQ(stamp(h5), first);
-
-  cfd::run_cfd(nozzle(), s, stage, 1, true);  // --force
-  const auto forced = stamp(h5);
-  EXPECT_NE(forced, first);
+  EXPECT_EQ(m->versions.count("git_revision"), 1u);
+  EXPECT_EQ(cfd::read_profiles(h5).profiles.size(), 2u);
 
   std::ofstream(csv, std::ios::app) << "5,0,225\n5,1,20.1\n";  // new content: a third standoff
-  cfd::run_cfd(nozzle(), s, stage, 1, false);
-  EXPECT_NE(stamp(h5), forced);
+  cfd::run_cfd(nozzle(), s, stage, 1);
   EXPECT_EQ(cfd::read_profiles(h5).profiles.size(), 3u);
+  EXPECT_EQ(common::Manifest::read(stage)->input_hashes.at("import_file"), common::sha256_file(csv));
 
   common::NozzleSetting other = nozzle();
   other.chamber_pressure = 200e6;  // another nozzle setting is another result
-  const auto before = stamp(h5);
-  cfd::run_cfd(other, s, stage, 1, false);
-  EXPECT_NE(stamp(h5), before);
+  cfd::run_cfd(other, s, stage, 1);
   EXPECT_EQ(cfd::read_profiles(h5).nozzle.chamber_pressure, 200e6);
 }
 

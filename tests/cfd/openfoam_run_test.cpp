@@ -25,7 +25,7 @@ TEST(OpenFoamRun, TinyJetEndToEnd) {
   s.require_convergence = false;  // the extraction is checked either way; convergence is reported
   const fs::path dir = fs::temp_directory_path() / "jetgroove_cfd_openfoam_run";
   fs::remove_all(dir);
-  cfd::run_cfd(n, s, dir, 1, true);
+  cfd::run_cfd(n, s, dir, 1);
 
   const auto set = cfd::read_profiles(dir / "pressure_profiles.h5");
   ASSERT_EQ(set.profiles.size(), 1u);

@@ -133,7 +133,7 @@ TEST(CouplingStage, OpenFoamSeriesDecayAndForceAlongTheTable) {
   }
 }
 
-TEST(CouplingStage, WritesTableMapsManifestAndCaches) {
+TEST(CouplingStage, WritesTableMapsAndManifest) {
   const fs::path run = fresh_dir("outputs");
   testing::run_coupling_case(kCase, kProfiles, run);
   const fs::path out = run / "coupling";
@@ -160,14 +160,6 @@ TEST(CouplingStage, WritesTableMapsManifestAndCaches) {
   int rows = 0;
   for (std::string line; std::getline(csv, line);) ++rows;
   EXPECT_EQ(rows, 1 + 2 * 4);
-  // A second run with force = false finds the cache up to date and leaves the files alone.
-  const auto before = fs::last_write_time(out / "boundary_table.h5");
-  const common::Config cfg = common::Config::load(kCase, testing::coupling_case_schema());
-  common::StageContext ctx;
-  ctx.run_dir = run;
-  ctx.config = &cfg;
-  run_stage(ctx);
-  EXPECT_EQ(fs::last_write_time(out / "boundary_table.h5"), before);
   fs::remove_all(run);
 }
 

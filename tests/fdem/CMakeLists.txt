@@ -1,6 +1,7 @@
 # fdem solver tests (label fdem): kernels, meshes, integrator, verification against analytic
 # references. Each test states where its tolerance comes from.
-foreach(name mesh tet_kernel simulation model_builder jet_block stage step_allocation)
+foreach(name mesh tet_kernel simulation model_builder jet_block stage step_allocation crack_symmetry
+             penalty_tradeoff)
   jetgroove_add_test(NAME fdem_${name}_test SOURCES ${name}_test.cpp LIBS fdem LABELS fdem)
 endforeach()
 # The fracture-to-crater chain in the solver (issue 6): labels fdem and fracture.
@@ -8,4 +9,8 @@ jetgroove_add_test(NAME fdem_crater_test SOURCES crater_test.cpp LIBS fdem LABEL
 # Acceptance 6 (Macro block under the committed benchmark table): reads the golden table.
 jetgroove_add_test(NAME fdem_crater_block_test SOURCES crater_block_test.cpp LIBS fdem LABELS fdem fracture)
 target_compile_definitions(fdem_crater_block_test PRIVATE JETGROOVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Acceptance 7 (jet block symmetry) reads the same golden table.
+target_compile_definitions(fdem_jet_block_test PRIVATE JETGROOVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 jetgroove_add_test(NAME fdem_contact_test SOURCES contact_test.cpp LIBS fdem LABELS fdem fracture)
+# Joint-to-contact hand-over and the block on an incline (issue 6, acceptance 1).
+jetgroove_add_test(NAME fdem_contact_handover_test SOURCES contact_handover_test.cpp LIBS fdem LABELS fdem fracture)

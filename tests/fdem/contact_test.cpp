@@ -1,7 +1,8 @@
 // Contact in the solver loop (issue 6, acceptance 2): head-on normal impact of two tets (masses
-// 1:2, tets 1000x stiffer than the contact penalty, no damping) through Simulation: momentum
-// conserved to 1e-10 relative, kinetic energy recovered within 3 %, and the energy audit (with
-// the contact work term) closing while the bodies touch.
+// 1:2, tets 1000x stiffer than the contact penalty) through Simulation. Without damping:
+// momentum conserved to 1e-10 relative, kinetic energy recovered within 3 %, and the energy
+// audit (with the contact work term) closing while the bodies touch. With mass damping or
+// contact normal damping: the energy lost equals the booked damping dissipation within 1 %.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -96,6 +97,68 @@ TEST(Contact, TwoBodyNormalImpactConservesMomentumAndRecoversKineticEnergy) {
   EXPECT_LT(dp, 1e-10);
   EXPECT_NEAR(ke1 / ke0, 1.0, 0.03);
   EXPECT_LT(max_rel, 0.02);
+}
+
+struct DampedImpact {
+  double initial = 0.0, lost = 0.0;  // initial kinetic energy, energy lost at the end [J]
+  double booked = 0.0;               // damping dissipation booked [J]
+  int touching_steps = 0;
+};
+
+// The impact above with mass damping c [1/s] (audit damping term) or contact normal damping
+// (ContactTotals damping work); lost = initial - (kinetic + strain + contact stored) after
+// the bodies separated, the contact stored energy being 0 then.
+DampedImpact damped_impact(double mass_damping, double normal_damping) {
+  const double gap = 1e-5, speed = 1.0;
+  SolverSettings ss;
+  ss.audit_interval = 10;
+  ss.thermo_interval = 1e9;
+  ss.mass_damping = mass_damping;
+  Simulation sim(two_tets(gap), ss);
+  FractureSettings fs;
+  fs.normal_penalty_factor = 1e-3;
+  fs.tangential_penalty_factor = 1e-3;
+  fs.friction = 0.0;
+  fs.normal_damping = normal_damping;
+  fs.removal.policy = RemovalPolicy::Free;
+  for (int k = 0; k < 3; ++k) {
+    fs.removal.region_min[k] = -1.0;
+    fs.removal.region_max[k] = 1.0;
+  }
+  sim.enable_fracture(fs, CraterSettings{}, "", true);
+  std::vector<double> v(sim.v().size(), 0.0);
+  for (int32_t i = 0; i < sim.model().topo.n_nodes; ++i)
+    if (sim.model().topo.x0[3 * i] < -0.5 * gap) v[3 * i] = speed;
+  sim.set_velocities(v);
+  DampedImpact r;
+  r.initial = kinetic(sim);
+  for (int s = 0; s < 20000; ++s) {
+    sim.step();
+    double f = 0.0;
+    for (double x : sim.crater()->contact_forces_state()->slots()) f = std::max(f, std::abs(x));
+    r.touching_steps += f > 0.0;
+  }
+  const EnergyAudit a = sim.audit_now();
+  r.lost = r.initial - (a.kinetic + a.elastic);
+  r.booked = mass_damping > 0.0 ? a.damping : sim.crater()->contact_damping_dissipated();
+  return r;
+}
+
+TEST(Contact, DampedImpactLosesExactlyTheBookedDampingDissipation) {
+  // Mass damping 500 1/s over the run, and contact normal damping of 3e5 Pa s/m (the bodies
+  // still separate): they lose 15 % and 26 % of the kinetic energy, and the loss must equal
+  // what the books say within 1 % (acceptance 2): the audit's damping term for mass damping,
+  // the contact damping work (ContactTotals, first order in dt) for contact damping. The
+  // undamped impact's own energy error (6e-6 of the initial energy) is far below that.
+  for (int mode = 0; mode < 2; ++mode) {
+    const DampedImpact r = mode == 0 ? damped_impact(500.0, 0.0) : damped_impact(0.0, 3e5);
+    std::printf("damped impact (%s): %d touching steps, lost %.6e J of %.6e J, booked %.6e J, "
+                "ratio %.6f\n", mode == 0 ? "mass damping" : "contact normal damping",
+                r.touching_steps, r.lost, r.initial, r.booked, r.lost / r.booked);
+    EXPECT_GT(r.touching_steps, 50);
+    EXPECT_GT(r.lost, 0.01 * r.initial);  // the damping really acted
+    EXPECT_NEAR(r.lost / r.booked, 1.0, 0.01);
+  }
 }
 
 }  // namespace

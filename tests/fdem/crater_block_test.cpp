@@ -4,17 +4,20 @@
 // full jet acts within the test time; the block must develop a crater with removed fragments
 // while the energy audit, removed energy included, stays below 2 %. The crater time series is
 // printed (depth, width, volume). Longer runs: JETGROOVE_FDEM_CRATER_END=<s>, finer:
-// JETGROOVE_FDEM_CRATER_H=<m>, with contact: JETGROOVE_FDEM_CRATER_CONTACT=1 (docs/fdem.md).
+// JETGROOVE_FDEM_CRATER_H=<m>, larger fracturable zone: JETGROOVE_FDEM_CRATER_ZONE=<half width m>,
+// without contact (the default has it): JETGROOVE_FDEM_CRATER_CONTACT=0 (docs/fdem.md).
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <string>
 
 #include "common/files.hpp"
 #include "coupling/table/boundary_table.hpp"
 #include "coupling/table/jet_load.hpp"
 #include "fdem/model_builder.hpp"
+#include "fdem/run_model.hpp"
 #include "fdem_test_util.hpp"
 
 namespace jetgroove::fdem {
@@ -23,11 +26,19 @@ namespace {
 FdemSettings macro_block() {
   const char* end_env = std::getenv("JETGROOVE_FDEM_CRATER_END");
   FdemSettings s = testing::macro_jet_block("JETGROOVE_FDEM_CRATER_H", end_env ? std::atof(end_env) : 4e-6);
+  // Fracturable (and refined) zone: [-w, w]^2 x [-w, 0]; the default w = 1.6 mm bounds the
+  // crater (docs/fdem.md, Crater); JETGROOVE_FDEM_CRATER_ZONE=<w m> enlarges it.
+  if (const char* w_env = std::getenv("JETGROOVE_FDEM_CRATER_ZONE")) {
+    const double w = std::atof(w_env);
+    s.mesh.box.refined = {{-w, -w, -w}, {w, w, 0}};
+    s.mesh.fracturable = s.mesh.box.refined;
+  }
   s.fracture_enabled = true;
   s.fracture.removal.policy = RemovalPolicy::Isolated;
   s.fracture.removal_interval = 100;
   s.output.crater_interval = 0.5e-6;
-  s.contact = std::getenv("JETGROOVE_FDEM_CRATER_CONTACT") != nullptr;  // documented variant
+  const char* contact = std::getenv("JETGROOVE_FDEM_CRATER_CONTACT");  // "0": without contact
+  s.contact = !(contact && std::string(contact) == "0");
   return s;
 }
 

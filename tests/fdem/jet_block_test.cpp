@@ -1,88 +1,143 @@
-// Homogeneous Macro-granite block under a jet load (issue 5, acceptance 7): joints crack under
-// the jet and the crack pattern is centred on the jet axis to the mesh resolution (the
-// damage-weighted centroid lies within 2 h of the axis); its angular harmonics are reported
-// (they fall with refinement, docs/fdem.md). The boundary table is synthetic (built here with the
-// coupling_table contract): the coupling stage has not committed a benchmark table yet.
+// Homogeneous Macro-granite block under the committed benchmark jet table (issue 5, acceptance
+// 7): joints crack under the jet and the damage envelope is rotationally symmetric to the mesh
+// resolution (fdem/crack_symmetry.hpp; the metric and its figures are in docs/fdem.md).
+// Knobs for the documented studies: JETGROOVE_FDEM_JET_H (h_fine [m]), JETGROOVE_FDEM_JET_AXIS
+// ("x,y" jet axis [m], a shifted mesh sampling), JETGROOVE_FDEM_JET_AXIS_H (finer size [m] near
+// the axis), JETGROOVE_FDEM_JET_TURNS (quarter turns of the mesh), JETGROOVE_FDEM_JET_END (end
+// time [s]),
+// JETGROOVE_FDEM_JET_DUMP (CSV of the damaged joints: x, y, z [m], damage).
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <complex>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <string>
 
+#include "coupling/table/boundary_table.hpp"
 #include "coupling/table/jet_load.hpp"
+#include "fdem/crack_symmetry.hpp"
 #include "fdem/model_builder.hpp"
+#include "fdem/run_model.hpp"
 #include "fdem_test_util.hpp"
 
 namespace jetgroove::fdem {
 namespace {
 
-// Force-matched quadratic of the benchmark nozzle (PHYSICS.md 2): p_core 210 MPa over
-// a = 1.07 mm inside the core (x_c = 6.2 mm), decaying as (x_c / s)^2 beyond; Pb 20 MPa;
-// nozzle 3 mm above the surface. Short ramp (2 us) so the test stays fast.
-coupling::BoundaryTable synthetic_table() {
-  coupling::BoundaryTable t;
-  for (int i = 0; i <= 40; ++i) t.r.push_back(2.5e-3 * i / 40);
-  for (int i = 0; i <= 20; ++i) t.s.push_back(1e-3 + 14e-3 * i / 20);
-  const double p_core = 210e6, x_c = 6.2e-3, a = 1.07e-3;
-  for (double s : t.s) {
-    const double p0 = p_core * std::min(1.0, (x_c / s) * (x_c / s));
-    for (double r : t.r) t.dp.push_back(r < a ? p0 * (1 - r * r / (a * a)) : 0.0);
-  }
-  t.back_pressure = 20e6;
-  t.nozzle_height = 3e-3;
-  t.nozzle_diameter = 1e-3;
+// The golden benchmark table, held on a fixed axis, ramp shortened to 2 us (test time) and no
+// water-hammer spike (as the crater block test).
+coupling::BoundaryTable benchmark_table(std::array<double, 2> axis) {
+  coupling::BoundaryTable t = coupling::read_boundary_table(
+      std::filesystem::path(JETGROOVE_SOURCE_DIR) /
+      "tests/regression/benchmark_nozzle/golden/boundary_table.h5");
+  t.time.t_start = 0.0;
   t.time.t_ramp = 2e-6;
-  t.fit.shape = "quadratic_force";
+  t.time.spike_factor = 0.0;
+  t.path = {};
+  t.path.x0 = axis[0];
+  t.path.y0 = axis[1];
   return t;
 }
 
-// The refinement study (docs/fdem.md) reruns this test with a finer zone from the environment.
-FdemSettings macro_block() { return testing::macro_jet_block("JETGROOVE_FDEM_JET_H", 2.5e-6); }
+std::array<double, 2> jet_axis() {
+  const char* a = std::getenv("JETGROOVE_FDEM_JET_AXIS");
+  if (!a) return {0.0, 0.0};
+  double x = 0, y = 0;
+  if (std::sscanf(a, "%lf,%lf", &x, &y) != 2) ADD_FAILURE() << "JETGROOVE_FDEM_JET_AXIS=x,y";
+  return {x, y};
+}
 
-TEST(JetBlock, MacroGraniteCracksCentredOnTheJetAxis) {
-  const coupling::JetLoad jet = coupling::JetLoad::from_table(synthetic_table());
+// h_fine 0.3 mm in the fracturable zone unless set; JETGROOVE_FDEM_JET_AXIS_H refines a cylinder
+// of radius 1.5 mm about the jet axis through the zone's depth to that size.
+FdemSettings macro_block(std::array<double, 2> axis) {
+  const char* end = std::getenv("JETGROOVE_FDEM_JET_END");
+  FdemSettings s = testing::macro_jet_block("JETGROOVE_FDEM_JET_H", end ? std::atof(end) : 2.5e-6);
+  if (const char* h = std::getenv("JETGROOVE_FDEM_JET_AXIS_H"))
+    s.mesh.box.cylinder = {axis[0], axis[1], 1.5e-3, -1.6e-3, 0.0, std::atof(h), 0.5e-3};
+  return s;
+}
+
+// JETGROOVE_FDEM_JET_TURNS = k turns the mesh by k quarter turns about the z axis (the block
+// and its loads are invariant, the mesh's own features turn with it) and re-sorts it, so the
+// tet order, and with it each joint's A/B side, is that of the turned mesh.
+void turn_mesh(TetMesh& m) {
+  const char* k = std::getenv("JETGROOVE_FDEM_JET_TURNS");
+  if (!k) return;
+  for (int turn = 0; turn < std::atoi(k) % 4; ++turn)
+    for (int32_t i = 0; i < m.node_count(); ++i) {
+      const double x = m.x[3 * i];
+      m.x[3 * i] = -m.x[3 * i + 1];
+      m.x[3 * i + 1] = x;
+    }
+  sort_tets_spatially(m);
+}
+
+void dump(const Topology& t, const std::vector<double>& d) {
+  const char* path = std::getenv("JETGROOVE_FDEM_JET_DUMP");
+  if (!path) return;
+  std::FILE* f = std::fopen(path, "w");
+  ASSERT_NE(f, nullptr) << path;
+  const std::vector<double> c = joint_centroids(t);
+  std::fprintf(f, "x_m,y_m,z_m,damage\n");
+  for (std::size_t j = 0; j < d.size(); ++j)
+    if (d[j] > 0.0) std::fprintf(f, "%.6e,%.6e,%.6e,%.6f\n", c[3 * j], c[3 * j + 1], c[3 * j + 2], d[j]);
+  std::fclose(f);
+}
+
+void print(const char* name, const SymmetryMeasures& m, double h) {
+  std::printf("  %-13s centroid %.3f h, |m1| %.3f |m2| %.3f |m3| %.3f, sector radius mean %.3f mm, "
+              "spread %.2f h, rms %.2f h; sectors [mm]:",
+              name, m.centroid_offset / h, m.harmonic[1], m.harmonic[2], m.harmonic[3],
+              1e3 * m.radius_mean, m.radius_spread / h, m.radius_rms / h);
+  for (double r : m.sector_radius) std::printf(" %.2f", 1e3 * r);
+  std::printf("\n");
+}
+
+void print_table(const coupling::JetLoad& jet) {
+  const double s0 = jet.nozzle_height();
+  std::printf("benchmark table: Pb %.1f MPa, dp on the axis %.1f MPa, at r = 0.5 / 1.0 mm %.1f / "
+              "%.1f MPa (z = 0, standoff %.1f mm)\n", 1e-6 * jet.back_pressure(),
+              1e-6 * jet.increment(0, s0), 1e-6 * jet.increment(0.5e-3, s0),
+              1e-6 * jet.increment(1e-3, s0), 1e3 * s0);
+}
+
+TEST(JetBlock, MacroGraniteCracksSymmetricallyUnderTheBenchmarkJet) {
+  const std::array<double, 2> axis = jet_axis();
+  const coupling::JetLoad jet = coupling::JetLoad::from_table(benchmark_table(axis));
+  print_table(jet);
   PressureField field = [&jet](const double* xyz, std::size_t n, double t, double* p) {
     jet.pressure_batch(xyz, n, t, p);
   };
-  const FdemSettings s = macro_block();
-  const TetMesh mesh = make_mesh(s.mesh);
-  std::complex<double> harm[4], centroid;
-  double wsum = 0, w2 = 0, rmean = 0, rmax = 0;
+  const FdemSettings s = macro_block(axis);
+  const double h = s.mesh.box.cylinder.radius > 0 ? s.mesh.box.cylinder.h : s.mesh.box.h_fine;
+  TetMesh mesh = make_mesh(s.mesh);
+  turn_mesh(mesh);
+  CrackSymmetrySpec spec;
+  spec.axis = axis;
+  spec.ring_width = h;
+  spec.layer_depth = h;
+  CrackSymmetry cs;
   int32_t joints = 0;
-  int broken = 0, cracked = 0;
-  RunResult r = run_model(s, build_model(s, mesh, field), {}, [&](const Simulation& sim) {
-    const Topology& t = sim.model().topo;
+  const RunResult r = run_model(s, build_model(s, mesh, field), {}, [&](const Simulation& sim) {
     const std::vector<double> d = sim.joint_damage();
-    joints = t.joint_count();
-    for (int32_t j = 0; j < t.joint_count(); ++j) {
-      if (d[j] <= 0.0) continue;
-      ++cracked;
-      broken += d[j] >= 1.0;
-      double c[3] = {0, 0, 0};
-      for (int i = 0; i < 6; ++i)
-        for (int k = 0; k < 3; ++k) c[k] += t.x0[3 * t.joint_nodes[6 * j + i] + k] / 6.0;
-      const double th = std::atan2(c[1], c[0]);
-      for (int k = 1; k <= 3; ++k) harm[k] += d[j] * std::polar(1.0, k * th);
-      centroid += d[j] * std::complex<double>(c[0], c[1]);
-      wsum += d[j];
-      w2 += d[j] * d[j];
-      rmean += d[j] * std::hypot(c[0], c[1]);
-      if (d[j] >= 1.0) rmax = std::max(rmax, std::hypot(c[0], c[1]));
-    }
+    joints = sim.model().topo.joint_count();
+    cs = crack_symmetry(sim.model().topo, d, spec);
+    dump(sim.model().topo, d);
   });
-  ASSERT_GT(cracked, 50) << "the jet must crack the block";
-  // Random phases would give |sum w e^{ik theta}| / sum w ~ sqrt(sum w^2) / sum w.
-  const double noise = std::sqrt(w2) / wsum;
-  const double offset = std::abs(centroid) / wsum;
-  std::printf("jet block: %d joints, %d damaged, %d broken, broken out to r = %.3f mm; "
-              "damage-weighted mean radius %.3f mm, "
-              "angular harmonics |m1| %.4f |m2| %.4f |m3| %.4f, noise level %.4f, centroid offset %.3f mm = %.2f h, residual %.2e\n",
-              joints, cracked, broken, 1e3 * rmax, 1e3 * rmean / wsum, std::abs(harm[1]) / wsum,
-              std::abs(harm[2]) / wsum, std::abs(harm[3]) / wsum, noise, 1e3 * offset,
-              offset / s.mesh.box.h_fine, r.max_relative_residual);
-  EXPECT_LT(offset, 2.0 * s.mesh.box.h_fine);
-  EXPECT_GT(broken, 0);
+  std::printf("jet block h = %.3f mm: %d joints, %d damaged, %d broken, audit residual %.2e\n",
+              1e3 * h, joints, cs.damaged, cs.broken, r.max_relative_residual);
+  print("measured", cs.measured, h);
+  print("axisymmetric", cs.axisymmetric, h);
+  ASSERT_GT(cs.broken, 0) << "the jet must crack the block";
+  // Centred on the jet: the damage centroid within 2 h of the axis (joint centroids sample the
+  // field at ~h, and the damage is carried by a few discrete cracks).
+  EXPECT_LT(cs.measured.centroid_offset, 2.0 * h);
+  // The metric resolves a symmetric field on this mesh: the axisymmetrised damage's sector
+  // radii agree to well below one element.
+  EXPECT_LT(cs.axisymmetric.radius_spread, 0.5 * h);
+  // Acceptance 7, "rotationally symmetric to the mesh resolution": every sector's damage front
+  // (90 % radius) lies in an annulus of width 2 h, i.e. within one element of a circle.
+  EXPECT_LT(cs.measured.radius_spread, 2.0 * h);
   EXPECT_LT(r.max_relative_residual, 0.05);
 }
 

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "common/error.hpp"
 #include "fdem/tet_kernel.hpp"
@@ -57,6 +59,59 @@ TEST(Mesh, BoxWithRefinedZoneFillsTheBoxAndIsFinerInside) {
   ASSERT_GT(n_out, 0);
   EXPECT_LT(h_in / n_in, 0.5 * h_out / n_out);
   EXPECT_GT(mesh_quality(m, 0.05).min_quality, 0.05);
+}
+
+// Mean edge of the tets with centroid within r_in of (0.2, -0.1) and above z = -0.45, and of
+// those beyond r_out or below z_out; the volume of all.
+struct ZoneEdges {
+  double h_in = 0, h_out = 0, vol = 0;
+  int n_in = 0, n_out = 0;
+};
+ZoneEdges zone_edges(const TetMesh& m, double r_in, double r_out, double z_out) {
+  const Topology topo = build_topology(m, {});
+  ZoneEdges z;
+  for (int32_t t = 0; t < m.tet_count(); ++t) {
+    z.vol += tet_volume(m, t);
+    double c[3] = {0, 0, 0};
+    for (int a = 0; a < 4; ++a)
+      for (int k = 0; k < 3; ++k) c[k] += 0.25 * m.x[3 * m.tets[4 * t + a] + k];
+    const double r = std::hypot(c[0] - 0.2, c[1] + 0.1);
+    if (r < r_in && c[2] > -0.45) {
+      z.h_in += tet_mean_edge(topo, t);
+      ++z.n_in;
+    } else if (r > r_out || c[2] < z_out) {
+      z.h_out += tet_mean_edge(topo, t);
+      ++z.n_out;
+    }
+  }
+  z.h_in /= std::max(1, z.n_in);
+  z.h_out /= std::max(1, z.n_out);
+  return z;
+}
+
+// The cylinder refinement about a vertical axis: tets inside have the size a box refinement of
+// the same target gives (gmsh's mean edge is ~1.3 x the size field either way), tets beyond the
+// transition are near h_coarse.
+TEST(Mesh, BoxWithRefinedCylinderIsFinerNearTheAxis) {
+  BoxMeshSpec s;
+  s.domain = {{-1, -1, -1}, {1, 1, 0}};
+  s.h_coarse = 0.4;
+  s.cylinder = {0.2, -0.1, 0.35, -0.5, 0.0, 0.08, 0.2};
+  const ZoneEdges cyl = zone_edges(generate_box_mesh(s), 0.3, 0.75, -0.9);
+  BoxMeshSpec b = s;
+  b.cylinder = {};
+  b.refined = {{-0.15, -0.45, -0.5}, {0.55, 0.25, 0.0}};
+  b.h_fine = 0.08;
+  b.transition = 0.2;
+  const ZoneEdges box = zone_edges(generate_box_mesh(b), 0.3, 0.75, -0.9);
+  std::printf("mean edge near the axis: cylinder field %.4f (%d tets), box field %.4f; "
+              "outside %.4f\n", cyl.h_in, cyl.n_in, box.h_in, cyl.h_out);
+  EXPECT_NEAR(cyl.vol, 4.0, 1e-10);  // exact: flat faces
+  ASSERT_GT(cyl.n_in, 100);
+  ASSERT_GT(cyl.n_out, 10);
+  // same target size: the same mesh density to gmsh's scatter (~10 % between meshes)
+  EXPECT_NEAR(cyl.h_in / box.h_in, 1.0, 0.1);
+  EXPECT_GT(cyl.h_out, 0.8 * s.h_coarse);
 }
 
 TEST(Mesh, DiscHasItsVolume) {

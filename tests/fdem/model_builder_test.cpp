@@ -2,6 +2,7 @@
 // against the half-space value (4/3)(1 - nu^2) p0 a / E corrected for the finite depth, for a
 // continuum and a fully jointed block, and convergence of the continuum with refinement.
 #include "fdem/model_builder.hpp"
+#include "fdem/run_model.hpp"
 
 #include <gtest/gtest.h>
 

@@ -155,5 +155,55 @@ TEST(TetKernel, RigidRotationGivesNoStressContinuumAndJointed) {
   }
 }
 
+// The joint kernel's intact fast path (no law branches, no state writes, face-B half only)
+// against the element function joint_forces called per joint (the reference). The same
+// formulas, but the compiler fuses multiply-adds differently in the two code paths, so they
+// agree to round-off: 1e-13 of the joint's largest force (~500 ulp; a few ulp seen, plus the
+// cancellation in the gaps). Exact: the element's face-A forces are the negatives of face B
+// (what the node kernel relies on when it reads only face B), and the statuses. Independent
+// per-node perturbations open the joints: amplitude 1e-10 m keeps every point elastic
+// (sigma ~ k_n 1e-10 m ~ 2 kPa << T); 3e-6 m drives many past their strength.
+TEST(JointKernel, IntactPathAndFallbackEqualTheElementFunction) {
+  for (double amp : {1e-10, 3e-6}) {
+    Fixture fx(true);
+    const double A[9] = {1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0}, b[3] = {0, 0, 0};
+    fx.map(A, b);
+    for (size_t i = 0; i < fx.x.size(); ++i) fx.x[i] += amp * std::sin(1.7 * double(i) + 0.3);
+    const int32_t nj = fx.m.topo.joint_count();
+    std::vector<double> fj(18 * size_t(nj), 0.0), diss(nj, 0.0), en(nj, 0.0);
+    std::vector<JointPointState> st(kJointPoints * size_t(nj), kIntactJointPoint);
+    JointKernelView jk{nj, fx.m.topo.joint_nodes.data(), fx.m.joint_h.data(),
+                       fx.m.joint_prop.data(), fx.m.joint_props.data(), fx.x.data(), st.data(),
+                       fj.data(), diss.data(), en.data()};
+    joint_forces_all(jk);
+    int softening = 0;
+    for (int32_t j = 0; j < nj; ++j) {
+      double xl[18], f[18];
+      for (int a = 0; a < 6; ++a)
+        for (int c = 0; c < 3; ++c) xl[3 * a + c] = fx.x[3 * fx.m.topo.joint_nodes[6 * j + a] + c];
+      JointPointState rs[kJointPoints] = {kIntactJointPoint, kIntactJointPoint, kIntactJointPoint};
+      JointEval ev{0.0, 0.0};
+      joint_forces(xl, fx.m.joint_h[j], fx.m.joint_props[0], rs, f, &ev);
+      double scale = 0.0;
+      for (int i = 0; i < 18; ++i) scale = std::max(scale, std::abs(f[i]));
+      for (int i = 0; i < 9; ++i) {
+        ASSERT_NEAR(fj[18 * j + 9 + i], f[9 + i], 1e-13 * scale) << "joint " << j;
+        ASSERT_EQ(-f[9 + i], f[i]) << "joint " << j << ": face A must be minus face B";
+      }
+      for (int g = 0; g < kJointPoints; ++g) {
+        ASSERT_NEAR(st[3 * j + g].damage, rs[g].damage, 1e-13);
+        ASSERT_NEAR(st[3 * j + g].shear_strength, rs[g].shear_strength,
+                    1e-13 * fx.m.joint_props[0].cohesion);
+        ASSERT_EQ(st[3 * j + g].status, rs[g].status);
+        softening += rs[g].damage > 0.0;
+      }
+      ASSERT_NEAR(diss[j], ev.dissipated, 1e-13 * std::abs(ev.dissipated));
+      ASSERT_NEAR(en[j], ev.elastic_energy, 1e-13 * std::abs(ev.elastic_energy));
+    }
+    if (amp > 1e-9) EXPECT_GT(softening, 0) << "the large perturbation must exercise the fallback";
+    else EXPECT_EQ(softening, 0);
+  }
+}
+
 }  // namespace
 }  // namespace jetgroove::fdem

@@ -178,6 +178,49 @@ TEST(ContactDetector, IntactJointExcludesUntilBroken) {
   EXPECT_TRUE(joined(0));
 }
 
+TEST(ContactDetector, VertexNeighboursOfOneBondedGroupAreExcluded) {
+  // Intact 2x2x2 block: without groups, tets meeting at a vertex or an edge (no joint between
+  // them) are candidates; with one group they are not, unless joined by a broken joint; with
+  // a group per tet nothing changes. The rule the solver's hand-over relies on.
+  testing::BlockMesh m = testing::make_block_mesh(2, 2, 2, 0.01);
+  std::vector<uint8_t> intact(m.n_joints(), 1), part(m.n_tets(), 1);
+  std::vector<int32_t> vertex(m.tet_nodes.size());
+  for (size_t k = 0; k < vertex.size(); ++k) vertex[k] = m.node_origin[m.tet_nodes[k]];
+  const auto share_vertex = [&](int32_t a, int32_t b) {
+    for (int i = 0; i < 4; ++i)
+      for (int k = 0; k < 4; ++k)
+        if (vertex[4 * a + i] == vertex[4 * b + k]) return true;
+    return false;
+  };
+  const auto count_neighbours = [&](const ContactDetector& d) {
+    int n = 0;
+    for (size_t q = 0; q < d.pairs().size(); q += 2) n += share_vertex(d.pairs()[q], d.pairs()[q + 1]);
+    return n;
+  };
+  ContactDetector det(m.tet_nodes, m.n_nodes(), m.joint_tets, 1e-4);
+  det.detect(m.x0, part, intact);
+  const int free_pairs = det.pair_count(), neighbours = count_neighbours(det);
+  EXPECT_GT(neighbours, 0);
+  std::vector<int32_t> own(m.n_tets());
+  for (int32_t t = 0; t < m.n_tets(); ++t) own[t] = t;
+  det.set_groups(vertex, own);
+  det.detect(m.x0, part, intact);
+  EXPECT_EQ(det.pair_count(), free_pairs);
+  det.set_groups(vertex, std::vector<int32_t>(m.n_tets(), 0));
+  det.detect(m.x0, part, intact);
+  EXPECT_EQ(count_neighbours(det), 0);
+  EXPECT_EQ(det.pair_count(), free_pairs - neighbours);
+  intact[0] = 0;  // a broken joint: its two tets are candidates again
+  det.detect(m.x0, part, intact);
+  EXPECT_EQ(count_neighbours(det), 1);
+  const int32_t a = std::min(m.joint_tets[0], m.joint_tets[1]);
+  const int32_t b = std::max(m.joint_tets[0], m.joint_tets[1]);
+  bool found = false;
+  for (size_t q = 0; q < det.pairs().size(); q += 2)
+    found = found || (det.pairs()[q] == a && det.pairs()[q + 1] == b);
+  EXPECT_TRUE(found);
+}
+
 TEST(ContactDetector, ParticipantsAreTetsWithAFreeFace) {
   testing::BlockMesh m = testing::make_block_mesh(3, 3, 3, 1.0);
   std::vector<uint8_t> intact(m.n_joints(), 1), part, removed(m.n_tets(), 0);

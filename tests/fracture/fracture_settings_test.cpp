@@ -21,7 +21,7 @@ TEST(FractureSettings, ParsesDefaultsAndUnits) {
   EXPECT_EQ(s.removal.policy, RemovalPolicy::Free);
   EXPECT_DOUBLE_EQ(s.aperture_threshold, 20e-6);
   EXPECT_DOUBLE_EQ(s.removal.region_min[2], -0.02);
-  EXPECT_DOUBLE_EQ(s.normal_penalty_factor, 10.0);
+  EXPECT_DOUBLE_EQ(s.normal_penalty_factor, 1.0);
   EXPECT_FALSE(s.friction.has_value());
   EXPECT_EQ(s.removal_interval, 100);
 }

@@ -31,6 +31,21 @@ TEST(Brazilian, PlatenScheduleIsSmoothAndConsistent) {
   }
 }
 
+TEST(Brazilian, CushionStiffnessGivesTheContactWidth) {
+  // Integrate the parabolic penetration k (delta - x^2 / 2R) over the contact |x| < b, with
+  // delta = b^2 / 2R, numerically: the force must come back as the one the stiffness was made for.
+  const double d = 0.01, t = 0.005, w = 1.2e-3, p = 700.0, r = d / 2, b = w / 2;
+  const double k = cushion_stiffness(p, d, t, w);
+  const double delta = b * b / (2 * r);
+  double f = 0.0;
+  const int n = 20000;
+  for (int i = 0; i < n; ++i) {
+    const double x = -b + (i + 0.5) * 2 * b / n;
+    f += k * (delta - x * x / (2 * r)) * t * 2 * b / n;
+  }
+  EXPECT_NEAR(f, p, 1e-6 * p);
+}
+
 TEST(Brazilian, CentralThirdAndRateSensitivity) {
   EXPECT_TRUE(in_central_third(0.0, 0.0016, 0.01));
   EXPECT_FALSE(in_central_third(0.0, 0.0017, 0.01));
@@ -40,13 +55,15 @@ TEST(Brazilian, CentralThirdAndRateSensitivity) {
 
 TEST(Brazilian, BlockChecks) {
   const common::KeySpec root = common::KeySpec::map("", "test", {brazilian_schema()});
-  const std::string ok = "brazilian: {diameter: 10 mm, thickness: 5 mm, platen_speed: 0.05 m/s, mesh_size: 0.4 mm, "
-                         "microstructure: false}\n";
+  const std::string ok = "brazilian: {diameter: 10 mm, thickness: 5 mm, platen_speed: 0.05 m/s, mesh_size: 0.4 mm}\n";
   const auto cfg = common::Config::parse(ok, "b.yaml", root);
   const BrazilianSpec s = parse_brazilian(cfg.root().map("brazilian"));
   EXPECT_DOUBLE_EQ(s.diameter, 0.01);
   EXPECT_DOUBLE_EQ(s.platen_speed, 0.05);
-  EXPECT_EQ(s.ramp_time, 0.0);
+  EXPECT_DOUBLE_EQ(s.ramp_time, 1e-5);
+  EXPECT_DOUBLE_EQ(s.contact_width, 0.01 / 8);    // 0: D / 8
+  EXPECT_DOUBLE_EQ(s.max_displacement, 0.01 / 20);  // 0: D / 20
+  EXPECT_TRUE(s.half_thickness);
   std::string bad = ok;
   bad.replace(bad.find("thickness: 5 mm"), 15, "thickness: 12 mm");
   const auto cfg2 = common::Config::parse(bad, "b.yaml", root);

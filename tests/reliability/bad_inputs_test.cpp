@@ -25,6 +25,7 @@
 #include "fdem/granite/material_library.hpp"
 #include "fdem/mesh.hpp"
 #include "pipelines/case_file.hpp"
+#include "tests/reliability/tiny_simulation.hpp"
 
 namespace fs = std::filesystem;
 using namespace jetgroove;
@@ -41,7 +42,7 @@ const fs::path kDir = fs::path(JETGROOVE_SOURCE_DIR) / "tests" / "bad_inputs";
 
 struct Entry {
   std::string file;    // relative to tests/bad_inputs/
-  std::string reader;  // case | material | profile_import | profiles_h5 | boundary_table | mesh
+  std::string reader;  // case | material | profile_import | profiles_h5 | boundary_table | mesh | checkpoint
   std::string error;   // ConfigError | IoError
   std::string at;      // place, right after "<path>:" ("12:14", "/grid/dp", "" = the whole file)
   std::vector<std::string> expect;  // problem fragments
@@ -87,6 +88,10 @@ const std::map<std::string, std::function<void(const fs::path& in, const fs::pat
       {"profiles_h5", [](const fs::path& in, const fs::path&) { cfd::read_profiles(in); }},
       {"boundary_table", [](const fs::path& in, const fs::path&) { coupling::JetLoad::open(in); }},
       {"mesh", [](const fs::path& in, const fs::path&) { fdem::read_msh(in); }},
+      {"checkpoint", [](const fs::path& in, const fs::path&) {
+         fdem::Simulation sim = fdem::testing::tiny_simulation();
+         fdem::read_checkpoint(in, fdem::testing::kTinyIdentity, sim);
+       }},
   };
   return r;
 }
@@ -177,7 +182,8 @@ TEST(BadInputCatalogue, AtLeastFortyFilesAllCatalogued) {
   }
   EXPECT_GE(files, 40);
   // One folder per reader that exists (docs/reliability.md): none may be empty.
-  for (const char* d : {"case", "material", "profile_csv", "profile_raw", "profile_vtp", "profiles_h5", "boundary_table", "mesh"})
+  for (const char* d : {"case", "material", "profile_csv", "profile_raw", "profile_vtp", "profiles_h5", "boundary_table", "mesh",
+                        "checkpoint"})
     EXPECT_TRUE(reader_dirs.count(d)) << "no bad inputs for " << d;
 }
 

@@ -16,6 +16,7 @@
 #include "cfd/profiles/pressure_profiles.hpp"
 #include "common/h5.hpp"
 #include "coupling/table/boundary_table.hpp"
+#include "tests/reliability/tiny_simulation.hpp"
 
 namespace fs = std::filesystem;
 namespace h5 = jetgroove::common::h5;
@@ -196,6 +197,27 @@ void make_tables(const fs::path& dir, const fs::path& seed_dir) {
   });
 }
 
+// Checkpoints (fdem::read_checkpoint): a valid one of the tiny simulation after 10 steps, then
+// one defect each.
+void make_checkpoints(const fs::path& dir) {
+  fs::create_directories(dir);
+  jetgroove::fdem::Simulation sim = jetgroove::fdem::testing::tiny_simulation();
+  sim.run(10.5 * sim.dt());
+  const fs::path tmp = dir / "valid.tmp";
+  const fs::path valid = jetgroove::fdem::write_checkpoint(tmp, jetgroove::fdem::testing::kTinyIdentity, sim, {});
+  truncate_copy(valid, dir / "truncated.h5");
+  mutate(valid, dir, "future_version.h5", [](H5::H5File& f) { replace_attr(f, "version", 99LL); });
+  mutate(valid, dir, "another_case.h5", [](H5::H5File& f) { replace_attr(f, "config_sha256", std::string("another-case")); });
+  mutate(valid, dir, "missing_positions.h5", [](H5::H5File& f) { f.openGroup("simulation").unlink("x"); });
+  mutate(valid, dir, "another_model.h5", [](H5::H5File& f) {
+    H5::Group g = f.openGroup("simulation");
+    g.unlink("v");
+    h5::write_doubles(g, "v", std::vector<double>(9, 0.0));
+  });
+  mutate(valid, dir, "not_a_checkpoint.h5", [](H5::H5File& f) { replace_attr(f, "schema", std::string("jetgroove.boundary_table")); });
+  fs::remove_all(tmp);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -207,6 +229,7 @@ int main(int argc, char** argv) {
   try {
     make_profiles(tests / "bad_inputs" / "profiles_h5");
     make_tables(tests / "bad_inputs" / "boundary_table", tests / "fuzz" / "corpus" / "boundary_table");
+    make_checkpoints(tests / "bad_inputs" / "checkpoint");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "make_h5_bad_inputs: %s\n", e.what());
     return 1;

@@ -1,0 +1,254 @@
+// The shared run driver: equilibrium, loading phase, outputs and crater log (see
+// run_model.hpp); the fdem stage and the tests call it.
+#include "fdem/run_model.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <sstream>
+
+#include "common/error.hpp"
+#include "common/files.hpp"
+#include "common/log.hpp"
+#include "fdem/crater.hpp"
+#include "fdem/output.hpp"
+
+namespace jetgroove::fdem {
+
+using common::cat;
+
+namespace {
+
+// Surface height and profile range from the mesh when the settings leave them open.
+CraterSettings resolve_crater(CraterSettings c, const Topology& topo) {
+  double zmax = -1e300, lo = 1e300, hi = -1e300;
+  const double dx = c.path_direction[0], dy = c.path_direction[1];
+  const double len = std::hypot(dx, dy);
+  for (int32_t i = 0; i < topo.n_nodes; ++i) {
+    const double* p = &topo.x0[3 * i];
+    zmax = std::max(zmax, p[2]);
+    const double s = len > 0 ? ((p[0] - c.path_origin[0]) * dx + (p[1] - c.path_origin[1]) * dy) / len : 0.0;
+    lo = std::min(lo, s);
+    hi = std::max(hi, s);
+  }
+  c.surface_z = zmax;
+  if (!(c.profile_end > c.profile_start)) {
+    c.profile_start = lo;
+    c.profile_end = hi;
+  }
+  return c;
+}
+
+// crater.csv rows (rewritten whole at each row, so an aborted run keeps its history).
+struct CraterLog {
+  std::filesystem::path file;
+  std::string text = crater_csv_header();
+  void add(const CraterRecord& r) {
+    text += crater_csv_row(r);
+    if (!file.empty()) common::write_file_atomic(file, text);
+  }
+};
+
+std::string pvd_text(const std::vector<double>& times, const std::string& stem) {
+  std::ostringstream os;
+  os.precision(12);
+  os << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n"
+        "  <Collection>\n";
+  char name[32];
+  for (size_t k = 0; k < times.size(); ++k) {
+    std::snprintf(name, sizeof name, "_%05zu.vtu", k);
+    os << "    <DataSet timestep=\"" << times[k] << "\" part=\"0\" file=\"" << stem << name << "\"/>\n";
+  }
+  os << "  </Collection>\n</VTKFile>\n";
+  return os.str();
+}
+
+// The .vtu/.pvd series. A fresh run writes through OutputSeries. OutputSeries numbers frames
+// from 0, so a resumed run writes each frame into a scratch folder and renames it to continue
+// the interrupted run's numbering, and rewrites the .pvd files (OutputSeries' format).
+class Frames {
+public:
+  Frames(const std::filesystem::path& dir, const std::string& prefix, std::vector<double> earlier)
+      : dir_(dir), prefix_(prefix), times_(std::move(earlier)), resumed_(!times_.empty()) {
+    if (!resumed_) series_ = std::make_unique<OutputSeries>(dir, prefix);
+  }
+  void write(Simulation& sim) {
+    const double t0 = omp_get_wtime();
+    if (resumed_) write_resumed(sim);
+    else series_->write(sim);
+    times_.push_back(sim.time());
+    sim.add_output_time(omp_get_wtime() - t0);
+  }
+  const std::vector<double>& times() const { return times_; }
+  std::vector<std::string> files() const { return {prefix_ + ".pvd", prefix_ + "_joints.pvd"}; }
+
+private:
+  void write_resumed(const Simulation& sim) {
+    const std::filesystem::path scratch = dir_ / ".resumed_frame";
+    std::filesystem::remove_all(scratch);
+    OutputSeries one(scratch, prefix_);
+    one.write(sim);
+    const bool joints = sim.model().topo.joint_count() > 0;
+    char num[32];
+    std::snprintf(num, sizeof num, "_%05zu.vtu", times_.size());
+    std::filesystem::rename(scratch / (prefix_ + "_00000.vtu"), dir_ / (prefix_ + num));
+    if (joints) std::filesystem::rename(scratch / (prefix_ + "_joints_00000.vtu"), dir_ / (prefix_ + "_joints" + num));
+    std::filesystem::remove_all(scratch);
+    std::vector<double> t = times_;
+    t.push_back(sim.time());
+    common::write_file_atomic(dir_ / (prefix_ + ".pvd"), pvd_text(t, prefix_));
+    if (joints) common::write_file_atomic(dir_ / (prefix_ + "_joints.pvd"), pvd_text(t, prefix_ + "_joints"));
+  }
+  std::filesystem::path dir_;
+  std::string prefix_;
+  std::vector<double> times_;
+  bool resumed_;
+  std::unique_ptr<OutputSeries> series_;
+};
+
+// Temporaries of atomic writes the interrupted run was killed in (".<name>.tmp.<pid>").
+void remove_stale_temporaries(const std::filesystem::path& dir) {
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    const std::string n = e.path().filename().string();
+    if (e.is_regular_file() && n.size() > 1 && n[0] == '.' && n.find(".tmp.") != std::string::npos)
+      std::filesystem::remove(e.path());
+  }
+}
+
+// Final outputs: last frame, energy.csv, crater surface, and crater.yaml (+ crater_profile.csv)
+// last: crater.yaml is the stage's result file, so a failed write leaves none behind.
+void write_final(const std::filesystem::path& out_dir, Simulation& sim, Frames& frames, RunResult& r) {
+  frames.write(sim);
+  write_energy_csv(out_dir / "energy.csv", sim.audits());
+  r.outputs = frames.files();
+  r.outputs.push_back("energy.csv");
+  Crater* c = sim.crater();
+  if (c) {
+    write_faces_vtp(out_dir / "crater_surface.vtp", c->wetted().faces(), c->active_faces(), sim.x(),
+                    c->wetted().wetted());
+    r.outputs.push_back("crater.csv");
+    r.outputs.push_back("crater_surface.vtp");
+  }
+  const CraterRecord last = c ? c->record(sim.model(), sim.x(), sim.joint_state(), sim.time())
+                              : joint_record(sim.joint_state(), sim.time());
+  write_crater_outputs(out_dir, last, c ? c->removed_energy() : 0.0);
+  r.outputs.push_back("crater.yaml");
+  r.outputs.push_back("crater_profile.csv");
+}
+
+// One run: the simulation, its outputs and checkpoints, wired to the step observer.
+class RunDriver {
+public:
+  RunDriver(const FdemSettings& s, Model model, const std::filesystem::path& out_dir, const CheckpointOptions& ck)
+      : s_(s), out_dir_(out_dir), sim_(std::move(model), s.solver), cp_(checkpoint_options(s, ck)) {}
+
+  // Restores the newest checkpoint or runs the equilibrium phase; opens the outputs.
+  void start(const CraterSettings& crater, RunResult& r) {
+    if (s_.fracture_enabled) sim_.enable_fracture(s_.fracture, crater, "jet", s_.contact);
+    const std::optional<RunnerState> resumed = cp_.resume(sim_);
+    if (resumed) r.resumed_from_step = sim_.step_count();
+    equilibrium_steps_ = r.equilibrium_steps = resumed ? resumed->equilibrium_steps : sim_.equilibrate(s_.equilibrium);
+    r.time_step = sim_.time_step();
+    if (!out_dir_.empty()) {
+      out_ = std::make_unique<Frames>(out_dir_, s_.output.prefix, resumed ? resumed->frame_times : std::vector<double>{});
+      clog_.file = out_dir_ / "crater.csv";
+    }
+    if (resumed) {
+      clog_.text = resumed->crater_csv;
+      if (!out_dir_.empty()) remove_stale_temporaries(out_dir_);
+    } else {
+      if (out_) out_->write(sim_);
+      crater_row();
+      cp_.write_now(sim_, runner_state());
+    }
+    const auto steps_of = [&](double interval) {
+      return interval > 0.0 ? std::max<int64_t>(1, std::lround(interval / sim_.dt())) : 0;
+    };
+    every_ = steps_of(s_.output.vtu_interval);
+    crater_every_ = steps_of(s_.output.crater_interval);
+    events_ = sim_.crater() ? sim_.crater()->removal_events() : 0;
+  }
+
+  // The loading phase; a NumericsError names the newest (finite) checkpoint as the last good state.
+  void run() {
+    const bool observe = (out_ && every_ > 0) || sim_.crater() || cp_.active();
+    try {
+      sim_.run(s_.end_time, [this](const Simulation&) { after_step(); }, observe ? 1 : 0);
+    } catch (const common::NumericsError& e) {
+      if (cp_.last().empty()) throw;
+      throw common::NumericsError(cat(e.what(), "; last good state: ", cp_.last().string(), " (step ",
+                                      cp_.last_step(), ")"));
+    }
+    crater_row();
+  }
+
+  void finish(RunResult& r) {
+    if (out_) write_final(out_dir_, sim_, *out_, r);
+    r.last_checkpoint = cp_.last();
+    r.steps = sim_.step_count();
+    if (!sim_.audits().empty()) r.final_audit = sim_.audits().back();
+    for (const auto& a : sim_.audits()) r.max_relative_residual = std::max(r.max_relative_residual, a.relative);
+    r.timing_table = sim_.timing_table();
+    common::log_info("fdem") << sim_.thermo_line();
+    common::log_info("fdem") << "timing per kernel:\n" << r.timing_table;
+  }
+
+  const Simulation& sim() const { return sim_; }
+
+private:
+  static CheckpointOptions checkpoint_options(const FdemSettings& s, CheckpointOptions ck) {
+    if (s.contact && ck.settings.enabled && !ck.dir.empty()) {
+      common::log_warn("fdem") << "checkpoints are off: fdem.contact.enabled (its pair state is not saved yet)";
+      ck.settings.enabled = false;
+    }
+    return ck;
+  }
+  void crater_row() {
+    if (Crater* c = sim_.crater()) clog_.add(c->record(sim_.model(), sim_.x(), sim_.joint_state(), sim_.time()));
+  }
+  RunnerState runner_state() const {
+    return RunnerState{out_ ? out_->times() : std::vector<double>{}, clog_.text, equilibrium_steps_};
+  }
+  // Frames, crater rows, then the checkpoint, so a checkpoint includes this step's outputs.
+  void after_step() {
+    const int64_t n = sim_.step_count();
+    if (out_ && every_ > 0 && n % every_ == 0) out_->write(sim_);
+    if (Crater* c = sim_.crater()) {
+      const bool removal = crater_every_ == 0 && c->removal_events() != events_;
+      if (removal || (crater_every_ > 0 && n % crater_every_ == 0)) crater_row();
+      events_ = c->removal_events();
+    }
+    if (cp_.due(sim_)) cp_.write_now(sim_, runner_state());
+  }
+
+  const FdemSettings& s_;
+  std::filesystem::path out_dir_;
+  Simulation sim_;
+  Checkpointer cp_;
+  std::unique_ptr<Frames> out_;
+  CraterLog clog_;
+  int64_t every_ = 0, crater_every_ = 0, equilibrium_steps_ = 0;
+  int32_t events_ = 0;
+};
+
+}  // namespace
+
+RunResult run_model(const FdemSettings& s, Model model, const std::filesystem::path& out_dir,
+                    const std::function<void(const Simulation&)>& inspect, const CheckpointOptions& ck) {
+  const double w0 = omp_get_wtime();
+  const CraterSettings crater_settings = resolve_crater(s.crater, model.topo);
+  RunDriver d(s, std::move(model), out_dir, ck);
+  RunResult r;
+  d.start(crater_settings, r);
+  d.run();
+  d.finish(r);
+  if (inspect) inspect(d.sim());
+  r.wall_s = omp_get_wtime() - w0;
+  return r;
+}
+
+}  // namespace jetgroove::fdem

@@ -1,0 +1,38 @@
+// Runs a built Model as the settings say (equilibrium, loading phase, outputs): the
+// CLI-independent entry point that tests and the fdem stage share.
+#pragma once
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "fdem/checkpoint.hpp"
+#include "fdem/model.hpp"
+#include "fdem/settings.hpp"
+#include "fdem/simulation.hpp"
+
+namespace jetgroove::fdem {
+
+struct RunResult {
+  EnergyAudit final_audit;
+  double max_relative_residual = 0.0;  // over all audits [-]
+  int64_t steps = 0, equilibrium_steps = 0;
+  TimeStepEstimate time_step;
+  std::vector<std::string> outputs;    // files written, relative to out_dir
+  std::string timing_table;
+  double wall_s = 0.0;
+  int64_t resumed_from_step = -1;      // step of the checkpoint resumed from (-1 = fresh run)
+  std::filesystem::path last_checkpoint;  // newest checkpoint written (empty if none)
+};
+
+// Equilibrium phase (if enabled), loading phase to s.end_time, outputs in out_dir (skipped if
+// out_dir is empty): <prefix>.pvd + frames, <prefix>_joints.pvd, energy.csv. The simulation
+// is handed to `inspect` at the end (tests read the state there).
+// ck: checkpoints during the loading phase and the resume policy (docs/reliability.md); a
+// resumed run skips the equilibrium phase and continues frames, crater.csv and the audit. A
+// NumericsError of the run names the newest (finite) checkpoint as the last good state.
+RunResult run_model(const FdemSettings& s, Model model, const std::filesystem::path& out_dir,
+                    const std::function<void(const Simulation&)>& inspect = {},
+                    const CheckpointOptions& ck = {});
+
+}  // namespace jetgroove::fdem

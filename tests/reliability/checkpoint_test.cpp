@@ -1,0 +1,279 @@
+// Checkpoint/restart (issue 10 point 3): a small jointed block under the benchmark jet with
+// the crater chain on, run to the end in one go, and run in a forked child that is SIGKILLed
+// after its first checkpoint past step 0 and then resumed, must end bitwise identical (x, v,
+// joint states, crater metrics) with byte-identical outputs (frames, .pvd, energy.csv,
+// crater.csv, crater.yaml). Also: refusal of another case's checkpoint, a truncated newest
+// checkpoint, and the non-finite guard naming the kernel and writing the last good state.
+#include <H5Cpp.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <thread>
+
+#include "common/error.hpp"
+#include "common/files.hpp"
+#include "common/h5.hpp"
+#include "coupling/table/boundary_table.hpp"
+#include "coupling/table/jet_load.hpp"
+#include "fdem/checkpoint.hpp"
+#include "fdem/model_builder.hpp"
+#include "fdem/run_model.hpp"
+#include "tests/reliability/jet_block.hpp"
+
+namespace jetgroove::fdem {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::block;
+using testing::block_model;
+using testing::jet;
+
+[[maybe_unused]] const bool kHdf5Quiet = [] {
+  H5::Exception::dontPrint();
+  return true;
+}();
+
+struct Final {
+  std::vector<double> x, v, damage, shear;
+  std::vector<int> status;
+  std::string crater_row;
+  int32_t removal_events = 0;
+};
+
+Final capture(const Simulation& sim) {
+  Final f{sim.x(), sim.v(), {}, {}, {}, {}, 0};
+  for (const auto& p : sim.joint_state()) {
+    f.damage.push_back(p.damage);
+    f.shear.push_back(p.shear_strength);
+    f.status.push_back(static_cast<int>(p.status) * 4 + static_cast<int>(p.mode));
+  }
+  Crater* c = const_cast<Simulation&>(sim).crater();
+  f.crater_row = crater_csv_row(c->record(sim.model(), sim.x(), sim.joint_state(), sim.time()));
+  f.removal_events = c->removal_events();
+  return f;
+}
+
+template <class T>
+bool bitwise_equal(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+
+CheckpointOptions options(const fs::path& out, ResumeMode mode) {
+  CheckpointOptions ck;
+  ck.dir = out / "checkpoints";
+  ck.identity = {"case-hash", "table-hash"};
+  ck.settings.interval_steps = 50;
+  ck.settings.wall_interval = 0.0;
+  ck.resume = mode;
+  return ck;
+}
+
+int64_t step_of(const fs::path& file) { return std::stoll(file.stem().string().substr(11)); }
+
+// Forks a child that runs the block with checkpoints and SIGKILLs it once a checkpoint
+// `after` steps past the first one (the start of the loading phase) exists. Returns the step
+// of the newest checkpoint left behind (-1 if the child was not killed).
+int64_t run_and_kill(const FdemSettings& s, const fs::path& out, int64_t after) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    try {
+      run_model(s, block_model(s), out, {}, options(out, ResumeMode::Never));
+    } catch (...) {
+      _exit(3);
+    }
+    _exit(0);  // finished before the kill: the parent reports it
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  int status = 0;
+  bool killed = false;
+  int64_t first = -1;
+  while (std::chrono::steady_clock::now() < deadline) {
+    const auto files = list_checkpoints(out / "checkpoints");
+    if (!files.empty() && first < 0) first = step_of(files.back());
+    if (!files.empty() && step_of(files.front()) >= first + after) {
+      kill(pid, SIGKILL);
+      killed = true;
+      break;
+    }
+    if (waitpid(pid, &status, WNOHANG) == pid) return -1;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  if (!killed) kill(pid, SIGKILL);
+  waitpid(pid, &status, 0);
+  if (!WIFSIGNALED(status)) return -1;
+  const auto files = list_checkpoints(out / "checkpoints");
+  return files.empty() ? -1 : step_of(files.front());
+}
+
+std::vector<std::string> output_files(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.is_regular_file()) out.push_back(e.path().filename().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(CheckpointResume, KilledRunResumesBitwiseIdentical) {
+  const FdemSettings s = block();
+  const fs::path base = fs::temp_directory_path() / ("jetgroove_checkpoint_" + std::to_string(getpid()));
+  fs::remove_all(base);
+  // Fork first: the parent has not started OpenMP yet.
+  const int64_t killed_at = run_and_kill(s, base / "resumed", 450);
+  ASSERT_GT(killed_at, 0) << "the child must be killed after a checkpoint past the start";
+  const auto events_at = [](const fs::path& f) {
+    return common::h5::attr_int(H5::H5File(f.string(), H5F_ACC_RDONLY).openGroup("simulation/crater"), "events");
+  };
+  const long long events_at_kill = events_at(list_checkpoints(base / "resumed" / "checkpoints").front());
+  Final ref, res;
+  const RunResult rr = run_model(s, block_model(s), base / "reference", [&](const Simulation& sim) { ref = capture(sim); });
+  const RunResult r2 = run_model(s, block_model(s), base / "resumed", [&](const Simulation& sim) { res = capture(sim); },
+                                 options(base / "resumed", ResumeMode::Required));
+  std::printf("killed after the checkpoint at step %lld of %lld; resumed from step %lld; removal events %lld "
+              "before, %d at the end; broken joints %d\n", static_cast<long long>(killed_at),
+              static_cast<long long>(rr.steps), static_cast<long long>(r2.resumed_from_step), events_at_kill,
+              ref.removal_events, rr.final_audit.broken_joints);
+  EXPECT_EQ(r2.resumed_from_step, killed_at);
+  EXPECT_LT(killed_at, rr.steps) << "the kill must come before the end";
+  EXPECT_GT(events_at_kill, 0) << "fragments removed before the checkpoint";
+  EXPECT_GT(ref.removal_events, events_at_kill) << "and after it";
+  EXPECT_EQ(rr.steps, r2.steps);
+  EXPECT_TRUE(bitwise_equal(ref.x, res.x));
+  EXPECT_TRUE(bitwise_equal(ref.v, res.v));
+  EXPECT_TRUE(bitwise_equal(ref.damage, res.damage));
+  EXPECT_TRUE(bitwise_equal(ref.shear, res.shear));
+  EXPECT_TRUE(bitwise_equal(ref.status, res.status));
+  EXPECT_EQ(ref.crater_row, res.crater_row);
+  EXPECT_EQ(ref.removal_events, res.removal_events);
+  // Outputs continue as if uninterrupted: same files, byte for byte.
+  fs::remove_all(base / "resumed" / "checkpoints");
+  const auto files = output_files(base / "reference");
+  EXPECT_EQ(files, output_files(base / "resumed"));
+  for (const auto& f : files)
+    EXPECT_EQ(common::read_file(base / "reference" / f), common::read_file(base / "resumed" / f)) << f;
+  fs::remove_all(base);
+}
+
+// A short run with checkpoints that leaves them behind for the refusal tests.
+fs::path short_run(const std::string& name) {
+  FdemSettings s = block();
+  s.end_time = 0.1e-6;
+  s.fracture_enabled = false;
+  s.loads.jet = false;
+  s.loads.pressures = {};
+  const fs::path out = fs::temp_directory_path() / (name + "_" + std::to_string(getpid()));
+  fs::remove_all(out);
+  run_model(s, build_model(s, make_mesh(s.mesh), {}), out, {}, options(out, ResumeMode::Never));
+  return out;
+}
+
+FdemSettings short_settings() {
+  FdemSettings s = block();
+  s.end_time = 0.1e-6;
+  s.fracture_enabled = false;
+  s.loads.jet = false;
+  return s;
+}
+
+TEST(CheckpointResume, AnotherCaseIsRefusedWithResumeAndReplacedWithout) {
+  const fs::path out = short_run("jetgroove_checkpoint_refuse");
+  const FdemSettings s = short_settings();
+  ASSERT_EQ(list_checkpoints(out / "checkpoints").size(), 2u) << "the newest two are kept";
+  CheckpointOptions ck = options(out, ResumeMode::Required);
+  ck.identity.config_sha256 = "another-case";
+  try {
+    run_model(s, build_model(s, make_mesh(s.mesh), {}), out, {}, ck);
+    ADD_FAILURE() << "expected a ConfigError";
+  } catch (const common::ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("checkpoint of another case"), std::string::npos) << m;
+    EXPECT_NE(m.find("checkpoint_"), std::string::npos) << m;
+  }
+  ck.identity = {"case-hash", "another-table"};
+  EXPECT_THROW(run_model(s, build_model(s, make_mesh(s.mesh), {}), out, {}, ck), common::ConfigError);
+  ck.resume = ResumeMode::Auto;  // a rerun without --resume starts afresh
+  const RunResult r = run_model(s, build_model(s, make_mesh(s.mesh), {}), out, {}, ck);
+  EXPECT_EQ(r.resumed_from_step, -1);
+  fs::remove_all(out);
+}
+
+TEST(CheckpointResume, TruncatedNewestFallsBackToTheOlderOne) {
+  const fs::path out = short_run("jetgroove_checkpoint_truncated");
+  const FdemSettings s = short_settings();
+  const auto files = list_checkpoints(out / "checkpoints");
+  ASSERT_EQ(files.size(), 2u);
+  const std::string bytes = common::read_file(files[0]);
+  common::write_file_atomic(files[0], bytes.substr(0, bytes.size() / 3));
+  const int64_t older = step_of(files[1]);
+  const RunResult r = run_model(s, build_model(s, make_mesh(s.mesh), {}), out, {}, options(out, ResumeMode::Required));
+  EXPECT_EQ(r.resumed_from_step, older);
+  fs::remove_all(out);
+}
+
+// A load whose pressure turns NaN on one face after t_bad: the guard (every step) must name the
+// loads kernel and the face, and the error the last good checkpoint, which must be readable.
+TEST(NonFiniteGuard, NamesKernelFaceAndLastGoodCheckpoint) {
+  FdemSettings s = short_settings();
+  s.end_time = 0.2e-6;
+  const fs::path out = fs::temp_directory_path() / ("jetgroove_nonfinite_" + std::to_string(getpid()));
+  fs::remove_all(out);
+  Model m = build_model(s, make_mesh(s.mesh), {});
+  PressureLoad bad;
+  bad.name = "injected";
+  bad.faces = {m.loads.at(0).faces.back()};
+  const int32_t face = bad.faces[0];
+  bad.field = [](const double*, std::size_t n, double t, double* p) {
+    for (std::size_t i = 0; i < n; ++i) p[i] = t > 0.1e-6 ? std::numeric_limits<double>::quiet_NaN() : 1e6;
+  };
+  bad.prepare();
+  m.loads.push_back(bad);
+  try {
+    run_model(s, std::move(m), out, {}, options(out, ResumeMode::Never));
+    ADD_FAILURE() << "expected a NumericsError";
+  } catch (const common::NumericsError& e) {
+    const std::string msg = e.what();
+    std::printf("%s\n", msg.c_str());
+    EXPECT_NE(msg.find("non-finite state at step"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("kernel loads, boundary face " + std::to_string(face) + " "), std::string::npos) << msg;
+    EXPECT_NE(msg.find("last good state: "), std::string::npos) << msg;
+  }
+  const auto files = list_checkpoints(out / "checkpoints");
+  ASSERT_FALSE(files.empty());
+  Simulation sim(build_model(s, make_mesh(s.mesh), {}), s.solver);
+  read_checkpoint(files[0], {"case-hash", "table-hash"}, sim);
+  EXPECT_TRUE(sim.state_finite());
+  EXPECT_GT(sim.step_count(), 0);
+  EXPECT_LE(sim.time(), 0.1e-6 + sim.dt());
+  fs::remove_all(out);
+}
+
+// An infinite initial velocity on one node, no viscous damping: the tet kernel reads only x,
+// so the first non-finite value comes from the node update, and the guard names the node.
+TEST(NonFiniteGuard, NamesTheNodeOfAnInfiniteVelocity) {
+  FdemSettings s = short_settings();
+  s.material.damping_ratio = 0.0;  // else the tet kernel's viscous term meets the velocity first
+  Simulation sim(build_model(s, make_mesh(s.mesh), {}), s.solver);
+  int32_t node = 0;  // a node on the free top surface
+  for (int32_t i = 0; i < sim.model().topo.n_nodes; ++i)
+    if (sim.x()[3 * i + 2] > sim.x()[3 * node + 2]) node = i;
+  std::vector<double> v(sim.v().size(), 0.0);
+  v[3 * node + 1] = std::numeric_limits<double>::infinity();
+  sim.set_velocities(v);
+  try {
+    sim.run(s.end_time);
+    ADD_FAILURE() << "expected a NonFiniteError";
+  } catch (const NonFiniteError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("at step 1,"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("kernel nodes, node (velocity) " + std::to_string(node) + " "), std::string::npos) << msg;
+  }
+}
+
+}  // namespace
+}  // namespace jetgroove::fdem
