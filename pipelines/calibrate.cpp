@@ -194,6 +194,7 @@ std::vector<double> run_point(const CalibrationFile& f, double x, const fs::path
   const fs::path sweep_file = runs_dir / name / "sweep.yaml";
   common::write_file_atomic(sweep_file, y.str());
   Sweep s = load_sweep(sweep_file, runs_dir);
+  s.last_stage = "fdem";  // the crater metrics are all it needs; no report per run
   expand_sweep(s);
   run_sweep_local(s, jobs, bin);
   write_comparison(s);

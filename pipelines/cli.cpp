@@ -47,6 +47,7 @@ int cmd_schema(const Args&) {
 int cmd_run(const Args& a) {
   RunOptions o;
   o.from = a.get("from");
+  o.to = a.get("to");
   o.only = a.get("only");
   o.force = a.flag("force");
   o.resume = a.flag("resume");
@@ -133,6 +134,7 @@ const std::vector<OptionSpec> kStageOptions = {
 
 const std::vector<OptionSpec> kRunOptions = {
     {"from", "STAGE", "start at this stage (earlier stages must be complete)"},
+    {"to", "STAGE", "stop after this stage"},
     {"only", "STAGE", "run just this stage"},
     {"force", "", "rerun stages even when their inputs are unchanged"},
     {"resume", "", "continue an interrupted FDEM run from its last checkpoint"},

@@ -27,10 +27,13 @@ std::vector<const Stage*> selected(const RunOptions& o) {
   std::vector<const Stage*> out;
   bool on = o.from.empty();
   if (!on) find_stage(o.from);  // validates the name
+  if (!o.to.empty()) find_stage(o.to);
   for (const auto& s : stages()) {
     on = on || s.name == o.from;
     if (on) out.push_back(&s);
+    if (s.name == o.to) break;
   }
+  if (out.empty()) throw common::ConfigError(cat("--from ", o.from, " comes after --to ", o.to, ": no stage to run"));
   return out;
 }
 
@@ -100,9 +103,14 @@ void restore_from_cache(const fs::path& cached, const fs::path& dir) {
 bool prepare_stage_dir(const fs::path& dir, const std::string& key, bool force) {
   const fs::path pending = dir / "inputs.pending";
   const bool resume = !force && fs::exists(pending) && common::read_file(pending).rfind(key, 0) == 0;
-  if (!resume) fs::remove_all(dir);
-  fs::create_directories(dir);
-  fs::remove(dir / "inputs.sha256");  // an interrupted rerun must not look complete
+  try {
+    if (!resume) fs::remove_all(dir);
+    fs::create_directories(dir);
+    fs::remove(dir / "inputs.sha256");  // an interrupted rerun must not look complete
+  } catch (const fs::filesystem_error& e) {
+    throw common::IoError(cat(dir.string(), ": cannot prepare the stage directory (", e.code().message(),
+                              "); is the runs directory writable?"));
+  }
   common::write_file_atomic(pending, key + "\n");
   return resume;
 }

@@ -7,7 +7,7 @@
 namespace jetgroove::pipelines {
 
 struct RunOptions {
-  std::string from, only;       // stage names, "" = all
+  std::string from, to, only;   // stage names, "" = all (to: last stage run)
   bool force = false, resume = false;
   int jobs = 2;
   std::string runs_dir = "runs";

@@ -168,8 +168,9 @@ void run_sweep_local(const Sweep& s, int jobs, const std::string& bin) {
       if (pid == 0) {
         std::freopen(log.c_str(), "w", stderr);
         std::freopen(log.c_str(), "a", stdout);
+        const std::string to = s.last_stage.empty() ? stages().back().name : s.last_stage;
         ::execl(bin.c_str(), bin.c_str(), "run", v.case_file.c_str(), "--jobs", "1", "--runs-dir",
-                s.runs_dir.c_str(), static_cast<char*>(nullptr));
+                s.runs_dir.c_str(), "--to", to.c_str(), static_cast<char*>(nullptr));
         ::_exit(127);
       }
       running[pid] = v.name;

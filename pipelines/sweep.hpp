@@ -29,6 +29,7 @@ struct Sweep {
   std::vector<SweepParameter> parameters;
   std::vector<std::string> metrics;  // crater.yaml keys to tabulate (empty = all)
   std::filesystem::path runs_dir = "runs";
+  std::string last_stage;  // run the pipeline up to this stage ("" = all, with the report)
   std::vector<SweepVariant> variants;  // filled by expand_sweep
 };
 

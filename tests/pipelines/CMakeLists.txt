@@ -10,3 +10,5 @@ target_compile_definitions(pipelines_workflow_test PRIVATE JETGROOVE_BINARY="$<T
 add_dependencies(pipelines_workflow_test jetgroove)
 jetgroove_add_test(NAME pipelines_calibrate_test SOURCES calibrate_test.cpp LIBS pipelines LABELS "pipelines;calibration")
 jetgroove_add_test(NAME pipelines_crater_section_test SOURCES crater_section_test.cpp LIBS pipelines LABELS "pipelines;pipeline")
+target_compile_definitions(pipelines_calibrate_test PRIVATE JETGROOVE_BINARY="$<TARGET_FILE:jetgroove>")
+add_dependencies(pipelines_calibrate_test jetgroove)

@@ -3,12 +3,14 @@
 #include "pipelines/calibrate.hpp"
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <fstream>
 
 #include "common/config.hpp"
 #include "common/error.hpp"
+#include "pipelines/sweep.hpp"
 
 namespace jp = jetgroove::pipelines;
 
@@ -110,4 +112,36 @@ TEST(Calibrate, FileNeedsExactlyOneOfTargetAndRange) {
   } catch (const jetgroove::common::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("exactly one of target and range"), std::string::npos) << e.what();
   }
+}
+
+// Issue 11, point 3: a synthetic target made by the model itself (the seed-mean maximum crater
+// depth of the small granite case at DI 0.5) is recovered by `jetgroove calibrate` within the
+// seed scatter (2 sigma of the per-seed crossings; the scatter is what the data can resolve).
+TEST(CalibrateEndToEnd, RecoversTheDefectIntensityOfASyntheticTarget) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "jetgroove_calibrate_e2e";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path base = fs::absolute("tests/pipelines/calib_tiny");
+  std::ofstream(dir / "target.yaml") << "sweep:\n  name: target\n  base: " << base.string()
+                                     << "\n  parameters:\n    - {key: fdem.granite.defect_intensity, values: [\"0.5\"]}\n"
+                                        "    - {key: fdem.granite.seed, values: [\"1\", \"2\"]}\n";
+  jp::Sweep target = jp::load_sweep(dir / "target.yaml", dir / "runs");
+  target.last_stage = "fdem";
+  jp::expand_sweep(target);
+  jp::run_sweep_local(target, 2, JETGROOVE_BINARY);
+  double mean = 0.0;
+  for (const auto& v : target.variants)
+    mean += YAML::LoadFile((dir / "runs" / "target" / v.name / "fdem" / "crater.yaml").string())["max_depth_m"]
+                .as<double>() / 2.0;
+  ASSERT_GT(mean, 0.0) << "the case must crater at DI 0.5 for the test to mean anything";
+  std::ofstream(dir / "calib.yaml") << "calibrate:\n  name: di\n  base: " << base.string()
+                                    << "\n  bounds: [0.1, 0.9]\n  target: " << mean
+                                    << "\n  seeds: [\"1\", \"2\"]\n  max_runs: 7\n";
+  const jp::CalibrationResult r = jp::run_calibration(dir / "calib.yaml", dir / "runs", 2, JETGROOVE_BINARY);
+  EXPECT_GT(r.uncertainty, 0.0);
+  EXPECT_NEAR(r.value, 0.5, 2.0 * r.uncertainty) << "uncertainty " << r.uncertainty;
+  for (const char* f : {"calibration.csv", "calibration.yaml", "calibration.png"})
+    EXPECT_TRUE(fs::exists(dir / "runs" / "di" / f)) << f;
+  fs::remove_all(dir);
 }

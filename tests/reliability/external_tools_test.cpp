@@ -141,7 +141,6 @@ TEST(ExternalTools, ReadOnlyAndFullDiskInTheFdemStageKeepTheEarlierStages) {
   ASSERT_EQ(run("run " + run_args(dir, "--only coupling")).status, 0);
   const fs::path runs = dir / "runs" / "case";
   const auto cfd = snapshot(runs / "cfd"), coupling = snapshot(runs / "coupling");
-  std::string readonly_defect;
   if (std::system(("chattr +i " + runs.string() + " 2>/dev/null").c_str()) == 0) {
     const Outcome o = run("run " + run_args(dir, "--from fdem"));
     EXPECT_EQ(std::system(("chattr -i " + runs.string()).c_str()), 0);
@@ -149,16 +148,9 @@ TEST(ExternalTools, ReadOnlyAndFullDiskInTheFdemStageKeepTheEarlierStages) {
     EXPECT_FALSE(fs::exists(runs / "fdem"));
     EXPECT_EQ(snapshot(runs / "cfd"), cfd);
     EXPECT_EQ(snapshot(runs / "coupling"), coupling);
-    // Known defect, reported to the pipelines helper: the runner's prepare_stage_dir lets the
-    // std::filesystem error through, so the binary says "internal error" (exit 3) instead of
-    // an IoError naming the directory (exit 1). Skipped at the end while it does.
-    if (o.output.find("internal error: filesystem error") != std::string::npos) {
-      readonly_defect = o.output.substr(o.output.find("jetgroove:"));
-    } else {
-      EXPECT_EQ(o.status, 1) << o.output;
-      EXPECT_NE(o.output.find("input/output error"), std::string::npos) << o.output;
-      EXPECT_NE(o.output.find((runs / "fdem").string()), std::string::npos) << o.output;
-    }
+    EXPECT_EQ(o.status, 1) << o.output;
+    EXPECT_NE(o.output.find("input/output error"), std::string::npos) << o.output;
+    EXPECT_NE(o.output.find((runs / "fdem").string()), std::string::npos) << o.output;
   }
   const Outcome o = run("run " + run_args(dir, "--from fdem"), "ulimit -f 16; trap '' XFSZ");
   EXPECT_EQ(o.status, 1) << o.output;
@@ -168,7 +160,6 @@ TEST(ExternalTools, ReadOnlyAndFullDiskInTheFdemStageKeepTheEarlierStages) {
   EXPECT_EQ(snapshot(runs / "cfd"), cfd);
   EXPECT_EQ(snapshot(runs / "coupling"), coupling);
   fs::remove_all(dir);
-  if (!readonly_defect.empty()) GTEST_SKIP() << "known defect (pipelines/runner.cpp): " << readonly_defect;
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 # calib_tiny: the base case of the calibration test (issue 11, point 3). The tiny case with a
-# small Sidobre microstructure (fine grains, so a 3 mm region holds dozens) whose broken-joint
-# count responds to the defect intensity; seconds per run.
+# small Sidobre microstructure (fine grains, so a 3 mm region holds dozens) whose maximum
+# crater depth responds to the defect intensity within 5 us of jetting; seconds per run.
 case:
   description: calibration test case, tiny granite block on imported profiles
 
@@ -55,7 +55,7 @@ fdem:
       - {mineral: biotite, fraction: 0.1, mean_size: 0.5 mm, min_size: 0.3 mm, max_size: 0.8 mm}
     jet_target: {location: explicit, x: 0, y: 0}
   time:
-    end_time: 2 us
+    end_time: 5 us
   equilibrium:
     max_time: 20 us
   loads:
