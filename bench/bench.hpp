@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "fdem/settings.hpp"
+
 namespace jetgroove::bench {
 
 struct BenchOptions {
@@ -35,6 +37,9 @@ std::string run_benchmarks(const BenchOptions& o);
 
 // FDEM benchmarks (fdem_bench.cpp).
 std::vector<BenchRow> fdem_benchmarks_step(const BenchOptions& o);
+// The benchmarks' confined, fully jointed Macro granite block (10 x 10 x 10 mm, base fixed,
+// 20 MPa all round): mesh size h [m] and the `fdem.time` block as a YAML flow map.
+fdem::FdemSettings macro_block_settings(double h, const std::string& time_map);
 std::vector<BenchRow> fdem_benchmarks_detection(const BenchOptions& o);
 // Run time against error tables (error_tables.cpp): (a) half-space, (d) safety factor.
 std::vector<BenchRow> fdem_benchmarks_halfspace(const BenchOptions& o);

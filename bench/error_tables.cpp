@@ -112,20 +112,8 @@ std::vector<BenchRow> safety_factor_table(const BenchOptions& o) {
   std::vector<BenchRow> rows;
   omp_set_num_threads(o.threads.front());  // one thread: CPU time is honest on a shared machine
   for (double sf : {0.25, 0.5, 1.0, 1.5}) {
-    const std::string yaml = cat(R"(fdem:
-  mesh: {source: box, domain: [-5e-3, -5e-3, -10e-3, 5e-3, 5e-3, 0], h_coarse: 0.78e-3}
-  material: {density: 2630, youngs_modulus: 67.3e9, poisson_ratio: 0.27}
-  joints: {tensile_strength: 8.9e6, cohesion: 22.9e6, tan_phi: 1.08, g_ic: 0.1, g_iic: 1}
-  time: {end_time: 2e-6, audit_interval: 20, audit_tolerance: 1.0, safety_factor: )", sf, R"(}
-  equilibrium: {enabled: false}
-  loads:
-    constraints: [{faces: zmin}]
-    confinement: [20e6, 20e6, 20e6]
-    jet: false
-)");
-    const auto root = common::KeySpec::map("", "bench", {fdem::fdem_schema()});
-    const auto cfg = common::Config::parse(yaml, "bench/error_tables.cpp", root);
-    const fdem::FdemSettings s = fdem::parse_fdem_settings(cfg.root().map("fdem"));
+    const fdem::FdemSettings s = macro_block_settings(
+        0.78e-3, cat("{end_time: 2e-6, audit_interval: 20, audit_tolerance: 1.0, safety_factor: ", sf, "}"));
     const fdem::TetMesh mesh = fdem::make_mesh(s.mesh);
     BenchRow r{"fdem_safety_factor", {{"safety_factor", cat(sf)}, {"tets", cat(mesh.tet_count())},
                                       {"threads", cat(o.threads.front())}}, {}};

@@ -24,18 +24,12 @@ namespace jetgroove::bench {
 
 using common::cat;
 
-namespace {
-
-constexpr double kBoxVolume = 1e-6;  // the 10 mm cube below [m3]
-constexpr double kBoxEdge = 1e-2;    // [m]
-
-// Macro granite, every tet jointed, confined: the benchmark's intact phase.
-fdem::FdemSettings block_settings(double h) {
+fdem::FdemSettings macro_block_settings(double h, const std::string& time_map) {
   const std::string yaml = cat(R"(fdem:
   mesh: {source: box, domain: [-5e-3, -5e-3, -10e-3, 5e-3, 5e-3, 0], h_coarse: )", h, R"(}
   material: {density: 2630, youngs_modulus: 67.3e9, poisson_ratio: 0.27}
   joints: {tensile_strength: 8.9e6, cohesion: 22.9e6, tan_phi: 1.08, g_ic: 0.1, g_iic: 1}
-  time: {end_time: 1e-6, audit_interval: 1000000}
+  time: )", time_map, R"(
   equilibrium: {enabled: false}
   loads:
     constraints: [{faces: zmin}]
@@ -46,6 +40,11 @@ fdem::FdemSettings block_settings(double h) {
   const auto cfg = common::Config::parse(yaml, "bench/fdem_bench.cpp", root);
   return fdem::parse_fdem_settings(cfg.root().map("fdem"));
 }
+
+namespace {
+
+constexpr double kBoxVolume = 1e-6;  // the 10 mm cube below [m3]
+constexpr double kBoxEdge = 1e-2;    // [m]
 
 // Mesh size giving about `tets` tetrahedra in the box. gmsh's count, fitted on the session-1
 // runs (6.8e3 .. 6.1e5 tets): tets = c V / h^3 with c = 4.35 + 7.3 h / L (L the box edge:
@@ -243,7 +242,7 @@ std::vector<BenchRow> fdem_step_bench(const BenchOptions& o) {
   std::vector<BenchRow> rows;
   const int saved = omp_get_max_threads();
   for (double tets : o.quick ? std::vector<double>{1e4, 1e5} : std::vector<double>{1e4, 1e5, 1e6}) {
-    const fdem::FdemSettings s = block_settings(mesh_size_for(tets));
+    const fdem::FdemSettings s = macro_block_settings(mesh_size_for(tets), "{end_time: 1e-6, audit_interval: 1000000}");
     fdem::TetMesh mesh = fdem::make_mesh(s.mesh);
     const fdem::Model model = fdem::build_model(s, mesh);
     const int steps = int(std::clamp(2e7 / tets, 10.0, 400.0));

@@ -35,15 +35,25 @@ void plot_png(const std::filesystem::path& png, const PlotSpec& spec) {
     os << "@series\t" << s.label << "\t" << s.style << "\n";
     for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) os << s.x[i] << "," << s.y[i] << "\n";
   }
-  AtomicPath out(png);
-  const auto data = out.tmp().string() + ".csv";
+  const std::filesystem::path data = png.string() + ".data.csv";
   write_file_atomic(data, os.str());
-  const std::string cmd = cat(python3(), " ", quote(std::string(JETGROOVE_SOURCE_DIR) + "/common/plot/plot.py"), " ",
-                              quote(data), " ", quote(out.tmp().string()), " 2>&1");
-  const int rc = std::system(cmd.c_str());
+  try {
+    run_plot_script("common/plot/plot.py", data, png, "plotting");
+  } catch (...) {
+    std::filesystem::remove(data);
+    throw;
+  }
   std::filesystem::remove(data);
+}
+
+void run_plot_script(const std::string& script, const std::filesystem::path& data,
+                     const std::filesystem::path& png, const std::string& what) {
+  AtomicPath out(png);
+  const std::string cmd = cat(python3(), " ", quote(std::string(JETGROOVE_SOURCE_DIR) + "/" + script), " ",
+                              quote(data.string()), " ", quote(out.tmp().string()), " 2>&1");
+  const int rc = std::system(cmd.c_str());
   if (rc != 0)
-    throw ExternalToolError(cat(png.string(), ": plotting failed (python3 with matplotlib, Debian package "
+    throw ExternalToolError(cat(png.string(), ": ", what, " failed (python3 with matplotlib, Debian package "
                                 "python3-matplotlib; exit status ", WEXITSTATUS(rc), ")"));
   out.commit();
 }

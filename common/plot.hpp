@@ -25,4 +25,10 @@ std::string python3();
 // Writes `png` atomically; throws ExternalToolError if python3/matplotlib fails.
 void plot_png(const std::filesystem::path& png, const PlotSpec& spec);
 
+// Runs a matplotlib script of the source tree (`script` relative to it) as
+// `python3 SCRIPT DATA PNG`, the PNG appearing atomically; `what` names the plot in the
+// ExternalToolError if the script fails. Every plot of the project goes through here.
+void run_plot_script(const std::string& script, const std::filesystem::path& data,
+                     const std::filesystem::path& png, const std::string& what);
+
 }  // namespace jetgroove::common

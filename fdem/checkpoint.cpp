@@ -257,9 +257,9 @@ void check_identity(const H5::H5File& f, const fs::path& file, const CheckpointI
   if (!h5::has_attr(f, "schema") || h5::attr_string(f, "schema") != "jetgroove.fdem_checkpoint")
     throw common::IoError(cat(file.string(), ": not a jetgroove fdem checkpoint (attribute schema)"));
   const long long v = h5::attr_int(f, "version");
-  if (v != kCheckpointSchemaVersion)
-    throw common::IoError(cat(file.string(), ": checkpoint schema version ", v, ", this jetgroove reads version ",
-                              kCheckpointSchemaVersion, " only"));
+  if (v < kCheckpointOldestVersion || v > kCheckpointSchemaVersion)
+    throw common::IoError(cat(file.string(), ": checkpoint schema version ", v, ", this jetgroove reads versions ",
+                              kCheckpointOldestVersion, " to ", kCheckpointSchemaVersion));
   const std::string cfg = h5::attr_string(f, "config_sha256"), tab = h5::attr_string(f, "boundary_table_sha256");
   if (cfg != id.config_sha256)
     throw common::ConfigError(cat(file.string(), ": checkpoint of another case: its fdem block hash ", cfg,
@@ -273,31 +273,50 @@ void check_identity(const H5::H5File& f, const fs::path& file, const CheckpointI
 
 }  // namespace
 
+namespace {
+
+// The checkpoint as an HDF5 file image built in memory (core driver, no backing store): HDF5
+// never writes to disk, so a full disk is one clean IoError from the plain write below instead
+// of a file HDF5 failed to close (which crashed the process at exit).
+std::string checkpoint_image(const fs::path& file, const CheckpointIdentity& id, const Simulation& sim,
+                             const RunnerState& runner) {
+  namespace h5 = common::h5;
+  H5::FileAccPropList fapl;
+  fapl.setCore(1 << 20, false);
+  H5::H5File f(file.string() + ".image", H5F_ACC_TRUNC, H5::FileCreatPropList::DEFAULT, fapl);
+  h5::set_attr(f, "schema", std::string("jetgroove.fdem_checkpoint"));
+  h5::set_attr(f, "version", kCheckpointSchemaVersion);
+  h5::set_attr(f, "config_sha256", id.config_sha256);
+  h5::set_attr(f, "boundary_table_sha256", id.table_sha256);
+  {
+    H5::Group sg = f.createGroup("simulation");
+    sim.save_state(sg);
+    H5::Group rg = f.createGroup("runner");
+    ckpt::write_f64(rg, "frame_times", runner.frame_times);
+    write_text(rg, "crater_csv", runner.crater_csv);
+    h5::set_attr(rg, "equilibrium_steps", static_cast<long long>(runner.equilibrium_steps));
+  }
+  f.flush(H5F_SCOPE_GLOBAL);
+  const ssize_t n = H5Fget_file_image(f.getId(), nullptr, 0);
+  std::string image(n > 0 ? static_cast<size_t>(n) : 0, '\0');
+  if (n <= 0 || H5Fget_file_image(f.getId(), image.data(), image.size()) != n)
+    throw common::IoError(cat(file.string(), ": cannot build the checkpoint image in memory"));
+  f.close();
+  return image;
+}
+
+}  // namespace
+
 fs::path write_checkpoint(const fs::path& dir, const CheckpointIdentity& id, const Simulation& sim,
                           const RunnerState& runner) {
-  namespace h5 = common::h5;
-  fs::create_directories(dir);
   const fs::path file = dir / step_name(sim.step_count());
-  {
-    common::AtomicPath ap(file);
-    try {
-      H5::H5File f(ap.tmp().string(), H5F_ACC_TRUNC);
-      h5::set_attr(f, "schema", std::string("jetgroove.fdem_checkpoint"));
-      h5::set_attr(f, "version", kCheckpointSchemaVersion);
-      h5::set_attr(f, "config_sha256", id.config_sha256);
-      h5::set_attr(f, "boundary_table_sha256", id.table_sha256);
-      H5::Group sg = f.createGroup("simulation");
-      sim.save_state(sg);
-      H5::Group rg = f.createGroup("runner");
-      ckpt::write_f64(rg, "frame_times", runner.frame_times);
-      write_text(rg, "crater_csv", runner.crater_csv);
-      h5::set_attr(rg, "equilibrium_steps", static_cast<long long>(runner.equilibrium_steps));
-      f.close();
-    } catch (const H5::Exception& e) {
-      throw common::IoError(cat(file.string(), ": cannot write the checkpoint: ", e.getDetailMsg()));
-    }
-    ap.commit();
+  std::string image;
+  try {
+    image = checkpoint_image(file, id, sim, runner);
+  } catch (const H5::Exception& e) {
+    throw common::IoError(cat(file.string(), ": cannot write the checkpoint: ", e.getDetailMsg()));
   }
+  common::write_file_atomic(file, image);  // temporary + fsync + rename; IoError naming the file
   const std::vector<fs::path> all = list_checkpoints(dir);
   for (size_t i = 2; i < all.size(); ++i) fs::remove(all[i]);
   return file;

@@ -12,8 +12,11 @@
 
 namespace jetgroove::fdem {
 
-// Version of the checkpoint layout; a file with another version is refused (IoError).
-constexpr long long kCheckpointSchemaVersion = 1;
+// Version of the checkpoint layout written; files of versions kCheckpointOldestVersion to it
+// are read, others refused (IoError). 2 added the contact state (/simulation/crater/contact);
+// a version-1 file has none, which only a run with contact off accepts.
+constexpr long long kCheckpointSchemaVersion = 2;
+constexpr long long kCheckpointOldestVersion = 1;
 
 struct CheckpointSettings {
   bool enabled = true;

@@ -7,6 +7,8 @@
 #include "common/error.hpp"
 #include "common/files.hpp"
 #include "common/log.hpp"
+#include "fdem/granite/joint_roles.hpp"
+#include "fdem/model_builder.hpp"
 #include "fdem/node_kernel.hpp"
 #include "fdem/fracture/removal_policy.hpp"
 
@@ -293,15 +295,29 @@ CraterRecord Crater::record(const Model& m, const std::vector<double>& x,
   r.time = t;
   r.metrics = crater_metrics(cs_, m.topo.tet_nodes, m.topo.x0, removed_, m.geom.volume, tet_mass_);
   r.fragments = fragment_sizes(fr_);
-  r.joints = joint_record(js, t).joints;
+  r.joints = joint_record(js, crater_joint_roles(m), t).joints;
   r.removed = books_;
   r.wetted_faces = static_cast<int32_t>(active_.size());
   return r;
 }
 
-CraterRecord joint_record(const std::vector<JointPointState>& js, double t) {
+std::vector<uint8_t> crater_joint_roles(const Model& m) {
+  std::vector<uint8_t> r(m.topo.joint_count(), 3);
+  if (static_cast<int32_t>(m.tet_grain.size()) != m.topo.tet_count()) return r;  // no grains at all
+  const std::vector<uint8_t> roles = joint_role_labels(m), flaws = joint_flaw_labels(m, roles);
+  for (size_t j = 0; j < r.size(); ++j) {
+    const auto role = static_cast<JointRole>(roles[j]);
+    r[j] = flaws[j]                         ? 2
+           : role == JointRole::IntraGrain  ? 0
+           : is_microstructure_role(role)   ? 1
+                                            : 3;
+  }
+  return r;
+}
+
+CraterRecord joint_record(const std::vector<JointPointState>& js, const std::vector<uint8_t>& role, double t) {
   const size_t nj = js.size() / kJointPoints;
-  std::vector<uint8_t> broken(nj, 0), role(nj, 0), mode(nj, 0);
+  std::vector<uint8_t> broken(nj, 0), mode(nj, 0);
   for (size_t j = 0; j < nj; ++j) {
     int nb = 0;
     for (int g = 0; g < kJointPoints; ++g) {

@@ -64,6 +64,7 @@ public:
   double contact_dissipated() const { return contact_diss_; }
   double contact_damping_dissipated() const { return contact_damp_; }
   const ContactForces* contact_forces_state() const { return cf_ ? &*cf_ : nullptr; }
+  const ContactDetector* contact_detector() const { return det_ ? &*det_ : nullptr; }
   // Work done against the contact forces up to step n (half of step n's increment) [J] =
   // stored contact energy + friction and damping dissipation.
   double contact_work_at_audit() const { return contact_work_ - 0.5 * last_contact_dw_; }
@@ -99,8 +100,9 @@ public:
   // Appends what refresh() changed since the journal's last entry (joints newly broken, tets
   // newly removed, the openings used), so that load_state can rebuild the wetted surface.
   void journal_refresh(CraterJournal& journal) const;
-  // The chain's state into g (ConfigError with contact on: its state is not saved yet) and
-  // back, into a Crater just constructed from the same model and settings.
+  // The chain's state into g (with contact on, also the contact state: pairs and friction
+  // history, bonded entries and anchors, the detector's Verlet reference) and back, into a
+  // Crater just constructed from the same model and settings.
   void save_state(H5::Group& g) const;
   void load_state(const H5::Group& g, const CraterJournal& journal);
   // --- end checkpoint state ---
@@ -110,6 +112,8 @@ public:
                       const std::vector<JointPointState>& js, double t);
 
 private:
+  void save_contact_state(H5::Group& g) const;  // fdem/crater_state.cpp
+  void load_contact_state(const H5::Group& g);
   bool scan_breaks(const std::vector<JointPointState>& js);
   void rebuild_active();
   double apply_removal(Model& m, const CraterSolverArrays& a);
@@ -148,9 +152,13 @@ private:
   bool stale_ = true;  // fragments need a refresh before the next removal pass
 };
 
+// The crater-book role (kJointRoleNames) of every joint of m [J], from its tets' grains and
+// its flaw flag (a homogeneous model is all macro).
+std::vector<uint8_t> crater_joint_roles(const Model& m);
+
 // A record without removal (the chain off): time t [s] and the broken joints of js [3J] by
-// failure mode (all roles intra_grain: the homogeneous model has no grain roles).
-CraterRecord joint_record(const std::vector<JointPointState>& js, double t);
+// role (roles [J], crater_joint_roles) and failure mode.
+CraterRecord joint_record(const std::vector<JointPointState>& js, const std::vector<uint8_t>& roles, double t);
 
 // Writes crater.yaml as a flat map metric -> number (keys with units: max_depth_m, width_m,
 // removed_volume_m3, removed_mass_kg, fragment_count, broken_joints, broken_tensile,

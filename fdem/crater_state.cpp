@@ -1,12 +1,14 @@
 // Checkpoint state of the crater chain (Crater members declared in crater.hpp's checkpoint
-// block): the journal of refreshes, save and restore. The wetted surface keeps only the result
-// of its incremental updates, so it is rebuilt by replaying them in order (docs/reliability.md).
+// block): the journal of refreshes, save and restore, with the contact state when on. The
+// wetted surface keeps only the result of its incremental updates, so it is rebuilt by
+// replaying them in order (docs/reliability.md).
 #include <H5Cpp.h>
 
 #include <algorithm>
 
 #include "common/error.hpp"
 #include "common/h5.hpp"
+#include "common/log.hpp"
 #include "fdem/checkpoint.hpp"
 #include "fdem/crater.hpp"
 #include "fdem/simulation.hpp"
@@ -38,9 +40,6 @@ void Crater::journal_refresh(CraterJournal& j) const {
 }
 
 void Crater::save_state(H5::Group& g) const {
-  if (cf_)
-    throw common::ConfigError("fdem.checkpoint: checkpoints with fdem.contact.enabled are not "
-                              "supported yet (the contact pair state is not saved)");
   common::h5::set_attr(g, "events", static_cast<long long>(events_));
   common::h5::set_attr(g, "broken_joints", static_cast<long long>(n_broken_));
   common::h5::set_attr(g, "stale", static_cast<long long>(stale_ ? 1 : 0));
@@ -53,6 +52,117 @@ void Crater::save_state(H5::Group& g) const {
   const RemovedBooks& b = books_;
   ckpt::write_f64(g, "books", {static_cast<double>(b.fragments), static_cast<double>(b.tets), b.volume,
                                b.mass, b.momentum[0], b.momentum[1], b.momentum[2], b.kinetic_energy});
+  if (cf_) {
+    H5::Group cg = g.createGroup("contact");
+    save_contact_state(cg);
+  }
+}
+
+// The contact state. Derived data is rebuilt instead: the fragment groups from excluded_ and
+// removed_, the incidence from the pairs and bonded entries; scratch (old lists, per-pair
+// work of the last evaluation, detection buffers) is overwritten before it is read again.
+void Crater::save_contact_state(H5::Group& g) const {
+  namespace h5 = common::h5;
+  h5::set_attr(g, "handed_over", static_cast<long long>(handed_over_));
+  const std::pair<const char*, double> sums[] = {{"dissipated", contact_diss_}, {"damping_dissipated", contact_damp_},
+                                                 {"work", contact_work_}, {"last_work_increment", last_contact_dw_},
+                                                 {"power_minus", p_minus_}};
+  for (const auto& [name, v] : sums) h5::set_attr(g, name, v);
+  ckpt::write_u8(g, "excluded", excluded_);
+  ckpt::write_i32(g, "paired", paired_);
+  ckpt::write_u8(g, "participant", participant_);
+  const ContactDetector::State d = det_->state();
+  if (d.pairs != cf_->pairs())
+    throw common::InternalError("Crater::save_state: detector and contact forces disagree on the pairs");
+  ckpt::write_i32(g, "pairs", d.pairs);
+  ckpt::write_f64(g, "x_last", d.x_last);
+  h5::set_attr(g, "detector_forced", static_cast<long long>(d.forced ? 1 : 0));
+  h5::set_attr(g, "detector_dense", static_cast<long long>(d.dense ? 1 : 0));
+  h5::set_attr(g, "detections", static_cast<long long>(d.detections));
+  h5::set_attr(g, "max_displacement", d.max_disp);
+  h5::set_attr(g, "cell_size", d.cell);
+  ckpt::write_f64(g, "friction_history", cf_->friction_history());
+  ckpt::write_f64(g, "slots", cf_->slots());
+  std::vector<int32_t> ids;  // per bonded entry: joint, 6 nodes
+  std::vector<double> coef;  // per bonded entry: kn, kt, mu
+  for (const BondedFace& b : cf_->bonded()) {
+    ids.push_back(b.joint);
+    ids.insert(ids.end(), b.nodes, b.nodes + 6);
+    coef.insert(coef.end(), {b.kn, b.kt, b.mu});
+  }
+  ckpt::write_i32(g, "bonded_ids", ids);
+  ckpt::write_f64(g, "bonded_coefficients", coef);
+  ckpt::write_f64(g, "bonded_anchors", cf_->bonded_anchors());
+}
+
+namespace {
+
+// The detector's saved state, checked against T tets and 3N coordinates (IoError otherwise).
+ContactDetector::State read_detector_state(const H5::Group& g, size_t nt, size_t n3) {
+  namespace h5 = common::h5;
+  const auto bad = [&](const char* what) {
+    throw common::IoError(common::cat(h5::where(g), ": inconsistent contact state (", what, ")"));
+  };
+  ContactDetector::State d;
+  d.pairs = ckpt::read_i32(g, "pairs", ckpt::kAnySize);
+  if (d.pairs.size() % 2 != 0) bad("pair list of odd length");
+  for (size_t p = 0; p + 1 < d.pairs.size(); p += 2)
+    if (d.pairs[p] < 0 || d.pairs[p] >= d.pairs[p + 1] || static_cast<size_t>(d.pairs[p + 1]) >= nt ||
+        (p > 0 && (d.pairs[p - 2] > d.pairs[p] || (d.pairs[p - 2] == d.pairs[p] && d.pairs[p - 1] >= d.pairs[p + 1]))))
+      bad("pair list");
+  d.x_last = ckpt::read_f64(g, "x_last", ckpt::kAnySize);
+  d.forced = h5::attr_int(g, "detector_forced") != 0;
+  d.dense = h5::attr_int(g, "detector_dense") != 0;
+  d.detections = h5::attr_int(g, "detections");
+  d.max_disp = h5::attr_double(g, "max_displacement");
+  d.cell = h5::attr_double(g, "cell_size");
+  if ((d.detections > 0) == d.x_last.empty() || (!d.x_last.empty() && d.x_last.size() != n3))
+    bad("detector reference positions");
+  return d;
+}
+
+}  // namespace
+
+void Crater::load_contact_state(const H5::Group& g) {
+  namespace h5 = common::h5;
+  const size_t nj = excluded_.size(), nt = removed_.size();
+  const auto bad = [&](const char* what) {
+    throw common::IoError(common::cat(h5::where(g), ": inconsistent contact state (", what, ")"));
+  };
+  excluded_ = ckpt::read_u8(g, "excluded", nj);
+  paired_ = ckpt::read_i32(g, "paired", ckpt::kAnySize);
+  participant_ = ckpt::read_u8(g, "participant", nt);
+  for (size_t k = 0; k < paired_.size(); ++k)
+    if (paired_[k] < 0 || static_cast<size_t>(paired_[k]) >= nj || (k > 0 && paired_[k - 1] >= paired_[k]))
+      bad("paired joint ids");
+  const ContactDetector::State d = read_detector_state(g, nt, 3 * inc_.offset.size() - 3);
+  const size_t np = d.pairs.size() / 2;
+  const std::vector<double> ft = ckpt::read_f64(g, "friction_history", 3 * np);
+  const std::vector<int32_t> ids = ckpt::read_i32(g, "bonded_ids", 7 * paired_.size());
+  const std::vector<double> coef = ckpt::read_f64(g, "bonded_coefficients", 3 * paired_.size());
+  const std::vector<double> anchors = ckpt::read_f64(g, "bonded_anchors", 9 * paired_.size());
+  const std::vector<double> slots = ckpt::read_f64(g, "slots", 24 * np + 18 * paired_.size());
+  bonded_.resize(paired_.size());
+  for (size_t q = 0; q < paired_.size(); ++q) {
+    BondedFace& b = bonded_[q];
+    b.joint = ids[7 * q];
+    if (b.joint != paired_[q]) bad("bonded entries differ from the paired joints");
+    std::copy_n(&ids[7 * q + 1], 6, b.nodes);
+    for (int32_t n : b.nodes)
+      if (n < 0 || static_cast<size_t>(n) + 1 >= inc_.offset.size()) bad("bonded node id");
+    b.kn = coef[3 * q];
+    b.kt = coef[3 * q + 1];
+    b.mu = coef[3 * q + 2];
+  }
+  cf_->restore(d.pairs, ft, bonded_, anchors, slots);
+  refresh_groups();  // from excluded_ and removed_; forces a detection, which d overrides
+  det_->restore(d);
+  handed_over_ = static_cast<int32_t>(h5::attr_int(g, "handed_over"));
+  contact_diss_ = h5::attr_double(g, "dissipated");
+  contact_damp_ = h5::attr_double(g, "damping_dissipated");
+  contact_work_ = h5::attr_double(g, "work");
+  last_contact_dw_ = h5::attr_double(g, "last_work_increment");
+  p_minus_ = h5::attr_double(g, "power_minus");
 }
 
 void Crater::load_state(const H5::Group& g, const CraterJournal& j) {
@@ -86,6 +196,13 @@ void Crater::load_state(const H5::Group& g, const CraterJournal& j) {
     if (!rm.empty()) w_.update({}, rm, open);
   }
   w_.active_wetted_faces(active_);
+  if (cf_ && !g.nameExists("contact"))
+    throw common::ConfigError(common::cat(common::h5::where(g), ": the run has fdem.contact.enabled but the "
+                                          "checkpoint has no contact state (made with contact off)"));
+  if (!cf_ && g.nameExists("contact"))
+    throw common::ConfigError(common::cat(common::h5::where(g), ": the checkpoint has contact state but the "
+                                          "run has fdem.contact.enabled off"));
+  if (cf_) load_contact_state(g.openGroup("contact"));
 }
 
 }  // namespace jetgroove::fdem

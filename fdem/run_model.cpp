@@ -134,7 +134,7 @@ void write_final(const std::filesystem::path& out_dir, Simulation& sim, Frames& 
     r.outputs.push_back("crater_surface.vtp");
   }
   const CraterRecord last = c ? c->record(sim.model(), sim.x(), sim.joint_state(), sim.time())
-                              : joint_record(sim.joint_state(), sim.time());
+                              : joint_record(sim.joint_state(), crater_joint_roles(sim.model()), sim.time());
   write_crater_outputs(out_dir, last, c ? c->removed_energy() : 0.0);
   r.outputs.push_back("crater.yaml");
   r.outputs.push_back("crater_profile.csv");
@@ -144,7 +144,7 @@ void write_final(const std::filesystem::path& out_dir, Simulation& sim, Frames& 
 class RunDriver {
 public:
   RunDriver(const FdemSettings& s, Model model, const std::filesystem::path& out_dir, const CheckpointOptions& ck)
-      : s_(s), out_dir_(out_dir), sim_(std::move(model), s.solver), cp_(checkpoint_options(s, ck)) {}
+      : s_(s), out_dir_(out_dir), sim_(std::move(model), s.solver), cp_(ck) {}
 
   // Restores the newest checkpoint or runs the equilibrium phase; opens the outputs.
   void start(const CraterSettings& crater, RunResult& r) {
@@ -200,13 +200,6 @@ public:
   const Simulation& sim() const { return sim_; }
 
 private:
-  static CheckpointOptions checkpoint_options(const FdemSettings& s, CheckpointOptions ck) {
-    if (s.contact && ck.settings.enabled && !ck.dir.empty()) {
-      common::log_warn("fdem") << "checkpoints are off: fdem.contact.enabled (its pair state is not saved yet)";
-      ck.settings.enabled = false;
-    }
-    return ck;
-  }
   void crater_row() {
     if (Crater* c = sim_.crater()) clog_.add(c->record(sim_.model(), sim_.x(), sim_.joint_state(), sim_.time()));
   }

@@ -1,9 +1,6 @@
 // Writes the table as CSV and runs pipelines/plot/pressure_map.py, as common/plot does for lines.
 #include "pipelines/pressure_map_plot.hpp"
 
-#include <sys/wait.h>
-
-#include <cstdlib>
 #include <sstream>
 
 #include "common/error.hpp"
@@ -15,14 +12,6 @@
 namespace jetgroove::pipelines {
 
 using common::cat;
-
-namespace {
-std::string quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-}  // namespace
 
 void plot_pressure_map(const std::filesystem::path& table_h5, const std::filesystem::path& png) {
   const coupling::BoundaryTable t = coupling::read_boundary_table(table_h5);
@@ -40,18 +29,15 @@ void plot_pressure_map(const std::filesystem::path& table_h5, const std::filesys
   row(t.s.data(), t.s.size(), 1e3);
   row(&t.nozzle_height, 1, 1e3);
   for (size_t i = 0; i < t.s.size(); ++i) row(t.dp.data() + i * t.r.size(), nr, 1e-6);
-  common::AtomicPath out(png);
-  const std::string data = out.tmp().string() + ".csv";
+  const std::filesystem::path data = png.string() + ".data.csv";
   common::write_file_atomic(data, os.str());
-  const std::string cmd = cat(common::python3(), " ",
-                              quote(std::string(JETGROOVE_SOURCE_DIR) + "/pipelines/plot/pressure_map.py"), " ",
-                              quote(data), " ", quote(out.tmp().string()), " 2>&1");
-  const int rc = std::system(cmd.c_str());
+  try {
+    common::run_plot_script("pipelines/plot/pressure_map.py", data, png, "plotting the pressure map");
+  } catch (...) {
+    std::filesystem::remove(data);
+    throw;
+  }
   std::filesystem::remove(data);
-  if (rc != 0)
-    throw common::ExternalToolError(cat(png.string(), ": plotting the pressure map failed (python3 with matplotlib; "
-                                        "exit status ", WEXITSTATUS(rc), ")"));
-  out.commit();
 }
 
 }  // namespace jetgroove::pipelines

@@ -124,6 +124,25 @@ void ContactDetector::set_groups(std::span<const int32_t> tet_vertex, std::span<
   forced_ = true;
 }
 
+ContactDetector::State ContactDetector::state() const {
+  return State{pairs_, x_last_, forced_, detections_, max_disp_, cell_, dense_};
+}
+
+void ContactDetector::restore(const State& s) {
+  if (s.pairs.size() % 2 != 0 || (s.detections > 0) != !s.x_last.empty() ||
+      (!s.x_last.empty() && s.x_last.size() != 3 * static_cast<size_t>(n_nodes_)))
+    throw common::InternalError("ContactDetector::restore: inconsistent pair list or positions");
+  for (int32_t t : s.pairs)
+    if (t < 0 || t >= n_tets_) throw common::InternalError("ContactDetector::restore: tet id out of range");
+  pairs_ = s.pairs;
+  x_last_ = s.x_last;
+  forced_ = s.forced;
+  detections_ = s.detections;
+  max_disp_ = s.max_disp;
+  cell_ = s.cell;
+  dense_ = s.dense;
+}
+
 void ContactDetector::build_boxes(std::span<const double> x) {
   const int32_t np = static_cast<int32_t>(part_.size());
   box_.resize(6 * static_cast<size_t>(np));

@@ -39,6 +39,21 @@ public:
   // [T] label (-1 = none, e.g. removed), e.g. components over bonded joints. Empty = off.
   void set_groups(std::span<const int32_t> tet_vertex, std::span<const int32_t> group);
 
+  // What the detector keeps between detections (checkpoints, fdem/crater_state.cpp): with it
+  // and the same set_groups input, a restored detector detects at the same steps and finds
+  // the same pairs as the uninterrupted one. Everything else is detection-time scratch.
+  struct State {
+    std::vector<int32_t> pairs;   // [2P] pairs() of the last detection
+    std::vector<double> x_last;   // [3N] positions at the last detection [m] (empty: none yet)
+    bool forced = true;           // a detection was requested
+    int64_t detections = 0;
+    double max_disp = 0.0, cell = 0.0;  // [m] diagnostics of the last update/detection
+    bool dense = false;
+  };
+  State state() const;
+  // Call after set_groups (which forces a detection). InternalError on inconsistent sizes.
+  void restore(const State& s);
+
   // [2P] sorted by (a, b), a < b: deterministic and independent of the thread count.
   const std::vector<int32_t>& pairs() const { return pairs_; }
   int32_t pair_count() const { return static_cast<int32_t>(pairs_.size() / 2); }

@@ -80,6 +80,30 @@ void ContactForces::set_bonded(std::span<const BondedFace> faces, std::span<cons
   build_incidence();
 }
 
+void ContactForces::restore(std::span<const int32_t> pairs, std::span<const double> ft,
+                            std::span<const BondedFace> bonded, std::span<const double> anchors,
+                            std::span<const double> slots) {
+  if (pairs.size() % 2 != 0 || ft.size() != 3 * (pairs.size() / 2) || anchors.size() != 9 * bonded.size() ||
+      slots.size() != 3 * (4 * pairs.size() + 6 * bonded.size()))
+    throw common::InternalError("ContactForces::restore: inconsistent pair, history, anchor or slot sizes");
+  const int32_t nt = static_cast<int32_t>(tet_nodes_.size() / 4);
+  for (int32_t t : pairs)
+    if (t < 0 || t >= nt) throw common::InternalError("ContactForces::restore: tet id out of range");
+  set_pairs(pairs);  // checks the order, sizes the per-pair arrays
+  std::copy(ft.begin(), ft.end(), ft_.begin());
+  bonded_.assign(bonded.begin(), bonded.end());
+  for (size_t q = 0; q < bonded_.size(); ++q)
+    for (int32_t id : bonded_[q].nodes)
+      if (id < 0 || id >= n_nodes_ || (q > 0 && bonded_[q - 1].joint >= bonded_[q].joint))
+        throw common::InternalError("ContactForces::restore: bonded entries out of order or node id out of range");
+  anchor_.assign(anchors.begin(), anchors.end());
+  bdiss_.assign(bonded_.size(), 0.0);
+  bstate_.assign(bonded_.size(), 0);
+  size_slots();
+  std::copy(slots.begin(), slots.end(), slots_.begin());
+  build_incidence();
+}
+
 void ContactForces::size_slots() {
   const size_t n = 8 * pairs_.size() / 2 + 6 * bonded_.size();
   slots_.assign(3 * n, 0.0);

@@ -35,6 +35,13 @@ public:
   void set_bonded(std::span<const BondedFace> faces, std::span<const double> x);
   // Evaluates every pair and every bonded joint at positions x [3N] [m] and velocities v
   // [3N] [m/s] over the step dt [s] into the slots. Parallel over pairs, no allocation.
+  // Checkpoint restore (fdem/crater_state.cpp): adopts a saved pair list [2P] with its
+  // friction history [3P] [N], bonded entries [Q] with their slip anchors [9Q] [m] and the
+  // slots [24P + 18Q] [N], exactly as pairs(), friction_history(), bonded(), bonded_anchors()
+  // and slots() returned them. Rebuilds the incidence. InternalError on inconsistent sizes.
+  void restore(std::span<const int32_t> pairs, std::span<const double> ft,
+               std::span<const BondedFace> bonded, std::span<const double> anchors,
+               std::span<const double> slots);
   ContactTotals compute(std::span<const double> x, std::span<const double> v, double dt);
   // f [3N] += contact force of every node [N], summed over its slots in increasing slot order
   // (independent of the thread count).

@@ -48,10 +48,12 @@ struct FragmentSizes {
 // From fr after summarize().
 FragmentSizes fragment_sizes(const Fragments& fr);
 
-// Joint roles (the mesh builder's tags): 0 intra-grain, 1 grain boundary, 2 flaw.
-constexpr int kJointRoles = 3;
+// Joint roles of the crater books: 0 intra-grain, 1 grain boundary (either mineral pairing),
+// 2 flaw (a DI-weakened microstructure joint), 3 macro (the homogeneous Macro block and the
+// micro/macro interface).
+constexpr int kJointRoles = 4;
 constexpr std::string_view kJointRoleNames[kJointRoles] = {"intra_grain", "grain_boundary",
-                                                           "flaw"};
+                                                           "flaw", "macro"};
 // Failure mode columns, the bits of fdem::FailureMode: 0 none, 1 tensile, 2 shear, 3 mixed.
 constexpr std::string_view kFailureModeNames[4] = {"none", "tensile", "shear", "mixed"};
 

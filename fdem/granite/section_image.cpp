@@ -1,26 +1,18 @@
 // Pixel sampling of the two sections and the call of section_plot.py.
 #include "fdem/granite/section_image.hpp"
 
-#include <sys/wait.h>
-
-#include <cstdlib>
 #include <sstream>
 
 #include "common/error.hpp"
 #include "common/files.hpp"
 #include "common/log.hpp"
+#include "common/plot.hpp"
 
 namespace jetgroove::fdem {
 
 using common::cat;
 
 namespace {
-
-std::string quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
 
 // One panel: pixel (i, j) at u = u0 + (i + 0.5) du along axis au, v likewise along av, the
 // third coordinate fixed. Value: mineral index, or -1 where the grain differs from the pixel
@@ -52,9 +44,6 @@ void panel(std::ostringstream& os, const Microstructure& ms, const char* title, 
   }
 }
 
-// Debian's matplotlib belongs to /usr/bin/python3; a python3 found first on PATH (pyenv, venv)
-// may lack it.
-std::string python() { return std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3"; }
 
 }  // namespace
 
@@ -75,15 +64,7 @@ void write_section_png(const std::filesystem::path& png, const Microstructure& m
   std::filesystem::path csv = png;
   csv.replace_extension(".csv");
   common::write_file_atomic(csv, os.str());
-  common::AtomicPath out(png);
-  const std::string cmd = cat(python(), " ", quote(std::string(JETGROOVE_SOURCE_DIR) + "/fdem/granite/section_plot.py"), " ",
-                              quote(csv.string()), " ", quote(out.tmp().string()), " 2>&1");
-  const int rc = std::system(cmd.c_str());
-  if (rc != 0)
-    throw common::ExternalToolError(cat(png.string(), ": drawing the microstructure section failed (python3 with "
-                                        "matplotlib, Debian package python3-matplotlib; exit status ",
-                                        WEXITSTATUS(rc), ")"));
-  out.commit();
+  common::run_plot_script("fdem/granite/section_plot.py", csv, png, "drawing the microstructure section");
 }
 
 }  // namespace jetgroove::fdem

@@ -255,7 +255,7 @@ boundary_table/grid_r_extent_overflow.h5:
 checkpoint/truncated.h5:
   {reader: checkpoint, error: IoError, at: "", expect: ["cannot open as HDF5"]}
 checkpoint/future_version.h5:
-  {reader: checkpoint, error: IoError, at: "", expect: ["checkpoint schema version 99, this jetgroove reads version 1 only"]}
+  {reader: checkpoint, error: IoError, at: "", expect: ["checkpoint schema version 99, this jetgroove reads versions 1 to 2"]}
 checkpoint/another_case.h5:
   {reader: checkpoint, error: ConfigError, at: "", expect: ["checkpoint of another case: its fdem block hash another-case differs from this case's bad-inputs-case"]}
 checkpoint/not_a_checkpoint.h5:

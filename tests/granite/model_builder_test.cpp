@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "common/error.hpp"
+#include "fdem/crater.hpp"
 #include "fdem/granite/granite_model.hpp"
 
 namespace jetgroove::fdem {
@@ -169,6 +170,23 @@ TEST(GraniteBlock, HomogeneousModelsHaveMacroLabels) {
   });
   for (uint8_t r : joint_role_labels(m)) ASSERT_EQ(r, static_cast<uint8_t>(JointRole::Macro));
   for (int32_t k : tet_mineral_labels(m)) ASSERT_EQ(k, -1);
+  for (uint8_t r : crater_joint_roles(m)) ASSERT_EQ(r, 3);  // the crater books' `macro`
+}
+
+// The crater books count a broken joint by its granite role, a DI flaw as `flaw` first
+// (crater.yaml broken_{intra_grain,grain_boundary,flaw,macro}).
+TEST(GraniteBlock, CraterRolesFollowTheGraniteRolesAndFlaws) {
+  const Built b = build();
+  const std::vector<uint8_t> role = joint_role_labels(b.m), flaw = joint_flaw_labels(b.m, role);
+  const std::vector<uint8_t> crater = crater_joint_roles(b.m);
+  int n[kJointRoles] = {0, 0, 0, 0};
+  for (int32_t j = 0; j < b.m.topo.joint_count(); ++j) {
+    const auto r = static_cast<JointRole>(role[j]);
+    const uint8_t want = flaw[j] ? 2 : r == JointRole::IntraGrain ? 0 : is_microstructure_role(r) ? 1 : 3;
+    ASSERT_EQ(crater[j], want) << j;
+    ++n[crater[j]];
+  }
+  for (int k = 0; k < kJointRoles; ++k) EXPECT_GT(n[k], 0) << kJointRoleNames[k];
 }
 
 }  // namespace

@@ -1,9 +1,10 @@
 // Checkpoint/restart (issue 10 point 3): a small jointed block under the benchmark jet with
-// the crater chain on, run to the end in one go, and run in a forked child that is SIGKILLed
-// after its first checkpoint past step 0 and then resumed, must end bitwise identical (x, v,
-// joint states, crater metrics) with byte-identical outputs (frames, .pvd, energy.csv,
-// crater.csv, crater.yaml). Also: refusal of another case's checkpoint, a truncated newest
-// checkpoint, and the non-finite guard naming the kernel and writing the last good state.
+// the crater chain on (contact off, then on), run to the end in one go, and run in a forked
+// child that is SIGKILLed after its first checkpoint past step 0 and then resumed, must end
+// bitwise identical (x, v, joint states, crater metrics, contact state) with byte-identical
+// outputs (frames, .pvd, energy.csv, crater.csv, crater.yaml). Also: refusal of another
+// case's checkpoint, a truncated newest checkpoint, and the non-finite guard naming the kernel
+// and writing the last good state.
 #include <H5Cpp.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -45,10 +46,13 @@ struct Final {
   std::vector<int> status;
   std::string crater_row;
   int32_t removal_events = 0;
+  // contact (when on): dissipation, work, hand-overs, detections, pairs, friction history
+  std::vector<double> contact_sums, friction;
+  std::vector<int32_t> pairs;
 };
 
 Final capture(const Simulation& sim) {
-  Final f{sim.x(), sim.v(), {}, {}, {}, {}, 0};
+  Final f{sim.x(), sim.v(), {}, {}, {}, {}, 0, {}, {}, {}};
   for (const auto& p : sim.joint_state()) {
     f.damage.push_back(p.damage);
     f.shear.push_back(p.shear_strength);
@@ -57,6 +61,14 @@ Final capture(const Simulation& sim) {
   Crater* c = const_cast<Simulation&>(sim).crater();
   f.crater_row = crater_csv_row(c->record(sim.model(), sim.x(), sim.joint_state(), sim.time()));
   f.removal_events = c->removal_events();
+  if (const ContactForces* cf = c->contact_forces_state()) {
+    const ContactDetector* d = c->contact_detector();
+    f.contact_sums = {c->contact_dissipated(), c->contact_damping_dissipated(), c->contact_work_at_audit(),
+                      static_cast<double>(c->handed_over()), static_cast<double>(d->detection_count()),
+                      d->max_displacement()};
+    f.friction = cf->friction_history();
+    f.pairs = cf->pairs();
+  }
   return f;
 }
 
@@ -120,29 +132,44 @@ std::vector<std::string> output_files(const fs::path& dir) {
   return out;
 }
 
-TEST(CheckpointResume, KilledRunResumesBitwiseIdentical) {
-  const FdemSettings s = block();
-  const fs::path base = fs::temp_directory_path() / ("jetgroove_checkpoint_" + std::to_string(getpid()));
+struct KillReport {
+  long long events_at_kill = 0, pairs_at_kill = 0, paired_at_kill = 0, handed_over_at_kill = 0;
+  int32_t events_at_end = 0;
+};
+
+// Runs s to the end in one go and in a child killed `after` steps past its first checkpoint,
+// then resumed; everything must match bitwise and every output byte for byte.
+KillReport kill_and_resume(const FdemSettings& s, const std::string& name, int64_t after) {
+  const fs::path base = fs::temp_directory_path() / (name + "_" + std::to_string(getpid()));
   fs::remove_all(base);
+  KillReport k;
   // Fork first: the parent has not started OpenMP yet.
-  const int64_t killed_at = run_and_kill(s, base / "resumed", 450);
-  ASSERT_GT(killed_at, 0) << "the child must be killed after a checkpoint past the start";
-  const auto events_at = [](const fs::path& f) {
-    return common::h5::attr_int(H5::H5File(f.string(), H5F_ACC_RDONLY).openGroup("simulation/crater"), "events");
-  };
-  const long long events_at_kill = events_at(list_checkpoints(base / "resumed" / "checkpoints").front());
+  const int64_t killed_at = run_and_kill(s, base / "resumed", after);
+  EXPECT_GT(killed_at, 0) << "the child must be killed after a checkpoint past the start";
+  if (killed_at <= 0) return k;
+  {
+    const H5::H5File f(list_checkpoints(base / "resumed" / "checkpoints").front().string(), H5F_ACC_RDONLY);
+    const H5::Group cg = f.openGroup("simulation/crater");
+    k.events_at_kill = common::h5::attr_int(cg, "events");
+    if (cg.nameExists("contact")) {
+      const H5::Group g = cg.openGroup("contact");
+      k.pairs_at_kill = static_cast<long long>(common::h5::read_ints(g, "pairs").size() / 2);
+      k.paired_at_kill = static_cast<long long>(common::h5::read_ints(g, "paired").size());
+      k.handed_over_at_kill = common::h5::attr_int(g, "handed_over");
+    }
+  }
   Final ref, res;
   const RunResult rr = run_model(s, block_model(s), base / "reference", [&](const Simulation& sim) { ref = capture(sim); });
   const RunResult r2 = run_model(s, block_model(s), base / "resumed", [&](const Simulation& sim) { res = capture(sim); },
                                  options(base / "resumed", ResumeMode::Required));
   std::printf("killed after the checkpoint at step %lld of %lld; resumed from step %lld; removal events %lld "
-              "before, %d at the end; broken joints %d\n", static_cast<long long>(killed_at),
-              static_cast<long long>(rr.steps), static_cast<long long>(r2.resumed_from_step), events_at_kill,
-              ref.removal_events, rr.final_audit.broken_joints);
+              "before, %d at the end; broken joints %d; contact pairs %lld, paired joints %lld, handed over %lld "
+              "at the checkpoint\n", static_cast<long long>(killed_at), static_cast<long long>(rr.steps),
+              static_cast<long long>(r2.resumed_from_step), k.events_at_kill, ref.removal_events,
+              rr.final_audit.broken_joints, k.pairs_at_kill, k.paired_at_kill, k.handed_over_at_kill);
+  k.events_at_end = ref.removal_events;
   EXPECT_EQ(r2.resumed_from_step, killed_at);
   EXPECT_LT(killed_at, rr.steps) << "the kill must come before the end";
-  EXPECT_GT(events_at_kill, 0) << "fragments removed before the checkpoint";
-  EXPECT_GT(ref.removal_events, events_at_kill) << "and after it";
   EXPECT_EQ(rr.steps, r2.steps);
   EXPECT_TRUE(bitwise_equal(ref.x, res.x));
   EXPECT_TRUE(bitwise_equal(ref.v, res.v));
@@ -151,6 +178,9 @@ TEST(CheckpointResume, KilledRunResumesBitwiseIdentical) {
   EXPECT_TRUE(bitwise_equal(ref.status, res.status));
   EXPECT_EQ(ref.crater_row, res.crater_row);
   EXPECT_EQ(ref.removal_events, res.removal_events);
+  EXPECT_TRUE(bitwise_equal(ref.contact_sums, res.contact_sums));
+  EXPECT_TRUE(bitwise_equal(ref.friction, res.friction));
+  EXPECT_EQ(ref.pairs, res.pairs);
   // Outputs continue as if uninterrupted: same files, byte for byte.
   fs::remove_all(base / "resumed" / "checkpoints");
   const auto files = output_files(base / "reference");
@@ -158,6 +188,27 @@ TEST(CheckpointResume, KilledRunResumesBitwiseIdentical) {
   for (const auto& f : files)
     EXPECT_EQ(common::read_file(base / "reference" / f), common::read_file(base / "resumed" / f)) << f;
   fs::remove_all(base);
+  return k;
+}
+
+TEST(CheckpointResume, KilledRunResumesBitwiseIdentical) {
+  const KillReport k = kill_and_resume(block(), "jetgroove_checkpoint", 450);
+  EXPECT_GT(k.events_at_kill, 0) << "fragments removed before the checkpoint";
+  EXPECT_GT(k.events_at_end, k.events_at_kill) << "and after it";
+}
+
+// The same with contact on: the pair list, friction history, bonded entries and their anchors
+// and the detector's Verlet reference must survive the restart (issue 10, checkpoints with
+// contact): contact pairs and paired broken joints active at the checkpoint, fragments removed
+// before and after it.
+TEST(CheckpointResume, KilledRunWithContactResumesBitwiseIdentical) {
+  FdemSettings s = block();
+  s.contact = true;
+  const KillReport k = kill_and_resume(s, "jetgroove_checkpoint_contact", 450);
+  EXPECT_GT(k.pairs_at_kill, 0) << "contact pairs at the checkpoint";
+  EXPECT_GT(k.paired_at_kill + k.handed_over_at_kill, 0) << "broken joints in the hand-over";
+  EXPECT_GT(k.events_at_kill, 0) << "fragments removed before the checkpoint";
+  EXPECT_GT(k.events_at_end, k.events_at_kill) << "and after it";
 }
 
 // A short run with checkpoints that leaves them behind for the refusal tests.

@@ -39,7 +39,7 @@ const char* kCase = R"(fdem:
     jet: true
   output: {crater_interval: 1e-7, vtu_interval: 5e-7}
   fracture: {removal_policy: isolated, removal_interval: 20}
-  contact: {enabled: false}  # checkpoints are off with contact (its pair state is not saved yet)
+  contact: {enabled: false}  # the stage path; contact state is covered by CheckpointResume
   checkpoint: {interval_steps: 40}
 )";
 
