@@ -5,9 +5,7 @@
 // no file claiming success (manifest.yaml, inputs.sha256, the stage's main output) and keep the
 // earlier completed stages byte for byte.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -15,27 +13,15 @@
 #include <string>
 
 #include "common/files.hpp"
+#include "tests/support/run_binary.hpp"
 
 namespace fs = std::filesystem;
 using namespace jetgroove;
 
 namespace {
 
-struct Outcome {
-  int status;
-  std::string output;
-};
-
-// Runs `prefix; exec jetgroove args` in sh (prefix: ulimit, trap), stdout + stderr captured.
-Outcome run(const std::string& args, const std::string& prefix = ":") {
-  const std::string cmd = prefix + "; exec " + JETGROOVE_BINARY + " " + args + " 2>&1";
-  std::FILE* p = ::popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 512> buf{};
-  while (p && std::fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int rc = p ? ::pclose(p) : -1;
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, out};
-}
+using test_support::Outcome;
+Outcome run(const std::string& args, const std::string& prefix = ":") { return test_support::run_binary(args, prefix); }
 
 const fs::path kSource = JETGROOVE_SOURCE_DIR;
 

@@ -14,8 +14,9 @@ struct Outcome {
   std::string output;  // stdout and stderr, interleaved
 };
 
-inline Outcome run_binary(const std::string& args) {
-  const std::string cmd = std::string(JETGROOVE_BINARY) + " " + args + " 2>&1";
+// prefix: shell commands run first in the same sh (e.g. "ulimit -f 16; trap '' XFSZ").
+inline Outcome run_binary(const std::string& args, const std::string& prefix = ":") {
+  const std::string cmd = prefix + "; exec " + std::string(JETGROOVE_BINARY) + " " + args + " 2>&1";
   std::FILE* p = ::popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 512> buf{};
