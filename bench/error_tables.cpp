@@ -80,15 +80,7 @@ std::vector<BenchRow> halfspace_table(const BenchOptions& o) {
     const double c0 = cpu_now();
     const fdem::RunResult rr = fdem::run_model(s, fdem::build_model(s, mesh, field), {},
                                                [&](const fdem::Simulation& sim) {
-      const fdem::Topology& t = sim.model().topo;
-      double sum = 0;
-      int n = 0;
-      for (int32_t i = 0; i < t.n_nodes; ++i)
-        if (std::hypot(t.x0[3 * i], t.x0[3 * i + 1]) < 1e-12 && std::abs(t.x0[3 * i + 2]) < 1e-12) {
-          sum += t.x0[3 * i + 2] - sim.x()[3 * i + 2];
-          ++n;
-        }
-      w = n ? sum / n : 0.0;
+      w = fdem::axis_surface_deflection(sim);
     });
     BenchRow r{"fdem_halfspace_error", {{"h_fine", cat("a/", div)}, {"tets", cat(mesh.tet_count())},
                                         {"threads", cat(o.threads.front())}}, {}};

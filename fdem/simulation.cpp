@@ -468,4 +468,16 @@ std::vector<double> Simulation::joint_damage() const {
   return d;
 }
 
+double axis_surface_deflection(const Simulation& sim) {
+  const Topology& t = sim.model().topo;
+  double sum = 0.0;
+  int n = 0;
+  for (int32_t i = 0; i < t.n_nodes; ++i)
+    if (std::hypot(t.x0[3 * i], t.x0[3 * i + 1]) < 1e-12 && std::abs(t.x0[3 * i + 2]) < 1e-12) {
+      sum += t.x0[3 * i + 2] - sim.x()[3 * i + 2];
+      ++n;
+    }
+  return n > 0 ? sum / n : std::numeric_limits<double>::quiet_NaN();
+}
+
 }  // namespace jetgroove::fdem

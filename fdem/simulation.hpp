@@ -173,4 +173,8 @@ private:
   double wall_start_ = 0.0, last_thermo_ = 0.0;
 };
 
+// Mean downward displacement [m] of the reference surface nodes (z = 0) on the z axis
+// (x = y = 0): the centre deflection of the half-space checks; NaN if no node lies there.
+double axis_surface_deflection(const Simulation& sim);
+
 }  // namespace jetgroove::fdem

@@ -66,16 +66,8 @@ Deflection centre_deflection(const FdemSettings& s) {
   Deflection d;
   d.tets = mesh.tet_count();
   run_model(s, build_model(s, mesh, field), {}, [&](const Simulation& sim) {
-    const Topology& t = sim.model().topo;
-    double sum = 0;
-    int n = 0;
-    for (int32_t i = 0; i < t.n_nodes; ++i)
-      if (std::hypot(t.x0[3 * i], t.x0[3 * i + 1]) < 1e-12 && std::abs(t.x0[3 * i + 2]) < 1e-12) {
-        sum += t.x0[3 * i + 2] - sim.x()[3 * i + 2];
-        ++n;
-      }
-    ASSERT_GT(n, 0);
-    d.w = sum / n;
+    d.w = axis_surface_deflection(sim);
+    ASSERT_FALSE(std::isnan(d.w)) << "no surface node on the axis";
   });
   return d;
 }

@@ -63,15 +63,7 @@ Point run(const FdemSettings& s) {
   };
   Point pt;
   run_model(s, build_model(s, mesh, field), {}, [&](const Simulation& sim) {
-    const Topology& t = sim.model().topo;
-    double sum = 0;
-    int n = 0;
-    for (int32_t i = 0; i < t.n_nodes; ++i)
-      if (std::hypot(t.x0[3 * i], t.x0[3 * i + 1]) < 1e-12 && std::abs(t.x0[3 * i + 2]) < 1e-12) {
-        sum += t.x0[3 * i + 2] - sim.x()[3 * i + 2];
-        ++n;
-      }
-    pt.w = n > 0 ? sum / n : 0.0;
+    pt.w = axis_surface_deflection(sim);
     pt.dt = sim.dt();
     pt.limiting = sim.time_step().limiting;
   });
