@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "common/error.hpp"
+#include "common/interrupt.hpp"
 #include "common/log.hpp"
 
 extern char** environ;
@@ -73,6 +74,7 @@ pid_t spawn(const ProcessSpec& spec) {
 
 ProcessResult run_process(const ProcessSpec& spec, const PollFn& poll, double poll_interval_s) {
   const auto start = std::chrono::steady_clock::now();
+  const common::InterruptScope scope;  // SIGTERM/SIGINT stop the child here, not orphan it
   const pid_t pid = spawn(spec);
   const auto interval = std::chrono::duration<double>(poll_interval_s);
   int status = 0;
@@ -83,6 +85,7 @@ ProcessResult run_process(const ProcessSpec& spec, const PollFn& poll, double po
     if (r < 0 && errno != EINTR) throw common::ExternalToolError(cat(spec.argv[0], ": waitpid failed: ", std::strerror(errno)));
     try {
       if (poll) poll(pid);
+      common::throw_if_interrupted(cat(spec.argv[0], " (log ", spec.log.string(), ")"));
     } catch (...) {  // never leave an orphan solver running behind an exception
       ::kill(pid, SIGTERM);
       ::waitpid(pid, &status, 0);

@@ -459,7 +459,10 @@ void emit(YAML::Emitter& out, const Value& v) {
         if (!m.present) continue;
         out << YAML::Key << k << YAML::Value;
         emit(out, m);
-        if (m.defaulted) out << YAML::Comment("default");
+        // A defaulted map's members carry their own mark (one at the map would land on the
+        // line of its last member).
+        if (m.defaulted && m.kind != KeyKind::Map && m.kind != KeyKind::MapList)
+          out << YAML::Comment("default");
       }
       out << YAML::EndMap;
       break;

@@ -68,49 +68,76 @@ std::vector<double> tet_damage(const Simulation& sim, const std::vector<double>&
   return d;
 }
 
-void write_tets(const Simulation& sim, const std::filesystem::path& file) {
+// Point arrays: displacement and velocity [m, m/s].
+void add_point_arrays(const Simulation& sim, const OutputSelection& sel, vtkUnstructuredGrid* g) {
+  const Topology& t = sim.model().topo;
+  if (sel.wants("displacement")) {
+    auto disp = array("displacement", 3, t.n_nodes);
+    for (int32_t i = 0; i < t.n_nodes; ++i) {
+      const double* x = &sim.x()[3 * i];
+      const double u[3] = {x[0] - t.x0[3 * i], x[1] - t.x0[3 * i + 1], x[2] - t.x0[3 * i + 2]};
+      disp->SetTuple(i, u);
+    }
+    g->GetPointData()->AddArray(disp);
+  }
+  if (sel.wants("velocity")) {
+    auto vel = array("velocity", 3, t.n_nodes);
+    for (int32_t i = 0; i < t.n_nodes; ++i) vel->SetTuple(i, &sim.v()[3 * i]);
+    g->GetPointData()->AddArray(vel);
+  }
+}
+
+// Cell arrays: stress [Pa], von Mises [Pa], damage [-] and the integer labels.
+void add_cell_arrays(const Simulation& sim, const OutputSelection& sel, vtkUnstructuredGrid* g) {
   const Model& m = sim.model();
-  const Topology& t = m.topo;
+  const int32_t nt = m.topo.tet_count();
+  if (sel.wants("stress") || sel.wants("von_mises")) {
+    const std::vector<double> s6 = sim.tet_stress();
+    auto stress = array("stress", 6, nt), vm = array("von_mises", 1, nt);
+    for (int32_t e = 0; e < nt; ++e) {
+      stress->SetTuple(e, &s6[6 * e]);
+      vm->SetValue(e, von_mises(&s6[6 * e]));
+    }
+    if (sel.wants("stress")) g->GetCellData()->AddArray(stress);
+    if (sel.wants("von_mises")) g->GetCellData()->AddArray(vm);
+  }
+  if (sel.wants("damage")) {
+    const std::vector<double> dmg = tet_damage(sim, sim.joint_damage());
+    auto dam = array("damage", 1, nt);
+    for (int32_t e = 0; e < nt; ++e) dam->SetValue(e, dmg[e]);
+    g->GetCellData()->AddArray(dam);
+  }
+  const auto labels = [&](const char* name, const auto& values) {
+    if (!sel.wants(name)) return;
+    auto a = iarray(name, nt);
+    for (int32_t e = 0; e < nt; ++e) a->SetValue(e, values[e]);
+    g->GetCellData()->AddArray(a);
+  };
+  labels("material", m.tet_material);
+  labels("grain", m.tet_grain);
+  if (sel.wants("mineral")) labels("mineral", tet_mineral_labels(m));
+  if (sel.wants("zone")) labels("zone", tet_zone_labels(m));
+}
+
+void write_tets(const Simulation& sim, const OutputSelection& sel, const std::filesystem::path& file) {
+  const Topology& t = sim.model().topo;
   vtkNew<vtkUnstructuredGrid> g;
   vtkNew<vtkPoints> pts;
   pts->SetDataTypeToDouble();
   pts->SetNumberOfPoints(t.n_nodes);
-  auto disp = array("displacement", 3, t.n_nodes), vel = array("velocity", 3, t.n_nodes);
   for (int32_t i = 0; i < t.n_nodes; ++i) {
     const double* x = &sim.x()[3 * i];
     pts->SetPoint(i, x[0], x[1], x[2]);
-    const double u[3] = {x[0] - t.x0[3 * i], x[1] - t.x0[3 * i + 1], x[2] - t.x0[3 * i + 2]};
-    disp->SetTuple(i, u);
-    vel->SetTuple(i, &sim.v()[3 * i]);
   }
   g->SetPoints(pts);
   g->Allocate(t.tet_count());
-  const std::vector<double> s6 = sim.tet_stress();
-  const std::vector<double> dmg = tet_damage(sim, sim.joint_damage());
-  auto stress = array("stress", 6, t.tet_count()), vm = array("von_mises", 1, t.tet_count());
-  auto dam = array("damage", 1, t.tet_count());
-  auto mat = iarray("material", t.tet_count()), grain = iarray("grain", t.tet_count());
-  auto mineral = iarray("mineral", t.tet_count()), zone = iarray("zone", t.tet_count());
-  const std::vector<int32_t> minerals = tet_mineral_labels(m), zones = tet_zone_labels(m);
   for (int32_t e = 0; e < t.tet_count(); ++e) {
     vtkIdType ids[4];
     for (int c = 0; c < 4; ++c) ids[c] = t.tet_nodes[4 * e + c];
     g->InsertNextCell(VTK_TETRA, 4, ids);
-    stress->SetTuple(e, &s6[6 * e]);
-    vm->SetValue(e, von_mises(&s6[6 * e]));
-    dam->SetValue(e, dmg[e]);
-    mat->SetValue(e, m.tet_material[e]);
-    grain->SetValue(e, m.tet_grain[e]);
-    mineral->SetValue(e, minerals[e]);
-    zone->SetValue(e, zones[e]);
   }
-  g->GetPointData()->AddArray(disp);
-  g->GetPointData()->AddArray(vel);
-  for (auto a : {stress.Get(), vm.Get(), dam.Get()}) g->GetCellData()->AddArray(a);
-  g->GetCellData()->AddArray(mat);
-  g->GetCellData()->AddArray(grain);
-  g->GetCellData()->AddArray(mineral);
-  g->GetCellData()->AddArray(zone);
+  add_point_arrays(sim, sel, g);
+  add_cell_arrays(sim, sel, g);
   write_grid(g, file);
 }
 
@@ -174,19 +201,19 @@ std::string frame_name(const std::string& stem, int k) {
 
 }  // namespace
 
-OutputSeries::OutputSeries(std::filesystem::path dir, std::string prefix)
-    : dir_(std::move(dir)), prefix_(std::move(prefix)) {
+OutputSeries::OutputSeries(std::filesystem::path dir, std::string prefix, OutputSelection sel)
+    : dir_(std::move(dir)), prefix_(std::move(prefix)), sel_(std::move(sel)) {
   std::filesystem::create_directories(dir_);
 }
 
 void OutputSeries::write(const Simulation& sim) {
   const int k = frames();
-  write_tets(sim, dir_ / frame_name(prefix_, k));
-  if (sim.model().topo.joint_count() > 0)
-    write_joints(sim, dir_ / frame_name(prefix_ + "_joints", k));
+  const bool joints = sel_.joints && sim.model().topo.joint_count() > 0;
+  write_tets(sim, sel_, dir_ / frame_name(prefix_, k));
+  if (joints) write_joints(sim, dir_ / frame_name(prefix_ + "_joints", k));
   times_.push_back(sim.time());
   write_pvd(prefix_ + ".pvd", prefix_);
-  if (sim.model().topo.joint_count() > 0) write_pvd(prefix_ + "_joints.pvd", prefix_ + "_joints");
+  if (joints) write_pvd(prefix_ + "_joints.pvd", prefix_ + "_joints");
 }
 
 void OutputSeries::write_pvd(const std::string& name, const std::string& stem) const {
@@ -202,6 +229,7 @@ void OutputSeries::write_pvd(const std::string& name, const std::string& stem) c
 }
 
 std::vector<std::string> OutputSeries::files() const {
+  if (!sel_.joints) return {prefix_ + ".pvd"};
   return {prefix_ + ".pvd", prefix_ + "_joints.pvd"};
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "fdem/settings.hpp"
 #include "fdem/simulation.hpp"
 
 namespace jetgroove::fdem {
@@ -14,7 +15,8 @@ class OutputSeries {
 public:
   // Files go to dir: <prefix>_NNNNN.vtu, <prefix>_joints_NNNNN.vtu, <prefix>.pvd,
   // <prefix>_joints.pvd.
-  OutputSeries(std::filesystem::path dir, std::string prefix);
+  // `sel` picks the tet arrays and whether the joint series is written (default: everything).
+  OutputSeries(std::filesystem::path dir, std::string prefix, OutputSelection sel = {});
   void write(const Simulation& sim);
   int frames() const { return static_cast<int>(times_.size()); }
   std::vector<std::string> files() const;  // relative to dir
@@ -23,6 +25,7 @@ private:
   void write_pvd(const std::string& name, const std::string& stem) const;
   std::filesystem::path dir_;
   std::string prefix_;
+  OutputSelection sel_;
   std::vector<double> times_;
 };
 

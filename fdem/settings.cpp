@@ -104,12 +104,29 @@ KeySpec loads_schema() {
            .optional()});
 }
 
+constexpr std::string_view kTetOutputFields[] = {"displacement", "velocity", "stress", "von_mises",
+                                                 "damage", "material", "grain", "mineral", "zone"};
+
 KeySpec output_schema() {
   return KeySpec::map("output", "result files",
                       {KeySpec::number("vtu_interval", "s", "simulated time between .vtu frames (0 = first and last)").non_negative().def("0"),
                        KeySpec::string("prefix", "file name prefix").def("fdem"),
-                       KeySpec::number("crater_interval", "s", "simulated time between crater.csv rows (0 = a row at every fragment removal)").non_negative().def("0")})
+                       KeySpec::number("crater_interval", "s", "simulated time between crater.csv rows (0 = a row at every fragment removal)").non_negative().def("0"),
+                       KeySpec::string_list("fields", "tet arrays in the .vtu frames: any of displacement, velocity, stress, von_mises, damage, material, grain, mineral, zone ([] = all)").def("[]"),
+                       KeySpec::boolean("joints", "write the joint surface series <prefix>_joints_*.vtu").def("true")})
       .def("{}");
+}
+
+OutputSelection parse_output_selection(const common::ConfigView& o) {
+  OutputSelection sel{o.strings("fields"), o.boolean("joints")};
+  for (const std::string& f : sel.tet_fields) {
+    const auto known = tet_output_fields();
+    if (std::find(known.begin(), known.end(), f) != known.end()) continue;
+    std::string valid;
+    for (std::string_view k : known) valid += (valid.empty() ? "" : ", ") + std::string(k);
+    o.fail("fields", common::cat("unknown output field \"", f, "\"; valid fields: ", valid));
+  }
+  return sel;
 }
 
 Box3 box_of(const std::vector<double>& v) {
@@ -241,6 +258,12 @@ void parse_granite_block(const common::ConfigView& v, FdemSettings& s) {
 
 }  // namespace
 
+std::span<const std::string_view> tet_output_fields() { return kTetOutputFields; }
+
+bool OutputSelection::wants(std::string_view field) const {
+  return tet_fields.empty() || std::find(tet_fields.begin(), tet_fields.end(), field) != tet_fields.end();
+}
+
 KeySpec fdem_schema() {
   return KeySpec::map("fdem", "FDEM solid stage (docs/fdem.md)",
                       {mesh_schema(), material_schema(), joints_schema(), time_schema(),
@@ -282,7 +305,8 @@ FdemSettings parse_fdem_settings(const common::ConfigView& v) {
     v.map("mesh").fail("domain", "with loads.jet the rock surface must be at z = zmax = 0 "
                                  "(the boundary table's frame)");
   const auto o = v.map("output");
-  s.output = {o.number("vtu_interval"), o.string("prefix"), o.number("crater_interval")};
+  s.output = {o.number("vtu_interval"), o.string("prefix"), o.number("crater_interval"),
+              parse_output_selection(o)};
   const auto ck = v.map("checkpoint");
   s.checkpoint = {ck.boolean("enabled"), ck.integer("interval_steps"), ck.number("wall_interval")};
   s.contact = v.map("contact").boolean("enabled");

@@ -3,7 +3,9 @@
 #pragma once
 #include <array>
 #include <filesystem>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "common/config.hpp"
@@ -71,10 +73,21 @@ struct LoadSettings {
   std::vector<PressureSettings> pressures;
 };
 
+// Which arrays the .vtu frames carry (output cost is paid only for what a study looks at).
+struct OutputSelection {
+  std::vector<std::string> tet_fields;  // names from tet_output_fields(); empty = all
+  bool joints = true;                   // write the joint surface series
+  bool wants(std::string_view field) const;
+};
+
+// Every tet array the .vtu frames can carry, in file order.
+std::span<const std::string_view> tet_output_fields();
+
 struct OutputSettings {
   double vtu_interval = 0.0;    // [s] between .vtu frames (0 = first and last only)
   std::string prefix = "fdem";
   double crater_interval = 0.0;  // [s] between crater.csv rows (0 = at every removal)
+  OutputSelection selection;
 };
 
 struct FdemSettings {

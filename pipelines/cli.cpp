@@ -7,6 +7,7 @@
 #include "bench/bench.hpp"
 #include "cfd/cfd_stage.hpp"
 #include "common/error.hpp"
+#include "common/interrupt.hpp"
 #include "common/nozzle.hpp"
 #include "coupling/regression.hpp"
 #include "fdem/brazilian.hpp"
@@ -251,6 +252,7 @@ int dispatch(std::vector<std::string> argv) {
 }  // namespace
 
 int run_cli(int argc, char** argv) {
+  common::install_interrupt_handlers();
   try {
     return dispatch(std::vector<std::string>(argv + 1, argv + argc));
   } catch (const common::Error& e) {

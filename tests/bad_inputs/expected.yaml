@@ -44,6 +44,8 @@ case/fdem_poisson_out_of_range.yaml:
   {reader: case, error: ConfigError, at: "36:20", expect: ['fdem.material.poisson_ratio: expected a number in (-1, 0.5), got "0.6"']}
 case/fdem_unknown_face.yaml:
   {reader: case, error: ConfigError, at: "49:16", expect: ['fdem.loads.constraints[0].faces: unknown value "bottom"']}
+case/fdem_unknown_output_field.yaml:
+  {reader: case, error: ConfigError, at: "53:13", expect: ['fdem.output.fields', 'unknown output field "strain"', 'valid fields: displacement, velocity']}
 case/fluid_density_is_list.yaml:
   {reader: case, error: ConfigError, at: "12:12", expect: ['fluid.density: expected a positive number [kg/m3], got a list']}
 case/tab_indentation.yaml:

@@ -9,3 +9,4 @@ jetgroove_add_test(NAME cfd_openfoam_run_test SOURCES openfoam_run_test.cpp LIBS
 jetgroove_add_test(NAME cfd_stage_test SOURCES cfd_stage_test.cpp LIBS cfd LABELS cfd)
 jetgroove_add_test(NAME cfd_extraction_test SOURCES extraction_test.cpp LIBS cfd LABELS cfd)
 jetgroove_add_test(NAME cfd_benchmark_profiles_test SOURCES benchmark_profiles_test.cpp LIBS cfd LABELS cfd)
+jetgroove_add_test(NAME cfd_subprocess_test SOURCES subprocess_test.cpp LIBS cfd LABELS "cfd;reliability")

@@ -108,3 +108,14 @@ TEST(ClosestMatch, SuggestsOnlyNearWords) {
   EXPECT_EQ(closest_match("diamter", {"diameter", "density"}), "diameter");
   EXPECT_EQ(closest_match("xyz", {"diameter", "density"}), "");
 }
+
+TEST(Config, DefaultedBlockMarksEachKeyOnce) {
+  KeySpec root = KeySpec::map("", "root");
+  root.add(KeySpec::map("solver", "numerics",
+                        {KeySpec::number("safety", "", "factor").def("0.5"),
+                         KeySpec::integer("window", "steps").def("100")})
+               .def("{}"));
+  const std::string y = Config::parse("{}\n", "t.yaml", root).resolved_yaml();
+  EXPECT_NE(y.find("window: 100  # default\n"), std::string::npos) << y;
+  EXPECT_EQ(y.find("# default  # default"), std::string::npos) << y;
+}
