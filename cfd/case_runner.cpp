@@ -1,6 +1,7 @@
 // Running one OpenFOAM case: meshing programs, the watched solver, failure diagnosis.
 #include "cfd/case_runner.hpp"
 
+#include <algorithm>
 #include <csignal>
 #include <cmath>
 #include <cstdio>
@@ -125,7 +126,9 @@ Profile extract_case(const fs::path& case_dir, const common::NozzleSetting& n, c
 namespace {
 
 // Watches simpleFoam while it runs: feeds the residual log and the stagnation probe,
-// decides convergence (stop with SIGUSR1) and divergence (stop with SIGTERM).
+// decides divergence (stop with SIGTERM) and convergence: the targets are checked at the
+// written iterations K, 2K, ... in order, each as soon as the log has passed it, and the
+// first that passes is the result (the solver is stopped; later output is discarded).
 class SolverWatch {
 public:
   SolverWatch(const fs::path& case_dir, const common::NozzleSetting& n, const CfdSettings& s, const CaseProgressFn& progress)
@@ -142,18 +145,24 @@ public:
       ::kill(pid, SIGTERM);
       return;
     }
-    if (converged()) {
-      ::kill(pid, SIGUSR1);  // stopAtWriteNowSignal: write this iteration and exit
+    if (check()) {
+      ::kill(pid, SIGTERM);
       stop_sent_ = true;
     }
     report();
   }
-  void finish() { residuals.feed(log_.read_new()); }
+  // After the solver exited: the rest of the log, and the checks it ran past.
+  void finish() {
+    residuals.feed(log_.read_new());
+    read_probe();
+    exited_ = true;
+    if (diverged.empty() && converged_iteration_ == 0) check();
+  }
 
   ResidualLog residuals;
   std::vector<double> force_values;  // [m4/s2] area integral of kinematic p over the wedge patch
   std::string diverged;  // reason, "" if not
-  bool stop_sent() const { return stop_sent_; }
+  int converged_iteration() const { return converged_iteration_; }  // 0 if not converged
 
 private:
   // Appends the "iteration value" rows of a function-object file (comments skipped).
@@ -197,23 +206,39 @@ private:
     return !h.empty();
   }
 
-  bool converged() const {
-    const int complete = residuals.iterations() - 1;  // the last iteration may be half-written
+  // Last iteration whose residuals, probe and force rows are all complete: the log has
+  // started the next one, and the function objects write an iteration's rows before that.
+  int checked_through() const {
+    const int complete = exited_ ? residuals.iterations() : residuals.iterations() - 1;
+    return std::min({complete, static_cast<int>(probe_values_.size()), static_cast<int>(force_values.size())});
+  }
+
+  // Runs the due checks in order; true (and the iteration kept) at the first that passes.
+  bool check() {
+    for (; checked_through() >= next_check_; next_check_ += s_.check_interval)
+      if (converged_at(next_check_)) {
+        converged_iteration_ = next_check_;
+        return true;
+      }
+    return false;
+  }
+
+  // Range (max - min) of rows [from, to) of a per-iteration series.
+  static double range(const std::vector<double>& v, int from, int to) {
+    const auto [lo, hi] = std::minmax_element(v.begin() + from, v.begin() + to);
+    return *hi - *lo;
+  }
+
+  // The targets over the window of iterations (it - w, it]; iteration n is row n - 1.
+  bool converged_at(int it) const {
     const int w = s_.converged_window;
-    if (complete < w || static_cast<int>(probe_values_.size()) < w) return false;
-    for (int i = complete - w; i < complete; ++i)
+    if (it < w) return false;
+    for (int i = it - w; i < it; ++i)
       if (!below_targets(static_cast<std::size_t>(i))) return false;
-    double lo = probe_values_.back(), hi = lo;
-    for (std::size_t i = probe_values_.size() - w; i < probe_values_.size(); ++i)
-      lo = std::min(lo, probe_values_[i]), hi = std::max(hi, probe_values_[i]);
-    if ((hi - lo) > s_.stagnation_tolerance * p_ref_) return false;
+    if (range(probe_values_, it - w, it) > s_.stagnation_tolerance * p_ref_) return false;
     // Force: steady over the whole window (max - min), which a transient passing through
     // an extremum cannot fake the way a comparison of two means can.
-    const std::size_t nf = force_values.size();
-    if (nf < static_cast<std::size_t>(w)) return false;
-    double flo = force_values.back(), fhi = flo;
-    for (std::size_t i = nf - w; i < nf; ++i) flo = std::min(flo, force_values[i]), fhi = std::max(fhi, force_values[i]);
-    return (fhi - flo) <= s_.force_tolerance * std::abs(force_values.back());
+    return range(force_values, it - w, it) <= s_.force_tolerance * std::abs(force_values[it - 1]);
   }
 
   void report() {
@@ -232,7 +257,8 @@ private:
   CaseProgressFn progress_;
   std::string pending_probe_, pending_force_;
   std::vector<double> probe_values_;  // [m2/s2] kinematic stagnation pressure per iteration
-  bool stop_sent_ = false;
+  bool stop_sent_ = false, exited_ = false;
+  int next_check_ = s_.check_interval, converged_iteration_ = 0;
 };
 
 std::string residual_excerpt(const ResidualLog& r) {
@@ -240,6 +266,22 @@ std::string residual_excerpt(const ResidualLog& r) {
   for (const auto& [field, h] : r.history()) out += cat("    ", field, ": last initial residual ", r.last(field), "\n");
   return out;
 }
+
+// Removes the time directories after iteration `it` (fields and sampled surfaces the solver
+// wrote before it was stopped), so the case holds the converged iteration as its latest.
+void discard_after(const fs::path& case_dir, int it) {
+  for (const fs::path& dir : {case_dir, case_dir / "postProcessing" / "targetPressure", case_dir / "postProcessing" / "exitPlane"}) {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+      const std::string name = e.path().filename().string();
+      char* end = nullptr;
+      const double t = std::strtod(name.c_str(), &end);
+      if (e.is_directory() && end != name.c_str() && *end == '\0' && t > it) fs::remove_all(e.path());
+    }
+  }
+}
+
+}  // namespace
 
 void run_solver(const fs::path& case_dir, const common::NozzleSetting& n, const CfdSettings& s,
                 const CaseProgressFn& progress, CaseResult& out) {
@@ -250,10 +292,12 @@ void run_solver(const fs::path& case_dir, const common::NozzleSetting& n, const 
   out.program_wall_s["simpleFoam"] = r.wall_s;
   out.program_cpu_s["simpleFoam"] = r.cpu_s;
   out.residuals = watch.residuals;
-  out.iterations = watch.residuals.last_iteration();
+  const int m = watch.converged_iteration();
+  out.iterations = m > 0 ? m : watch.residuals.last_iteration();
   // Exact face-area force of the wedge patch, scaled to the full revolution [N].
   if (!watch.force_values.empty())
-    out.patch_force = watch.force_values.back() * n.density * 360.0 / s.wedge_angle;
+    out.patch_force = watch.force_values[std::min<std::size_t>(out.iterations, watch.force_values.size()) - 1] *
+                      n.density * 360.0 / s.wedge_angle;
   const std::string log = spec.log.string();
   if (!watch.diverged.empty() || watch.residuals.saw_nan() || watch.residuals.saw_fatal()) {
     const int at = watch.residuals.trouble_line();
@@ -263,12 +307,14 @@ void run_solver(const fs::path& case_dir, const common::NozzleSetting& n, const 
                                 watch.diverged.empty() ? "the solver crashed" : watch.diverged, " (", r.describe(),
                                 "); ", log, at > 0 ? cat(" around line ", at) : std::string(" (end)"), ":\n", excerpt));
   }
-  if (!r.ok())
+  const bool stopped_by_us = m > 0 && r.signal == SIGTERM;
+  if (!r.ok() && !stopped_by_us)
     throw ExternalToolError(cat("simpleFoam failed (", r.describe(), ") in ", case_dir.string(), "; end of ", log, ":\n",
                                 tail_file(log, 25)));
-  out.stop_reason = watch.stop_sent() ? "converged" : "iteration limit";
-  if (!watch.stop_sent()) {
-    const std::string msg = cat("simpleFoam did not converge within ", s.iterations, " iterations in ", case_dir.string(),
+  if (m > 0) discard_after(case_dir, m);
+  out.stop_reason = m > 0 ? "converged" : "iteration limit";
+  if (m == 0) {
+    const std::string msg = cat("simpleFoam did not converge within ", out.iterations, " iterations in ", case_dir.string(),
                                 " (targets p ", s.residuals.p, ", U ", s.residuals.u, ", turbulence ", s.residuals.turbulence,
                                 " for ", s.converged_window, " iterations, stagnation probe steady to ",
                                 s.stagnation_tolerance, " dP/rho, target force to ", s.force_tolerance, "); ", log,
@@ -278,8 +324,6 @@ void run_solver(const fs::path& case_dir, const common::NozzleSetting& n, const 
     common::log_warn("cfd") << msg;
   }
 }
-
-}  // namespace
 
 CaseResult run_case(const fs::path& case_dir, const common::NozzleSetting& n, const CfdSettings& s, const MeshPlan& plan,
                     const CaseProgressFn& progress) {

@@ -26,7 +26,7 @@ struct CaseResult {
   ResidualLog residuals;                       // full residual history of simpleFoam
   std::map<std::string, double> program_wall_s;  // [s] per OpenFOAM program
   std::map<std::string, double> program_cpu_s;   // [s] user + system CPU per program
-  int iterations = 0;                          // SIMPLE iterations run
+  int iterations = 0;                          // SIMPLE iterations run (the converged one if converged)
   double patch_force = 0;  // [N] sum of (p - Pb) A over the target faces (exact areas), full 2 pi
   std::string stop_reason;                     // "converged", "iteration limit"
 };
@@ -36,6 +36,12 @@ struct CaseResult {
 // check, divergence, and (if s.require_convergence) non-convergence.
 CaseResult run_case(const std::filesystem::path& case_dir, const common::NozzleSetting& nozzle, const CfdSettings& s,
                     const MeshPlan& plan, const CaseProgressFn& progress = {});
+
+// The solver step of run_case alone: runs simpleFoam in a meshed case and watches it; a
+// converged run ends at the first convergence check (every s.check_interval iterations) that
+// meets the targets, later output removed, whatever the solver had run past by then.
+void run_solver(const std::filesystem::path& case_dir, const common::NozzleSetting& nozzle, const CfdSettings& s,
+                const CaseProgressFn& progress, CaseResult& out);
 
 // Extraction only (the case has run): profile and exit flow from postProcessing/.
 Profile extract_case(const std::filesystem::path& case_dir, const common::NozzleSetting& nozzle, const MeshPlan& plan);

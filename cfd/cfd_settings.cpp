@@ -76,6 +76,11 @@ KeySpec cfd_schema() {
        KeySpec::integer("converged_window", "consecutive iterations meeting the targets to stop")
            .min(1)
            .def("100"),
+       KeySpec::integer("check_interval",
+                        "iterations between convergence checks (fields are written there; a converged run "
+                        "ends at the first check that meets the targets, so the result does not depend on timing)")
+           .min(1)
+           .def("50"),
        KeySpec::number("stagnation_tolerance", "",
                        "largest change of the stagnation-point pressure over the window, relative to dP/rho")
            .positive()
@@ -135,6 +140,7 @@ CfdSettings parse_cfd_settings(const common::ConfigView& c) {
   s.ambient_intensity = c.number("ambient_intensity");
   s.iterations = static_cast<int>(c.integer("iterations"));
   s.converged_window = static_cast<int>(c.integer("converged_window"));
+  s.check_interval = static_cast<int>(c.integer("check_interval"));
   s.stagnation_tolerance = c.number("stagnation_tolerance");
   s.force_tolerance = c.number("force_tolerance");
   s.require_convergence = c.boolean("require_convergence");
@@ -162,7 +168,7 @@ std::string settings_yaml(const CfdSettings& s) {
     << ", tip_radius: " << s.tip_radius << ", outer_radius: " << s.outer_radius << ", wedge_angle: " << s.wedge_angle
     << "}\nturbulence_model: " << s.turbulence_model << "\ninlet_intensity: " << s.inlet_intensity
     << "\nambient_intensity: " << s.ambient_intensity << "\niterations: " << s.iterations
-    << "\nconverged_window: " << s.converged_window << "\nstagnation_tolerance: " << s.stagnation_tolerance
+    << "\nconverged_window: " << s.converged_window << "\ncheck_interval: " << s.check_interval << "\nstagnation_tolerance: " << s.stagnation_tolerance
     << "\nforce_tolerance: " << s.force_tolerance << "\nrequire_convergence: " << (s.require_convergence ? "true" : "false") << "\nresidual_targets: {p: " << s.residuals.p
     << ", U: " << s.residuals.u << ", turbulence: " << s.residuals.turbulence << "}\nrelaxation: {p: "
     << s.relaxation.p << ", U: " << s.relaxation.u << ", turbulence: " << s.relaxation.turbulence

@@ -38,6 +38,9 @@ struct CfdSettings {
   double ambient_intensity = 0.0005;   // [-] intensity of entrained far-field fluid (of v_ideal)
   int iterations = 3000;               // SIMPLE iteration limit
   int converged_window = 100;          // iterations in a row meeting the targets to stop
+  int check_interval = 50;             // iterations between convergence checks and field writes
+  // The iteration limit rounded up to a whole number of check intervals (the last is written).
+  int iteration_limit() const { return (iterations + check_interval - 1) / check_interval * check_interval; }
   double stagnation_tolerance = 1e-3;  // [-] max change of the stagnation probe over the
                                        //     window, relative to dP/rho
   double force_tolerance = 1e-3;       // [-] max relative change (max - min) of the target

@@ -108,7 +108,8 @@ std::map<std::string, std::string> case_substitutions(const common::NozzleSettin
   v["GRADE_OUTER_R"] = num(m.grade_outer_r);
   v["WEDGE_ANGLE"] = num(m.wedge_angle);
   v["EXIT_PLANE_X"] = num(m.exit_plane_x);
-  v["ITERATIONS"] = std::to_string(s.iterations);
+  v["ITERATIONS"] = std::to_string(s.iteration_limit());
+  v["CHECK_INTERVAL"] = std::to_string(s.check_interval);
   v["CONSISTENT"] = "no";
   v["PROBE_X"] = num(m.probe_x);
   v["PROBE_R"] = num(m.probe_r);

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -135,4 +137,53 @@ TEST(ResidualLog, VersionFromLogHeader) {
   const fs::path f = fs::temp_directory_path() / "jetgroove_log.simpleFoam";
   common::write_file_atomic(f, "Build  : OPENFOAM=1912 patch=200626\nArch   : x\n");
   EXPECT_EQ(cfd::openfoam_version_from_log(f), "v1912 patch 200626");
+}
+
+namespace {
+
+// A stand-in simpleFoam: `n` iterations, residuals 0.5 up to `settle` and 1e-6 after, a
+// constant probe and force row per iteration, a time directory (fields + sampled surfaces)
+// every `k` iterations, `pause` seconds between iterations.
+std::string converging_solver(int n, int settle, int k, const char* pause) {
+  std::string s = "mkdir -p postProcessing/stagnation/0 postProcessing/targetForce/0\n";
+  for (int i = 1; i <= n; ++i) {
+    s += iteration(i, i <= settle ? "0.5" : "1e-6");
+    s += "echo '" + std::to_string(i) + " 100' >> postProcessing/stagnation/0/p\n";
+    s += "echo '" + std::to_string(i) + " 5' >> postProcessing/targetForce/0/surfaceFieldValue.dat\n";
+    if (i % k == 0) s += "mkdir -p " + std::to_string(i) + " postProcessing/targetPressure/" + std::to_string(i) + "\n";
+    s += std::string("sleep ") + pause + "\n";
+  }
+  return s + "echo End\n";
+}
+
+std::vector<std::string> time_dirs(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.is_directory() && std::isdigit(static_cast<unsigned char>(e.path().filename().string()[0])))
+      out.push_back(e.path().filename().string());
+  std::sort(out.begin(), out.end(), [](const std::string& a, const std::string& b) { return std::stoi(a) < std::stoi(b); });
+  return out;
+}
+
+}  // namespace
+
+// The converged iteration is the first check (every 5 iterations) whose window of 3 meets the
+// targets: 15 for residuals that drop after iteration 11 - whether the solver finishes before
+// the first poll (pause 0) or the watcher is slower than the solver and stops it mid-way.
+TEST_F(FakeOpenFoam, ConvergedIterationDoesNotDependOnTiming) {
+  settings_.iterations = 40;
+  settings_.converged_window = 3;
+  settings_.check_interval = 5;
+  for (const char* pause : {"0", "0.02"}) {
+    fs::remove_all(root_ / "case");
+    fs::create_directories(root_ / "case");
+    program("simpleFoam", converging_solver(40, 11, 5, pause));
+    cfd::CaseResult out;
+    cfd::run_solver(root_ / "case", nozzle(), settings_, {}, out);
+    EXPECT_EQ(out.stop_reason, "converged") << pause;
+    EXPECT_EQ(out.iterations, 15) << pause;
+    EXPECT_EQ(time_dirs(root_ / "case"), (std::vector<std::string>{"5", "10", "15"})) << pause;
+    EXPECT_EQ(time_dirs(root_ / "case" / "postProcessing" / "targetPressure"),
+              (std::vector<std::string>{"5", "10", "15"})) << pause;
+  }
 }
