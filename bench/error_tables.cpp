@@ -105,7 +105,7 @@ std::vector<BenchRow> safety_factor_table(const BenchOptions& o) {
   omp_set_num_threads(o.threads.front());  // one thread: CPU time is honest on a shared machine
   for (double sf : {0.25, 0.5, 1.0, 1.5}) {
     const fdem::FdemSettings s = macro_block_settings(
-        0.78e-3, cat("{end_time: 2e-6, audit_interval: 20, audit_tolerance: 1.0, safety_factor: ", sf, "}"));
+        0.78e-3, cat("{end_time: 2e-6, audit_interval: 20, audit_tolerance: 1.0, early_stop: {enabled: false}, safety_factor: ", sf, "}"));
     const fdem::TetMesh mesh = fdem::make_mesh(s.mesh);
     BenchRow r{"fdem_safety_factor", {{"safety_factor", cat(sf)}, {"tets", cat(mesh.tet_count())},
                                       {"threads", cat(o.threads.front())}}, {}};

@@ -63,12 +63,13 @@ double cpu_seconds() {
 
 // Solver state held by Simulation besides the model, per the array sizes in simulation.hpp:
 // per node x, v, 4 energy books (80 B); per tet 12 force slots, viscous work, strain energy
-// (112 B); per joint 18 force slots, 3 point states, dissipation, energy (232 B); per face 9
-// force slots (72 B).
-double solver_state_bytes(const fdem::Topology& t) {
-  return 80.0 * t.n_nodes + 112.0 * t.tet_count() +
-         (18 * 8.0 + fdem::kJointPoints * sizeof(fdem::JointPointState) + 16) * t.joint_count() +
-         72.0 * t.face_count();
+// (112 B) and its entry in the fused or the other tet list (4 B); per joint 18 force slots, 3
+// point states, dissipation, energy (232 B), the damaged flag (1 B) and the 6 gather codes
+// (24 B); per face 9 force slots (72 B); 4 B per node outside the fused tets (other nodes).
+double solver_state_bytes(const fdem::Topology& t, int32_t fused_tets) {
+  return 80.0 * t.n_nodes + 116.0 * t.tet_count() +
+         (18 * 8.0 + fdem::kJointPoints * sizeof(fdem::JointPointState) + 16 + 1 + 24) * t.joint_count() +
+         72.0 * t.face_count() + 4.0 * (t.n_nodes - 4.0 * fused_tets);
 }
 
 struct KernelWork {  // bytes [B] and flops per step of one kernel
@@ -96,15 +97,16 @@ BenchRow time_steps(const fdem::Model& model, const fdem::FdemSettings& s, int t
   const auto t0 = std::chrono::steady_clock::now();
   // Fastest step and fastest kernel calls: on a shared machine the mean carries the time the
   // threads were descheduled, the minimum over the steps is close to the idle-machine figure.
-  double best[4] = {1e30, 1e30, 1e30, 1e30};  // step, tets, joints, nodes [s]
+  double best[5] = {1e30, 1e30, 1e30, 1e30, 1e30};  // step, tets, joints, nodes, tets+nodes [s]
   for (int i = 0; i < steps; ++i) {
     const fdem::KernelTimes a = sim.kernel_times();
     const auto s0 = std::chrono::steady_clock::now();
     sim.step();
     const double d = std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
     const fdem::KernelTimes& b = sim.kernel_times();
-    const double now[4] = {d, b.tets - a.tets, b.joints - a.joints, b.nodes - a.nodes};
-    for (int q = 0; q < 4; ++q) best[q] = std::min(best[q], now[q]);
+    const double now[5] = {d, b.tets - a.tets, b.joints - a.joints, b.nodes - a.nodes,
+                           b.tets_nodes - a.tets_nodes};
+    for (int q = 0; q < 5; ++q) best[q] = std::min(best[q], now[q]);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double cpu = cpu_seconds() - c0;
@@ -120,20 +122,27 @@ BenchRow time_steps(const fdem::Model& model, const fdem::FdemSettings& s, int t
   r.figures["best_time_per_step_s"] = best[0];
   r.figures["best_tet_updates_per_s"] = T / best[0];
   r.figures["load_average_1min"] = 0.5 * (load0 + load_average());
-  r.figures["memory_per_tet_B"] = (fdem::model_memory_bytes(model) + solver_state_bytes(topo)) / T;
+  r.figures["memory_per_tet_B"] =
+      (fdem::model_memory_bytes(model) + solver_state_bytes(topo, sim.fused_tet_count())) / T;
   const fdem::KernelTimes& k = sim.kernel_times();
-  const KernelWork work[] = {
+  // The block is fully jointed: every tet goes through the fused tet + node kernel, unless the
+  // solver has it off (then the separate tet and node kernels run).
+  const int32_t fused = sim.fused_tet_count();
+  const KernelWork all[] = {
       {"tets", fdem::kTetBytes * T, fdem::kTetFlops * T, k.tets - k0.tets},
       {"joints", fdem::kJointIntactBytes * J, fdem::kJointIntactFlops * J, k.joints - k0.joints},
-      {"nodes", fdem::node_update_bytes(topo), fdem::node_update_flops(topo), k.nodes - k0.nodes}};
+      {"nodes", fdem::node_update_bytes(topo), fdem::node_update_flops(topo), k.nodes - k0.nodes},
+      {"tets_nodes", fdem::tet_node_update_bytes(topo, fused), fdem::tet_node_update_flops(topo, fused),
+       k.tets_nodes - k0.tets_nodes}};
+  const bool fully_fused = fused == topo.tet_count();
   double bytes = 0.0;
-  for (int q = 0; q < 3; ++q) {
-    add_kernel_figures(r, work[q], steps, lim);
-    const std::string n = work[q].name;
+  for (int q = 0; q < 4; ++q) {
+    if (fully_fused ? (q == 0 || q == 2) : q == 3) continue;  // kernels that did not run
+    add_kernel_figures(r, all[q], steps, lim);
+    const std::string n = all[q].name;
     r.figures[n + "_best_time_per_step_s"] = best[q + 1];
-    r.figures[n + "_best_roofline_fraction"] =
-        roofline_fraction(work[q].flops, work[q].bytes, best[q + 1], lim);
-    bytes += work[q].bytes;
+    r.figures[n + "_best_roofline_fraction"] = roofline_fraction(all[q].flops, all[q].bytes, best[q + 1], lim);
+    bytes += all[q].bytes;
   }
   r.figures["loads_time_per_step_s"] = (k.loads - k0.loads) / steps;
   r.figures["bytes_per_step_B"] = bytes;
@@ -142,7 +151,7 @@ BenchRow time_steps(const fdem::Model& model, const fdem::FdemSettings& s, int t
                             << r.figures["tet_updates_per_s"] << " tet updates/s, " << wall / steps * 1e3
                             << " ms/step (best " << best[0] * 1e3 << ", cpu " << cpu / steps * 1e3
                             << " ms/step; best joints " << best[2] * 1e3 << ", nodes " << best[3] * 1e3
-                            << ", tets " << best[1] * 1e3 << " ms), load "
+                            << ", tets " << best[1] * 1e3 << ", tets+nodes " << best[4] * 1e3 << " ms), load "
                             << r.figures["load_average_1min"];
   return r;
 }
@@ -168,6 +177,7 @@ BenchRow joint_kernel_ab(const fdem::Model& model, const std::vector<double>& x,
   const int32_t nj = model.topo.joint_count();
   std::vector<fdem::JointPointState> st(fdem::kJointPoints * size_t(nj), fdem::kIntactJointPoint);
   std::vector<double> f(18 * size_t(nj), 0.0), diss(nj, 0.0);
+  std::vector<uint8_t> damaged(nj, 0);  // as the solver passes it (all intact here)
   fdem::JointKernelView k;
   k.n_joints = nj;
   k.joint_nodes = model.topo.joint_nodes.data();
@@ -179,6 +189,7 @@ BenchRow joint_kernel_ab(const fdem::Model& model, const std::vector<double>& x,
   k.f_slot = f.data();
   k.dissipated = diss.data();
   k.parallel_min = 1 << 30;  // serial
+  k.damaged = damaged.data();
   double best_new = 1e30, best_ref = 1e30;
   for (int r = 0; r < reps; ++r) {
     auto t0 = std::chrono::steady_clock::now();
@@ -197,6 +208,38 @@ BenchRow joint_kernel_ab(const fdem::Model& model, const std::vector<double>& x,
   common::log_info("bench") << "joint kernel, " << nj << " joints, 1 thread: "
                             << r.figures["joint_ns_per_joint"] << " ns/joint, reference "
                             << r.figures["reference_ns_per_joint"] << " ns/joint";
+  return r;
+}
+
+// One thread, the fused tet + node kernel against the separate tet and node kernels: two
+// solvers on the same model stepped alternately (so a change of the machine's load hits
+// both), fastest step of each.
+BenchRow fused_kernel_ab(const fdem::Model& model, const fdem::FdemSettings& s, int steps) {
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(1);
+  fdem::SolverSettings off = s.solver;
+  off.fuse_tets_nodes = false;
+  fdem::Simulation a(model, s.solver), b(model, off);
+  double best_a = 1e30, best_b = 1e30;
+  for (int i = 0; i < steps + 5; ++i) {
+    auto t0 = std::chrono::steady_clock::now();
+    a.step();
+    auto t1 = std::chrono::steady_clock::now();
+    b.step();
+    auto t2 = std::chrono::steady_clock::now();
+    if (i < 5) continue;  // warm-up
+    best_a = std::min(best_a, std::chrono::duration<double>(t1 - t0).count());
+    best_b = std::min(best_b, std::chrono::duration<double>(t2 - t1).count());
+  }
+  omp_set_num_threads(saved);
+  BenchRow r{"fdem_fused_kernel", {{"threads", "1"}, {"tets", cat(model.topo.tet_count())}, {"steps", cat(steps)}}, {}};
+  r.figures["fused_best_time_per_step_s"] = best_a;
+  r.figures["separate_best_time_per_step_s"] = best_b;
+  r.figures["speedup_over_separate"] = best_b / best_a;
+  r.figures["bitwise_equal"] = a.x() == b.x() && a.v() == b.v() ? 1.0 : 0.0;
+  common::log_info("bench") << "fused tet + node kernel, " << model.topo.tet_count() << " tets, 1 thread: best step "
+                            << best_a * 1e3 << " ms, separate kernels " << best_b * 1e3 << " ms, same result: "
+                            << (r.figures["bitwise_equal"] != 0.0 ? "yes" : "no");
   return r;
 }
 
@@ -230,7 +273,8 @@ void add_growth_rows(std::vector<BenchRow>& rows, const std::vector<int>& thread
   const size_t n = rows.size();
   for (size_t i = 0; i < n; ++i)  // speed-up of the last thread count over the first
     for (size_t j = 0; j < n; ++j)
-      if (rows[i].params.count("tets") && rows[j].params.count("tets") &&
+      if (rows[i].benchmark == "fdem_intact_step" && rows[j].benchmark == "fdem_intact_step" &&
+          rows[i].params.count("tets") && rows[j].params.count("tets") &&
           rows[i].params.at("tets") == rows[j].params.at("tets") &&
           rows[i].params.at("threads") == std::to_string(threads.front()) &&
           rows[j].params.at("threads") == std::to_string(threads.back()))
@@ -242,7 +286,7 @@ std::vector<BenchRow> fdem_step_bench(const BenchOptions& o) {
   std::vector<BenchRow> rows;
   const int saved = omp_get_max_threads();
   for (double tets : o.quick ? std::vector<double>{1e4, 1e5} : std::vector<double>{1e4, 1e5, 1e6}) {
-    const fdem::FdemSettings s = macro_block_settings(mesh_size_for(tets), "{end_time: 1e-6, audit_interval: 1000000}");
+    const fdem::FdemSettings s = macro_block_settings(mesh_size_for(tets), "{end_time: 1e-6, audit_interval: 1000000, early_stop: {enabled: false}}");
     fdem::TetMesh mesh = fdem::make_mesh(s.mesh);
     const fdem::Model model = fdem::build_model(s, mesh);
     const int steps = int(std::clamp(2e7 / tets, 10.0, 400.0));
@@ -251,6 +295,7 @@ std::vector<BenchRow> fdem_step_bench(const BenchOptions& o) {
       fdem::Simulation sim(model, s.solver);
       sim.step();
       rows.push_back(joint_kernel_ab(model, sim.x(), 20));
+      rows.push_back(fused_kernel_ab(model, s, tets < 5e4 ? 100 : 20));
     }
   }
   omp_set_num_threads(saved);

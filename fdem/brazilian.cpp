@@ -36,7 +36,7 @@ FdemSettings disc_settings(const BrazilianRun& run, double model_t) {
   const BrazilianSpec& b = run.spec;
   FdemSettings s;
   s.mesh.source = MeshSource::Disc;
-  s.mesh.disc = {0.5 * b.diameter, model_t, b.mesh_size};
+  s.mesh.disc = {0.5 * b.diameter, model_t, b.mesh_size, b.contact_mesh_size, b.contact_width};
   const SolidRow& ms = run.library.macro_solid;
   const JointRow& mj = run.library.macro_joint;
   s.material = {ms.density, ms.youngs_modulus, ms.poisson_ratio, 0.0};
@@ -81,12 +81,27 @@ std::vector<int32_t> rim_faces(const Topology& t, int side) {
   return out;
 }
 
-// Pressure of the cushion: k times the penetration of the face points past the platen plane.
-PressureField cushion_field(const BrazilianSpec& b, double k, int side, double y0) {
-  return [b, k, side, y0](const double* xyz, std::size_t n, double t, double* p) {
-    const double yp = y0 - side * platen_displacement(b, t);
-    for (std::size_t i = 0; i < n; ++i) p[i] = k * std::max(0.0, side * (xyz[3 * i + 1] - yp));
+// Pressure of the cushion: k times the penetration of the face points into the jaw.
+PressureField cushion_field(const BrazilianSpec& b, const Jaw& jaw) {
+  return [b, jaw](const double* xyz, std::size_t n, double t, double* p) {
+    const double u = platen_displacement(b, t);
+    for (std::size_t i = 0; i < n; ++i) p[i] = jaw.k * jaw.penetration(xyz[3 * i], xyz[3 * i + 1], u);
   };
+}
+
+// Where the cushion first acts: the outermost face quadrature point, as a plane y (Flat) or a
+// radius inside the jaw's chord (Arc) [m].
+double jaw_start(const Topology& topo, const std::vector<int32_t>& faces, const Jaw& jaw) {
+  double start = 0.0;
+  for (int32_t f : faces)
+    for (int q = 0; q < 3; ++q) {
+      double p[2] = {0.0, 0.0};
+      for (int c = 0; c < 3; ++c)
+        for (int k = 0; k < 2; ++k) p[k] += kFaceQuadBary[q][c] * topo.x0[3 * topo.face_nodes[3 * f + c] + k];
+      if (jaw.shape == JawShape::Flat) start = std::max(start, jaw.side * p[1]);
+      else if (std::abs(p[0]) <= jaw.half_chord) start = std::max(start, std::hypot(p[0], p[1]));
+    }
+  return jaw.shape == JawShape::Flat ? jaw.side * start : start;
 }
 
 // Pins x at the node nearest each end of the loaded diameter: no rigid x motion or z rotation
@@ -118,21 +133,18 @@ DiscModel build_disc_model(const BrazilianRun& run) {
   GraniteBuild gb;
   d.model = build_model(s, make_mesh(s.mesh), {}, &gb);
   d.granite_summary = gb.summary;
-  const double p_ref = 0.5 * M_PI * b.diameter * b.thickness * run.library.macro_joint.tensile_strength;
-  d.cushion = cushion_stiffness(p_ref, b.diameter, b.thickness, b.contact_width);
+  d.reference_force = 0.5 * M_PI * b.diameter * b.thickness * run.library.macro_joint.tensile_strength;
+  // Arc jaws: the same cushion material as flat platens of that contact width.
+  d.cushion = cushion_stiffness(d.reference_force, b.diameter, b.thickness, b.contact_width);
   for (int side : {1, -1}) {
     PressureLoad l;
     l.name = side > 0 ? "platen_top" : "platen_bottom";
     l.faces = rim_faces(d.model.topo, side);
-    double y0 = 0.0;  // outermost face quadrature point: where the cushion first acts
-    for (int32_t f : l.faces)
-      for (int q = 0; q < 3; ++q) {
-        double y = 0.0;
-        for (int c = 0; c < 3; ++c) y += kFaceQuadBary[q][c] * d.model.topo.x0[3 * d.model.topo.face_nodes[3 * f + c] + 1];
-        y0 = std::max(y0, side * y);
-      }
-    (side > 0 ? d.platen_start_top : d.platen_start_bottom) = side * y0;
-    l.field = cushion_field(b, d.cushion, side, side * y0);
+    Jaw jaw{b.jaws, side, 0.0, 0.5 * b.contact_width, d.cushion};
+    jaw.start = jaw_start(d.model.topo, l.faces, jaw);
+    (side > 0 ? d.platen_start_top : d.platen_start_bottom) = jaw.start;
+    (side > 0 ? d.top : d.bottom) = jaw;
+    l.field = cushion_field(b, jaw);
     l.prepare();
     d.model.loads.push_back(std::move(l));
   }
@@ -140,8 +152,15 @@ DiscModel build_disc_model(const BrazilianRun& run) {
   return d;
 }
 
-double platen_force(const Topology& topo, const double* x, const std::vector<int32_t>& faces, double k,
-                    double y_platen, int side) {
+double Jaw::penetration(double x, double y, double u) const {
+  if (side * y <= 0.0) return 0.0;
+  if (shape == JawShape::Flat) return std::max(0.0, side * (y - (start - side * u)));
+  if (std::abs(x) > half_chord) return 0.0;
+  return std::max(0.0, std::hypot(x, y + side * u) - start);
+}
+
+double platen_force(const Topology& topo, const double* x, const std::vector<int32_t>& faces, const Jaw& jaw,
+                    double u) {
   double f = 0.0;
   for (int32_t face : faces) {
     const int32_t* fn = &topo.face_nodes[3 * face];
@@ -150,12 +169,30 @@ double platen_force(const Topology& topo, const double* x, const std::vector<int
     const double any = 0.5 * ((p[1][2] - p[0][2]) * (p[2][0] - p[0][0]) - (p[1][0] - p[0][0]) * (p[2][2] - p[0][2]));
     double pm = 0.0;
     for (int q = 0; q < 3; ++q) {
-      const double y = kFaceQuadBary[q][0] * p[0][1] + kFaceQuadBary[q][1] * p[1][1] + kFaceQuadBary[q][2] * p[2][1];
-      pm += k * std::max(0.0, side * (y - y_platen)) / 3.0;
+      double qx = 0.0, qy = 0.0;
+      for (int c = 0; c < 3; ++c) {
+        qx += kFaceQuadBary[q][c] * p[c][0];
+        qy += kFaceQuadBary[q][c] * p[c][1];
+      }
+      pm += jaw.k * jaw.penetration(qx, qy, u) / 3.0;
     }
-    f += pm * side * any;
+    f += pm * jaw.side * any;
   }
   return f;
+}
+
+double platen_force(const Topology& topo, const double* x, const std::vector<int32_t>& faces, double k,
+                    double y_platen, int side) {
+  return platen_force(topo, x, faces, Jaw{JawShape::Flat, side, y_platen, 0.0, k}, 0.0);
+}
+
+const char* failure_mode_name(FailureMode m) {
+  switch (m) {
+    case FailureMode::Tensile: return "tensile";
+    case FailureMode::Shear: return "shear";
+    case FailureMode::Mixed: return "mixed";
+    default: return "none";
+  }
 }
 
 FirstCrack locate_first_crack(const Topology& topo, const std::vector<JointPointState>& state, double time,
@@ -163,8 +200,15 @@ FirstCrack locate_first_crack(const Topology& topo, const std::vector<JointPoint
   FirstCrack c;
   for (int32_t j = 0; j < topo.joint_count(); ++j) {
     bool broken = false;
-    for (int p = 0; p < kJointPoints; ++p) broken = broken || state[kJointPoints * j + p].status >= status;
+    uint8_t mode = 0;
+    for (int p = 0; p < kJointPoints; ++p) {
+      const JointPointState& ps = state[kJointPoints * j + p];
+      if (ps.status < status) continue;
+      broken = true;
+      mode |= static_cast<uint8_t>(ps.mode);
+    }
     if (!broken) continue;
+    c.mode = static_cast<FailureMode>(static_cast<uint8_t>(c.mode) | mode);
     for (int i = 0; i < 3; ++i) {
       c.x += topo.x0[3 * topo.joint_nodes[6 * j + i]] / 3.0;
       c.y += topo.x0[3 * topo.joint_nodes[6 * j + i] + 1] / 3.0;
@@ -193,10 +237,8 @@ struct Sampler {
     const BrazilianSpec& b = run.spec;
     const Model& m = sim.model();
     const double u = platen_displacement(b, sim.time());
-    const double top = platen_force(m.topo, sim.x().data(), m.loads[m.loads.size() - 2].faces, disc.cushion,
-                                    disc.platen_start_top - u, 1);
-    const double bot = platen_force(m.topo, sim.x().data(), m.loads.back().faces, disc.cushion,
-                                    disc.platen_start_bottom + u, -1);
+    const double top = platen_force(m.topo, sim.x().data(), m.loads[m.loads.size() - 2].faces, disc.top, u);
+    const double bot = platen_force(m.topo, sim.x().data(), m.loads.back().faces, disc.bottom, u);
     const double p = 0.5 * (top + bot) * disc.force_scale;
     r.time.push_back(sim.time());
     r.displacement.push_back(u);
@@ -274,11 +316,16 @@ std::string result_yaml(const BrazilianRun& run, const DiscModel& disc, const Br
      << "\ncushion_stiffness_Pa_per_m: " << disc.cushion << "\nhalf_thickness: " << run.spec.half_thickness
      << "\ntets: " << r.tets << "\njoints: " << r.joints << "\ndt_s: " << r.dt << "\nsteps: " << r.steps
      << "\ncpu_s: " << r.cpu_s << "\npeak_force_N: " << r.peak_force << "\nstrength_Pa: " << r.strength
+     << "\ncontact_mesh_size_m: " << run.spec.contact_mesh_size << "\njaws: " << (run.spec.jaws == JawShape::Arc ? "arc" : "flat")
+     << "\ncontact_angle_deg: " << r.contact_angle * 180.0 / M_PI << "  # 2 alpha at the peak"
+     << "\ncentre_factor: " << r.centre_factor << "  # Hondros centre stress / (2P / (pi D t))"
+     << "\ncorrected_strength_Pa: " << r.corrected_strength << "  # compared with T"
      << "\nreference_strength_Pa: " << r.reference_strength << "  # Macro joint T"
      << "\nstrength_over_T: " << r.strength / r.reference_strength
+     << "\ncorrected_strength_over_T: " << r.corrected_strength / r.reference_strength
      << "\npeak_platen_displacement_m: " << r.peak_displacement << "\nfirst_crack: {found: " << c.found
      << ", time_s: " << c.time << ", x_m: " << c.x << ", y_m: " << c.y << ", joints: " << c.joints
-     << ", central_third: " << c.central << "}\nfirst_damage: {found: " << r.first_damage.found
+     << ", central_third: " << c.central << ", mode: " << failure_mode_name(c.mode) << "}\nfirst_damage: {found: " << r.first_damage.found
      << ", time_s: " << r.first_damage.time << ", x_m: " << r.first_damage.x << ", y_m: " << r.first_damage.y
      << ", joints: " << r.first_damage.joints << ", central_third: " << r.first_damage.central << "}\nbroken_joints: " << r.broken_joints << "\nstop: \"" << r.stop_reason
      << "\"\n";
@@ -328,10 +375,15 @@ BrazilianResult run_brazilian(const BrazilianRun& run, const std::filesystem::pa
   }
   r.steps = sim.step_count();
   r.strength = indirect_tensile_strength(r.peak_force, run.spec.diameter, run.spec.thickness);
+  const double alpha = contact_half_angle(run.spec, r.peak_force, disc.reference_force);
+  r.contact_angle = 2.0 * alpha;
+  r.centre_factor = centre_stress_factor(run.spec.jaws, alpha);
+  r.corrected_strength = r.centre_factor * r.strength;
   r.broken_joints = locate_first_crack(sim.model().topo, sim.joint_state(), sim.time(), run.spec.diameter).joints;
   r.cpu_s = cpu_seconds() - cpu0;
   common::log_info("brazilian") << run.label << ": peak " << r.peak_force << " N, sigma_t " << r.strength
-                                << " Pa (T " << r.reference_strength << " Pa), " << r.steps << " steps, CPU "
+                                << " Pa, corrected " << r.corrected_strength << " Pa (T " << r.reference_strength << " Pa), first crack at ("
+                                << r.first_crack.x << ", " << r.first_crack.y << ") m " << failure_mode_name(r.first_crack.mode) << ", " << r.steps << " steps, CPU "
                                 << r.cpu_s << " s; stop: " << r.stop_reason;
   if (out) {
     out->write(sim);

@@ -101,6 +101,8 @@ std::vector<BrazilianRun> load_brazilian_study(const std::filesystem::path& file
       for (double seed : seeds) {
         BrazilianRun r = base;
         r.spec.mesh_size = h;
+        // A mesh study refines the contact zone by the same factor as the rest of the disc.
+        r.spec.contact_mesh_size = base.spec.contact_mesh_size * h / base.spec.mesh_size;
         r.granite.defect_intensity = di;
         r.granite.microstructure.seed = static_cast<uint64_t>(seed);
         if (!(v.has("microstructure") && v.map("microstructure").has("defect_seed")))
@@ -154,9 +156,13 @@ void write_summary(const std::filesystem::path& dir, const std::vector<Brazilian
   md.precision(4);
   csv << "label,microstructure,mesh_size_m,defect_intensity,seed,platen_speed_m_per_s,tets,joints,steps,cpu_s,"
          "peak_force_N,strength_Pa,strength_over_T,first_crack_x_m,first_crack_y_m,first_crack_central,"
-         "first_damage_x_m,first_damage_y_m,first_damage_central\n";
-  md << "| run | tets | steps | CPU s | P [N] | sigma_t [MPa] | sigma_t / T | first crack (x, y) [mm] | central third | "
-        "first damage (x, y) [mm] | central third |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+         "first_damage_x_m,first_damage_y_m,first_damage_central,jaws,contact_angle_deg,corrected_strength_Pa,"
+         "corrected_strength_over_T,first_crack_mode\n";
+  md << "sigma_t = 2P / (pi D t); corrected = k sigma_t, k the Hondros centre-stress factor of the loaded arc 2 alpha "
+        "at the peak (the value compared with T)\n\n"
+        "| run | tets | steps | CPU s | P [N] | sigma_t [MPa] | sigma_t / T | 2 alpha [deg] | k | corrected / T | "
+        "first crack (x, y) [mm] | mode | central third | first damage (x, y) [mm] | central third |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   std::vector<std::pair<std::string, std::vector<double>>> groups;
   for (size_t i = 0; i < runs.size(); ++i) {
     const BrazilianRun& r = runs[i];
@@ -166,10 +172,15 @@ void write_summary(const std::filesystem::path& dir, const std::vector<Brazilian
         << r.granite.microstructure.seed << ',' << r.spec.platen_speed << ',' << x.tets << ',' << x.joints << ','
         << x.steps << ',' << x.cpu_s << ',' << x.peak_force << ',' << x.strength << ','
         << x.strength / x.reference_strength << ',' << c.x << ',' << c.y << ',' << c.central << ','
-        << x.first_damage.x << ',' << x.first_damage.y << ',' << x.first_damage.central << '\n';
+        << x.first_damage.x << ',' << x.first_damage.y << ',' << x.first_damage.central << ','
+        << (r.spec.jaws == JawShape::Arc ? "arc" : "flat") << ',' << x.contact_angle * 180.0 / M_PI << ','
+        << x.corrected_strength << ',' << x.corrected_strength / x.reference_strength << ',' << failure_mode_name(c.mode)
+        << '\n';
     md << "| " << r.label << " | " << x.tets << " | " << x.steps << " | " << x.cpu_s << " | " << x.peak_force << " | "
-       << x.strength * 1e-6 << " | " << x.strength / x.reference_strength << " | " << (c.found ? "" : "none ")
-       << c.x * 1e3 << ", " << c.y * 1e3 << " | " << (c.central ? "yes" : "no") << " | " << x.first_damage.x * 1e3
+       << x.strength * 1e-6 << " | " << x.strength / x.reference_strength << " | "
+       << x.contact_angle * 180.0 / M_PI << " | " << x.centre_factor << " | "
+       << x.corrected_strength / x.reference_strength << " | " << (c.found ? "" : "none ") << c.x * 1e3 << ", "
+       << c.y * 1e3 << " | " << failure_mode_name(c.mode) << " | " << (c.central ? "yes" : "no") << " | " << x.first_damage.x * 1e3
        << ", " << x.first_damage.y * 1e3 << " | " << (x.first_damage.central ? "yes" : "no") << " |\n";
     const std::string g = group_of(r);
     auto it = std::find_if(groups.begin(), groups.end(), [&](const auto& p) { return p.first == g; });

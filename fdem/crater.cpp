@@ -76,6 +76,15 @@ Crater::Crater(Model& m, const FractureSettings& fs, const CraterSettings& cs,
   tet_mass_.resize(nt);
   for (int32_t t = 0; t < nt; ++t) tet_mass_[t] = m.laws[m.tet_material[t]].rho * m.geom.volume[t];
   if (fs_.aperture_threshold > 0.0) aperture_.assign(nj, 0.0);
+  if (fs_.removal.policy == RemovalPolicy::Mobile) {
+    face_area_ = surface_face_areas(w_.faces(), m.topo.x0);
+    opening_.assign(nj, 0.0);
+    if (fs_.removal.open_aperture < 0.0) {
+      double h = 0.0;
+      for (double e : m.geom.h) h += e / static_cast<double>(nt);
+      fs_.removal.open_aperture = 1e-4 * h;
+    }
+  }
  rebuild_active();
   if (contact) {
     double h = 0.0, young = 0.0;
@@ -186,7 +195,7 @@ void Crater::pressure_forces(const double* x, double t) {
   if (n == 0) return;
   const std::span<const double> xs(x, inc_.offset.size() * 3 - 3);
   face_quadrature_points(w_.faces(), active_, xs, std::span<double>(xq_.data(), 9 * n));
-  const double scale = water_.scale(t);
+  const double scale = water_.scale(t) * load_factor_;
   if (water_.field) {
     water_.field(xq_.data(), 3 * n, t, pq_.data());
     for (size_t i = 0; i < 3 * n; ++i) pq_[i] *= scale;
@@ -242,10 +251,17 @@ double Crater::apply_removal(Model& m, const CraterSolverArrays& a) {
   fr_.refresh(intact_, removed_);
   w_.wetted_tets(tet_wet_);
   fr_.summarize(m.geom.volume, node_fixed_, tet_wet_, a.x, topo.x0);
-  select_removals(fs_.removal, fr_, rows_);
+  const bool mobile = fs_.removal.policy == RemovalPolicy::Mobile;
+  if (mobile) {
+    joint_apertures(topo.joint_nodes, a.x, opening_);
+    fragment_free_fractions(fr_, w_.faces(), face_area_, intact_, removed_, w_.wetted(), opening_,
+                            fs_.removal.open_aperture, free_);
+  }
+  select_removals(fs_.removal, fr_, rows_, free_);
   if (rows_.empty()) {
-    // Only the free policy can select later without a new break (the fragment must move).
-    stale_ = fs_.removal.policy == RemovalPolicy::Free && fragment_sizes(fr_).detached > 0;
+    // Only free and mobile can select later without a new break (the fragment must move or
+    // its cracks open).
+    stale_ = (fs_.removal.policy == RemovalPolicy::Free || mobile) && fragment_sizes(fr_).detached > 0;
     return 0.0;
   }
   new_tets_.clear();
@@ -342,7 +358,7 @@ std::vector<std::string> split(const std::string& line) {
 }  // namespace
 
 void write_crater_outputs(const std::filesystem::path& dir, const CraterRecord& r,
-                          double removed_energy) {
+                          double removed_energy, double early_stop_time) {
   const auto keys = split(crater_csv_header()), vals = split(crater_csv_row(r));
   std::ostringstream os;
   os.precision(10);
@@ -351,7 +367,8 @@ void write_crater_outputs(const std::filesystem::path& dir, const CraterRecord& 
   os << "fragment_count: " << r.fragments.count << "\n"
      << "end_time_s: " << r.time << "\n"
      << "removed_energy_J: " << removed_energy << "\n"
-     << "largest_fragment_volume_m3: " << (r.fragments.volumes.empty() ? 0.0 : r.fragments.volumes[0]) << "\n";
+     << "largest_fragment_volume_m3: " << (r.fragments.volumes.empty() ? 0.0 : r.fragments.volumes[0]) << "\n"
+     << "early_stopped: " << (early_stop_time >= 0.0 ? 1 : 0) << "\n";
   common::write_file_atomic(dir / "crater.yaml", os.str());
   std::ostringstream p;
   p.precision(10);

@@ -72,6 +72,8 @@ public:
   // Every step: pressure forces of the active wetted faces into slots() at x [3N] [m],
   // load time t [s]. Allocation-free.
   void pressure_forces(const double* x, double t);
+  // Multiplies the water pressure [-] (the equilibrium phase ramps it from 0 to 1; 1 after).
+  void set_load_factor(double f) { load_factor_ = f; }
   // True on the steps where refresh() must run: the first step when contact is on (pre-cut
   // joints get their pairing and friction from the start), then every removal_interval steps.
   bool due(int64_t step) const {
@@ -146,8 +148,10 @@ private:
   std::vector<uint8_t> broken_, intact_, joint_off_, removed_, tet_wet_, node_fixed_;
   std::vector<int32_t> newly_broken_, new_tets_, rows_;
   std::vector<double> tet_mass_, aperture_;  // [T] [kg], [J] [m]
+  std::vector<double> face_area_, opening_, free_;  // policy mobile: [NF] [m2], [J] [m], [rows] [-]
   RemovedBooks books_;
   double removed_energy_ = 0.0;
+  double load_factor_ = 1.0;  // multiplies the water pressure [-]
   int32_t events_ = 0, n_broken_ = 0;
   bool stale_ = true;  // fragments need a refresh before the next removal pass
 };
@@ -162,8 +166,9 @@ CraterRecord joint_record(const std::vector<JointPointState>& js, const std::vec
 
 // Writes crater.yaml as a flat map metric -> number (keys with units: max_depth_m, width_m,
 // removed_volume_m3, removed_mass_kg, fragment_count, broken_joints, broken_tensile,
-// broken_shear, end_time_s, removed_energy_J, ...) and crater_profile.csv (s_m, depth_m).
+// broken_shear, end_time_s, removed_energy_J, ..., early_stopped (1 when fdem.time.early_stop
+// ended the run at early_stop_time [s], else 0)) and crater_profile.csv (s_m, depth_m).
 void write_crater_outputs(const std::filesystem::path& dir, const CraterRecord& r,
-                          double removed_energy);
+                          double removed_energy, double early_stop_time = -1.0);
 
 }  // namespace jetgroove::fdem

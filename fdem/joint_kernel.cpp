@@ -1,10 +1,11 @@
 // Joint force kernel (see joint_kernel.hpp). Hot loop: no allocation, no state write on the
-// intact path.
+// intact path, which runs kJointLanes joints at a time in structure-of-arrays form (SIMD).
 //
 // Work per joint on the intact path (kJointIntactBytes, kJointIntactFlops): reads 6 node ids
-// (24 B), h (8 B), prop (4 B), 3 point states (72 B) and 6 positions (144 B; shared with the
-// neighbouring joints and tets, so partly from cache: counted in full, an upper bound of the
-// traffic); writes the 9 face-B force components (72 B, plus 72 B of write-allocate read).
+// (24 B), h (8 B), prop (4 B), the damaged flag (1 B; the 72 B of point states only off the
+// intact path) and 6 positions (144 B; shared with the neighbouring joints and tets, so partly
+// from cache: counted in full, an upper bound of the traffic); writes the 9 face-B force
+// components (72 B contiguous in the compact layout, plus 72 B of write-allocate read).
 // Flops: frame 36 (mid-points, gaps, edges, cross product, norm), 18 for 1/h, the penalties
 // and the area weight; per point 18 (gap interpolation) + 5 (normal) + 6 (slip) + 8 (strength
 // check) + 9 (traction), then 3 x 9 x 2 for the shape-function scatter; 10 for the energy.
@@ -14,64 +15,195 @@ namespace jetgroove::fdem {
 
 namespace {
 
-// The intact elastic joint: every point intact (D = 0) and inside its strength surface, the
-// case of almost every joint at almost every step. Same arithmetic as joint_forces (so the
-// same forces), without the law's branches, without state writes (an intact elastic point's
-// state does not change) and without the face-A half. false, nothing written, otherwise.
-inline bool intact_joint(const double xl[18], const JointLawParams& q,
-                         const JointPointState* st, double* fb, double* energy) {
-  if (st[0].damage != 0.0 || st[1].damage != 0.0 || st[2].damage != 0.0) return false;
-  const JointFrame fr = joint_frame(xl);
-  double dn[kJointPoints], dt[kJointPoints][3], dt2[kJointPoints];
-  bool elastic = true;
-  for (int g = 0; g < kJointPoints; ++g) {
-    dn[g] = joint_point_gap(fr, g, dt[g]);
-    dt2[g] = dt[g][0] * dt[g][0] + dt[g][1] * dt[g][1] + dt[g][2] * dt[g][2];
-    const double sn = q.kn * dn[g];
-    const double fs = mohr_coulomb_strength(q, sn);
-    elastic = elastic & (sn <= q.t_str) & (q.kt * q.kt * dt2[g] <= fs * fs);
+constexpr int L = kJointLanes;
+
+// Inputs of one block of L joints, lane-major so every formula below is one SIMD loop.
+// A lane that does not take the intact path holds zeros and harmless law constants.
+struct JointBlock {
+  double x[18][L];  // positions of the 6 nodes [m]
+  double kn[L], kt[L], t_str[L], coh[L], tan_phi[L], fs_floor[L];  // JointLawParams
+  bool take[L];     // lane on the intact path (valid, on, every point at D = 0)
+};
+
+// Outputs of the intact path of one block.
+struct JointBlockOut {
+  double fb[9][L];  // forces on face B [N]
+  double psi[L];    // elastic energy [J]
+  double elastic[L];  // 1 if every point is inside its strength surface, else 0
+};
+
+bool all_intact(const JointPointState* st) {
+  return st[0].damage == 0.0 && st[1].damage == 0.0 && st[2].damage == 0.0;
+}
+
+void load_block(const JointKernelView& k, int32_t j0, JointBlock& b) {
+  for (int l = 0; l < L; ++l) {
+    const int32_t j = j0 + l;
+    bool take = j < k.n_joints && !(k.skip && k.skip[j]);
+    if (take) take = k.damaged ? k.damaged[j] == 0 : all_intact(k.state + kJointPoints * j);
+    b.take[l] = take;
+    if (!take) {
+      for (int i = 0; i < 18; ++i) b.x[i][l] = 0.0;
+      b.kn[l] = b.kt[l] = b.tan_phi[l] = b.fs_floor[l] = 0.0;
+      b.t_str[l] = b.coh[l] = 1.0;
+      continue;
+    }
+    const int32_t* n = k.joint_nodes + 6 * j;
+    for (int a = 0; a < 6; ++a)
+      for (int c = 0; c < 3; ++c) b.x[3 * a + c][l] = k.x[3 * n[a] + c];
+    const JointLawParams q = joint_law_params(k.props[k.prop[j]], k.h[j]);
+    b.kn[l] = q.kn;
+    b.kt[l] = q.kt;
+    b.t_str[l] = q.t_str;
+    b.coh[l] = q.cohesion;
+    b.tan_phi[l] = q.tan_phi;
+    b.fs_floor[l] = q.fs_floor;
   }
-  if (!elastic) return false;
-  const double wa = fr.area / kJointPoints;
-  double f[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
-  for (int g = 0; g < kJointPoints; ++g) {
-    const double sn = q.kn * dn[g];
-    for (int k = 0; k < 3; ++k) {
-      const double tb = -wa * (sn * fr.n[k] + q.kt * dt[g][k]);  // force on face B
-      for (int i = 0; i < 3; ++i) f[3 * i + k] += kJointPointBary[g][i] * tb;
+}
+
+// The intact elastic joint, L at a time: the formulas of joint_frame, joint_point_gap, the
+// fast path of joint_point_law and joint_forces in the same order (so the same forces up to
+// the compiler's multiply-add fusion), without the law's branches and the face-A half.
+void intact_block(const JointBlock& b, JointBlockOut& o) {
+  double n[3][L], wa[L], gap[3][3][L];
+  {
+    double m[3][3][L], e1[3][L], e2[3][L];
+    for (int i = 0; i < 3; ++i)
+      for (int c = 0; c < 3; ++c)
+        for (int l = 0; l < L; ++l) {
+          m[i][c][l] = 0.5 * (b.x[3 * i + c][l] + b.x[9 + 3 * i + c][l]);
+          gap[i][c][l] = b.x[9 + 3 * i + c][l] - b.x[3 * i + c][l];
+        }
+    for (int c = 0; c < 3; ++c)
+      for (int l = 0; l < L; ++l) {
+        e1[c][l] = m[1][c][l] - m[0][c][l];
+        e2[c][l] = m[2][c][l] - m[0][c][l];
+      }
+    double cr[3][L], a2[L];
+#pragma omp simd
+    for (int l = 0; l < L; ++l) {
+      cr[0][l] = e1[1][l] * e2[2][l] - e1[2][l] * e2[1][l];
+      cr[1][l] = e1[2][l] * e2[0][l] - e1[0][l] * e2[2][l];
+      cr[2][l] = e1[0][l] * e2[1][l] - e1[1][l] * e2[0][l];
+      a2[l] = cr[0][l] * cr[0][l] + cr[1][l] * cr[1][l] + cr[2][l] * cr[2][l];
+    }
+    // Its own loop: std::sqrt keeps errno semantics (a branch), which stops the SIMD loops.
+    for (int l = 0; l < L; ++l) a2[l] = std::sqrt(a2[l]);
+#pragma omp simd
+    for (int l = 0; l < L; ++l) {
+      // A collapsed face gives no normal, no NaN (the division is not conditional: SIMD).
+      const double inv = a2[l] > 0.0 ? 1.0 / (a2[l] > 0.0 ? a2[l] : 1.0) : 0.0;
+      n[0][l] = cr[0][l] * inv;
+      n[1][l] = cr[1][l] * inv;
+      n[2][l] = cr[2][l] * inv;
+      wa[l] = 0.5 * a2[l] / kJointPoints;
     }
   }
-  for (int i = 0; i < 9; ++i) fb[i] = f[i];
-  if (energy) {
-    double psi = 0.0;
-    for (int g = 0; g < kJointPoints; ++g) psi += 0.5 * (q.kn * dn[g] * dn[g] + q.kt * dt2[g]);
-    *energy = wa * psi;
+  for (int i = 0; i < 9; ++i)
+    for (int l = 0; l < L; ++l) o.fb[i][l] = 0.0;
+  for (int l = 0; l < L; ++l) {
+    o.psi[l] = 0.0;
+    o.elastic[l] = 1.0;
   }
-  return true;
+  for (int g = 0; g < kJointPoints; ++g) {
+    const double b0 = kJointPointBary[g][0], b1 = kJointPointBary[g][1], b2 = kJointPointBary[g][2];
+#pragma omp simd
+    for (int l = 0; l < L; ++l) {
+      const double d0 = b0 * gap[0][0][l] + b1 * gap[1][0][l] + b2 * gap[2][0][l];
+      const double d1 = b0 * gap[0][1][l] + b1 * gap[1][1][l] + b2 * gap[2][1][l];
+      const double d2 = b0 * gap[0][2][l] + b1 * gap[1][2][l] + b2 * gap[2][2][l];
+      const double n0 = n[0][l], n1 = n[1][l], n2 = n[2][l];
+      const double dn = d0 * n0 + d1 * n1 + d2 * n2;
+      const double t0 = d0 - dn * n0, t1 = d1 - dn * n1, t2 = d2 - dn * n2;
+      const double dt2 = t0 * t0 + t1 * t1 + t2 * t2;
+      const double sn = b.kn[l] * dn, kt = b.kt[l];
+      // mohr_coulomb_strength with std::min / std::max spelled out (values, not references).
+      const double tc = b.t_str[l] < sn ? b.t_str[l] : sn;
+      const double fc = b.coh[l] - tc * b.tan_phi[l];
+      const double fs = fc < b.fs_floor[l] ? b.fs_floor[l] : fc;
+      const bool ok = (sn <= b.t_str[l]) & (kt * kt * dt2 <= fs * fs);
+      o.elastic[l] = ok ? o.elastic[l] : 0.0;
+      o.psi[l] += 0.5 * (b.kn[l] * dn * dn + kt * dt2);
+      const double w = -wa[l];
+      const double tb0 = w * (sn * n0 + kt * t0), tb1 = w * (sn * n1 + kt * t1),
+                   tb2 = w * (sn * n2 + kt * t2);  // force on face B
+      o.fb[0][l] += b0 * tb0;
+      o.fb[1][l] += b0 * tb1;
+      o.fb[2][l] += b0 * tb2;
+      o.fb[3][l] += b1 * tb0;
+      o.fb[4][l] += b1 * tb1;
+      o.fb[5][l] += b1 * tb2;
+      o.fb[6][l] += b2 * tb0;
+      o.fb[7][l] += b2 * tb1;
+      o.fb[8][l] += b2 * tb2;
+    }
+  }
+  for (int l = 0; l < L; ++l) o.psi[l] *= wa[l];
+}
+
+// The positions of a later block are requested ahead: the gather through joint_nodes (face B
+// lies on a neighbour tet, anywhere along the tet order) defeats the hardware prefetcher, and
+// at 1e5 joints the misses, not the arithmetic, set the kernel's time.
+constexpr int kPrefetchBlocks = 4;
+
+inline void prefetch_positions(const JointKernelView& k, int32_t j0) {
+  if (j0 + L > k.n_joints) return;
+  const int32_t* n = k.joint_nodes + 6 * j0;
+  for (int i = 0; i < 6 * L; ++i) __builtin_prefetch(k.x + 3 * n[i]);
+}
+
+inline double* face_b_slots(const JointKernelView& k, int32_t j) {
+  return k.f_slot + (k.compact ? 9 * static_cast<int64_t>(j) : 18 * static_cast<int64_t>(j) + 9);
+}
+
+// Any joint off the intact path: the element function with the full law.
+void full_joint(const JointKernelView& k, int32_t j) {
+  const int32_t* n = k.joint_nodes + 6 * j;
+  double xl[18];
+  for (int a = 0; a < 6; ++a)
+    for (int c = 0; c < 3; ++c) xl[3 * a + c] = k.x[3 * n[a] + c];
+  JointPointState* st = k.state + kJointPoints * j;
+  double f[18];
+  JointEval ev{0.0, 0.0};
+  joint_forces(xl, k.h[j], k.props[k.prop[j]], st, f, &ev);
+  double* fb = face_b_slots(k, j);
+  for (int i = 0; i < 9; ++i) fb[i] = f[9 + i];
+  if (ev.dissipated != 0.0) k.dissipated[j] += ev.dissipated;
+  if (k.energy) k.energy[j] = ev.elastic_energy;
+  if (k.damaged && !all_intact(st)) k.damaged[j] = 1;
 }
 
 }  // namespace
 
 void joint_forces_all(const JointKernelView& k) {
+  const int32_t nb = (k.n_joints + L - 1) / L;
 #pragma omp parallel for schedule(static) if (k.n_joints >= k.parallel_min)
-  for (int32_t j = 0; j < k.n_joints; ++j) {
-    if (k.skip && k.skip[j]) continue;  // joint of a removed tet: slots zeroed at removal
-    const int32_t* n = k.joint_nodes + 6 * j;
-    double xl[18];
-    for (int a = 0; a < 6; ++a)
-      for (int c = 0; c < 3; ++c) xl[3 * a + c] = k.x[3 * n[a] + c];
-    const JointProps& p = k.props[k.prop[j]];
-    JointPointState* st = k.state + kJointPoints * j;
-    double* fb = k.f_slot + 18 * static_cast<int64_t>(j) + 9;
-    if (intact_joint(xl, joint_law_params(p, k.h[j]), st, fb, k.energy ? k.energy + j : nullptr))
-      continue;
-    double f[18];
-    JointEval ev{0.0, 0.0};
-    joint_forces(xl, k.h[j], p, st, f, &ev);
-    for (int i = 0; i < 9; ++i) fb[i] = f[9 + i];
-    if (ev.dissipated != 0.0) k.dissipated[j] += ev.dissipated;
-    if (k.energy) k.energy[j] = ev.elastic_energy;
+  for (int32_t blk = 0; blk < nb; ++blk) {
+    const int32_t j0 = blk * L;
+    prefetch_positions(k, j0 + kPrefetchBlocks * L);
+    JointBlock b;
+    JointBlockOut o;
+    load_block(k, j0, b);
+    intact_block(b, o);
+    for (int l = 0; l < L && j0 + l < k.n_joints; ++l) {
+      const int32_t j = j0 + l;
+      double* fb = face_b_slots(k, j);
+      if (k.skip && k.skip[j]) {  // joint of a removed tet, or handed over to contact
+        for (int i = 0; i < 9; ++i) fb[i] = 0.0;
+        continue;
+      }
+      if (!(b.take[l] && o.elastic[l] != 0.0)) {
+        full_joint(k, j);
+        continue;
+      }
+      for (int i = 0; i < 9; ++i) fb[i] = o.fb[i][l];
+      if (k.energy) k.energy[j] = o.psi[l];
+    }
   }
+}
+
+void mark_damaged_joints(const JointPointState* st, int32_t n_joints, uint8_t* damaged) {
+  for (int32_t j = 0; j < n_joints; ++j) damaged[j] = all_intact(st + kJointPoints * j) ? 0 : 1;
 }
 
 }  // namespace jetgroove::fdem

@@ -17,20 +17,36 @@ struct JointKernelView {
   JointPointState* state = nullptr;      // [kJointPoints J] in/out: damage history
   // [18J] out: forces ON the 6 nodes [N]. Only the face-B half (slots 6j+3 .. 6j+5) is
   // written: the face-A forces are exactly their negatives (each pair's forces are equal and
-  // opposite, bitwise), and the node kernel reads them so (joint_slot_force in node_kernel).
-  // The A half keeps whatever it held (zero from allocation); nothing reads it.
+  // opposite, bitwise), and the node kernel reads them so (gather_joint in node_kernel).
+  // Layout: compact = false: joint j's face B at f_slot[18j + 9 .. 18j + 18) (the slot
+  // layout of Topology; the rest is not read); compact = true: at f_slot[9j .. 9j + 9), so
+  // the kernel writes and the node kernel reads 72 contiguous bytes per joint (no half-used
+  // cache lines). Joints switched off (skip) get zeros in the layout of the call.
   double* f_slot = nullptr;
   double* dissipated = nullptr;          // [J] in/out: += fracture energy dissipated [J]
   double* energy = nullptr;              // [J] out if non-null: joint elastic energy now [J]
   int32_t parallel_min = 0;              // run serially below this many joints
   const uint8_t* skip = nullptr;         // [J] nonzero = off (a tet removed); null = none
+  // [J] in/out, optional: 1 once a point of the joint has softening progress D > 0 (set by
+  // the kernel when the law raises it), 0 = every point at D = 0. Replaces the read of the 72
+  // bytes of point states per joint on the intact path; must agree with `state` on entry
+  // (mark_damaged_joints). Null: the kernel reads the states.
+  uint8_t* damaged = nullptr;
+  bool compact = false;  // layout of f_slot (above)
 };
+
+// Joints are evaluated in fixed blocks of kJointLanes (SIMD lanes of the intact path); the
+// blocks, not the thread count, decide how a joint is computed, so results do not depend on it.
+constexpr int kJointLanes = 8;
 
 void joint_forces_all(const JointKernelView& k);
 
+// damaged[j] = 1 if a point of joint j has D > 0, else 0 (n_joints entries of st / 3).
+void mark_damaged_joints(const JointPointState* st, int32_t n_joints, uint8_t* damaged);
+
 // Work of the kernel per joint and call on the intact path, for the bench's roofline
 // (formulas in joint_kernel.cpp): bytes moved to and from memory, double-precision flops.
-constexpr double kJointIntactBytes = 6 * 4 + 8 + 4 + 3 * 24 + 2 * 9 * 8 + 6 * 3 * 8;  // [B]
+constexpr double kJointIntactBytes = 6 * 4 + 8 + 4 + 1 + 2 * 9 * 8 + 6 * 3 * 8;  // [B]
 constexpr double kJointIntactFlops = 36 + 18 + 3 * (9 * 2 + 5 + 6 + 8 + 9) + 3 * 9 * 2 + 10;
 
 }  // namespace jetgroove::fdem

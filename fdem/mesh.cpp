@@ -129,6 +129,18 @@ int add_cylinder_field(const BoxMeshSpec& s) {
   return f;
 }
 
+// Disc refined at the loaded ends (DiscMeshSpec): a MathEval field of the x-y distance d to
+// the nearer end, h_contact up to d = zone, then linear to h at d = 2 zone.
+void add_disc_contact_field(const DiscMeshSpec& s) {
+  require_positive(s.contact_zone, "disc contact_zone");
+  const std::string d = cat("Min(Sqrt(x^2+(y-", s.radius, ")^2),Sqrt(x^2+(y+", s.radius, ")^2))");
+  const std::string size = cat("Min(", s.h, ",", s.h_contact, "+(", s.h - s.h_contact, ")*Max(", d, "-",
+                               s.contact_zone, ",0)/", s.contact_zone, ")");
+  const int f = gmsh::model::mesh::field::add("MathEval");
+  gmsh::model::mesh::field::setString(f, "F", size);
+  gmsh::model::mesh::field::setAsBackgroundMesh(f);
+}
+
 }  // namespace
 
 TetMesh generate_box_mesh(const BoxMeshSpec& s) {
@@ -176,8 +188,12 @@ TetMesh generate_disc_mesh(const DiscMeshSpec& s) {
   gmsh::model::occ::addCylinder(0, 0, 0, 0, 0, s.thickness, s.radius);
   gmsh::model::occ::synchronize();
   set_mesh_options();
-  gmsh::option::setNumber("Mesh.MeshSizeMin", s.h);
-  gmsh::option::setNumber("Mesh.MeshSizeMax", s.h);
+  if (s.h_contact > 0.0 && s.h_contact < s.h) {
+    add_disc_contact_field(s);
+  } else {
+    gmsh::option::setNumber("Mesh.MeshSizeMin", s.h);
+    gmsh::option::setNumber("Mesh.MeshSizeMax", s.h);
+  }
   gmsh::model::mesh::generate(3);
   TetMesh m = extract_tets();
   common::log_info("fdem") << "gmsh disc mesh: " << m.node_count() << " nodes, "

@@ -50,10 +50,14 @@ struct BoxMeshSpec {
 };
 
 // Disc (Brazilian test): axis along z, centre at the origin, z from 0 to thickness.
+// Optional finer zone at the two ends of the loaded diameter (0, +-radius): size h_contact
+// within contact_zone of them in x-y, growing linearly to h over another contact_zone.
 struct DiscMeshSpec {
   double radius = 0.0;     // [m]
   double thickness = 0.0;  // [m]
   double h = 0.0;          // [m] target edge length
+  double h_contact = 0.0;     // [m] edge length at the loaded ends (0: uniform h)
+  double contact_zone = 0.0;  // [m] radius of the refined zone about each loaded end
 };
 
 TetMesh generate_box_mesh(const BoxMeshSpec& spec);

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "fdem/tet_kernel.hpp"
 #include "fdem/topology.hpp"
 
 namespace jetgroove::fdem {
@@ -19,6 +20,10 @@ struct NodeKernelView {
   const Incidence* face_inc = nullptr;
   const double* f_tet = nullptr;    // [12T] tet corner forces [N]
   const double* f_joint = nullptr;  // [18J] joint forces [N]; face-B half (JointKernelView)
+  bool joint_compact = false;       // f_joint in the compact layout (JointKernelView::compact)
+  // [joint_inc slots] optional, compact layout only: slot p's force offset in f_joint times 2,
+  // plus 1 for a face-A slot (make_joint_codes): saves decoding 6 j + c at every gather.
+  const int32_t* joint_code = nullptr;
   const double* f_face = nullptr;   // [9F] pressure forces on face nodes [N]
   const Incidence* wet_inc = nullptr;  // optional: wetted-surface slots (fracture chain)
   const double* f_wet = nullptr;    // [9 NF] water pressure forces on face nodes [N]
@@ -37,16 +42,33 @@ struct NodeKernelView {
   double* dw_ext = nullptr;         // [N] out if non-null: this step's increment of w_ext [J]
   double* dw_damp = nullptr;        // [N] out if non-null: this step's increment of w_damp [J]
   int32_t parallel_min = 0;         // run serially below this many nodes
+  const int32_t* list = nullptr;    // [n_nodes] node ids to update; null = 0 .. n_nodes-1
 };
 
 // Work uses the mid-step velocity (v_old + v_new) / 2, which makes the kinetic energy
 // telescope exactly in the audit.
 void node_update(const NodeKernelView& k, double dt);
 
+// Tet forces and node update fused, for tets whose 4 nodes have no other tet (every
+// fracturable tet): each of tets[0 .. n_tets) computes its corner forces (tet_corner_forces,
+// viscous work and energy booked as tet_forces does) and updates its 4 nodes with them, as
+// node_update would from its slots (the same sums in the same order, so the same result);
+// the forces do not go through tk.f_slot (written only when non-finite, for the guard).
+// k.n_nodes and k.list are not used. Saves per tet the 96 B of slot writes, their
+// write-allocate and read-back, and the second read of the corner positions.
+void tet_node_update(const TetKernelView& tk, const int32_t* tets, int32_t n_tets,
+                     const NodeKernelView& k, double dt);
+
+// NodeKernelView::joint_code for the topology's joint incidence.
+std::vector<int32_t> make_joint_codes(const Topology& t);
+
 // Work of one node_update over the topology's incidence lists without contact, for the
 // bench's roofline (formulas in node_kernel.cpp).
 double node_update_bytes(const Topology& t);  // [B]
 double node_update_flops(const Topology& t);  // [flop]
+// The same for tet_node_update over n_fused tets plus node_update over the other nodes.
+double tet_node_update_bytes(const Topology& t, int32_t n_fused);  // [B]
+double tet_node_update_flops(const Topology& t, int32_t n_fused);  // [flop]
 
 // Deterministic sums: fixed blocks independent of the thread count, blocks added in order.
 // scratch holds the block sums; it grows once and is reused (no allocation in steady state).

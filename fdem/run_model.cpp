@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <utility>
 
 #include "common/error.hpp"
 #include "common/files.hpp"
@@ -135,7 +136,7 @@ void write_final(const std::filesystem::path& out_dir, Simulation& sim, Frames& 
   }
   const CraterRecord last = c ? c->record(sim.model(), sim.x(), sim.joint_state(), sim.time())
                               : joint_record(sim.joint_state(), crater_joint_roles(sim.model()), sim.time());
-  write_crater_outputs(out_dir, last, c ? c->removed_energy() : 0.0);
+  write_crater_outputs(out_dir, last, c ? c->removed_energy() : 0.0, r.early_stop_time);
   r.outputs.push_back("crater.yaml");
   r.outputs.push_back("crater_profile.csv");
 }
@@ -177,7 +178,8 @@ public:
   void run() {
     const bool observe = (out_ && every_ > 0) || sim_.crater() || cp_.active();
     try {
-      sim_.run(s_.end_time, [this](const Simulation&) { after_step(); }, observe ? 1 : 0);
+      if (s_.early_stop.enabled) run_until_converged(observe);
+      else sim_.run(s_.end_time, [this](const Simulation&) { after_step(); }, observe ? 1 : 0);
     } catch (const common::NumericsError& e) {
       if (cp_.last().empty()) throw;
       throw common::NumericsError(cat(e.what(), "; last good state: ", cp_.last().string(), " (step ",
@@ -187,6 +189,7 @@ public:
   }
 
   void finish(RunResult& r) {
+    r.early_stop_time = early_stop_time_;
     if (out_) write_final(out_dir_, sim_, *out_, r);
     r.last_checkpoint = cp_.last();
     r.steps = sim_.step_count();
@@ -200,6 +203,36 @@ public:
   const Simulation& sim() const { return sim_; }
 
 private:
+  // Broken joints (the chain's count, else the last audit's) and removal events so far.
+  std::pair<int32_t, int32_t> progress() const {
+    if (const Crater* c = sim_.crater()) return {c->broken_joints(), c->removal_events()};
+    return {sim_.audits().empty() ? 0 : sim_.audits().back().broken_joints, 0};
+  }
+  // fdem.time.early_stop: the loading phase in chunks of window / 20 of simulated time (the
+  // same steps as one run() call); a new broken joint or removal restarts the quiet clock, and
+  // a quiet window ending after min_time ends the run. A resumed run restarts the clock.
+  void run_until_converged(bool observe) {
+    const EarlyStopSettings& es = s_.early_stop;
+    const double chunk = std::max(sim_.dt(), es.window / 20.0);
+    std::pair<int32_t, int32_t> last = progress();
+    double quiet_since = sim_.time();
+    while (sim_.time() < s_.end_time - 1e-12 * sim_.dt()) {
+      sim_.run(std::min(s_.end_time, sim_.time() + chunk), [this](const Simulation&) { after_step(); },
+               observe ? 1 : 0);
+      const std::pair<int32_t, int32_t> now = progress();
+      if (now != last) {
+        last = now;
+        quiet_since = sim_.time();
+      } else if (sim_.time() >= es.min_time && sim_.time() - quiet_since >= es.window) {
+        early_stop_time_ = sim_.time();
+        common::log_info("fdem") << "early stop at t = " << sim_.time() << " s (end_time " << s_.end_time
+                                 << " s): no new broken joint and no removed fragment for "
+                                 << sim_.time() - quiet_since << " s (window " << es.window << " s)";
+        return;
+      }
+    }
+  }
+
   void crater_row() {
     if (Crater* c = sim_.crater()) clog_.add(c->record(sim_.model(), sim_.x(), sim_.joint_state(), sim_.time()));
   }
@@ -225,6 +258,7 @@ private:
   std::unique_ptr<Frames> out_;
   CraterLog clog_;
   int64_t every_ = 0, crater_every_ = 0, equilibrium_steps_ = 0;
+  double early_stop_time_ = -1.0;  // [s]
   int32_t events_ = 0;
 };
 

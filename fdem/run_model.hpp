@@ -23,9 +23,11 @@ struct RunResult {
   double wall_s = 0.0;
   int64_t resumed_from_step = -1;      // step of the checkpoint resumed from (-1 = fresh run)
   std::filesystem::path last_checkpoint;  // newest checkpoint written (empty if none)
+  double early_stop_time = -1.0;       // [s] when fdem.time.early_stop ended the run (-1 = ran to end_time)
 };
 
-// Equilibrium phase (if enabled), loading phase to s.end_time, outputs in out_dir (skipped if
+// Equilibrium phase (if enabled), loading phase to s.end_time (or until s.early_stop finds no
+// new broken joint and no removal for its window), outputs in out_dir (skipped if
 // out_dir is empty): <prefix>.pvd + frames, <prefix>_joints.pvd, energy.csv. The simulation
 // is handed to `inspect` at the end (tests read the state there).
 // ck: checkpoints during the loading phase and the resume policy (docs/reliability.md); a

@@ -62,7 +62,11 @@ KeySpec time_schema() {
        KeySpec::number("audit_tolerance", "", "stop if |energy residual| exceeds this fraction of the energy scale").positive().def("0.02"),
        KeySpec::number("mass_damping", "1/s", "mass-proportional damping during loading").non_negative().def("0"),
        KeySpec::number("thermo_interval", "s", "wall time between thermo lines").positive().def("10"),
-       KeySpec::integer("finite_check_interval", "steps between non-finite checks of positions and velocities (0 = off; 1 names the kernel exactly)").min(0).def("1")});
+       KeySpec::integer("finite_check_interval", "steps between non-finite checks of positions and velocities (0 = off; 1 names the kernel exactly)").min(0).def("1"),
+       KeySpec::map("early_stop", "end the loading phase once the crater has converged (no new broken joint and no removed fragment for a window of simulated time)",
+                    {KeySpec::boolean("enabled", "switch the early stop on").def("false"),
+                     KeySpec::number("window", "s", "simulated time without a new broken joint or removed fragment").positive().def("5e-6"),
+                     KeySpec::number("min_time", "s", "never stop before this time (e.g. the end of the jet's rise)").non_negative().def("0")}).def("{}")});
 }
 
 // fdem.checkpoint (reliability helper): checkpoints of the loading phase.
@@ -297,6 +301,8 @@ FdemSettings parse_fdem_settings(const common::ConfigView& v) {
   s.solver.mass_damping = t.number("mass_damping");
   s.solver.thermo_interval = t.number("thermo_interval");
   s.solver.finite_check_interval = static_cast<int>(t.integer("finite_check_interval"));
+  const auto es = t.map("early_stop");
+  s.early_stop = {es.boolean("enabled"), es.number("window"), es.number("min_time")};
   const auto e = v.map("equilibrium");
   s.equilibrium = {e.boolean("enabled"), e.number("damping"), e.number("ke_tolerance"),
                    e.number("max_time"), e.number("min_time")};

@@ -90,12 +90,21 @@ struct OutputSettings {
   OutputSelection selection;
 };
 
+// fdem.time.early_stop (issue 9 point 5): the loading phase ends once neither a joint broke nor
+// a fragment was removed for `window` of simulated time (checked from min_time on).
+struct EarlyStopSettings {
+  bool enabled = false;
+  double window = 5e-6;   // [s] simulated time without a new broken joint or removal
+  double min_time = 0.0;  // [s] never stop before (e.g. the end of the jet's rise)
+};
+
 struct FdemSettings {
   MeshSettings mesh;
   MaterialSettings material;
   bool jointed = true;  // false: no joints anywhere (pure continuum)
   JointSettings joints;
   double end_time = 0.0;  // [s] simulated time of the loading phase
+  EarlyStopSettings early_stop;  // fdem.time.early_stop: end before end_time once converged
   SolverSettings solver;
   EquilibriumSettings equilibrium;
   LoadSettings loads;

@@ -40,6 +40,7 @@ Simulation::Simulation(Model model, SolverSettings settings)
   f_joint_.assign(18 * nj, 0.0);
   f_face_.assign(9 * static_cast<size_t>(m_.topo.face_count()), 0.0);
   jstate_.assign(kJointPoints * nj, kIntactJointPoint);
+  jdamaged_.assign(nj, 0);
   w_ext_.assign(nn, 0.0);
   w_damp_.assign(nn, 0.0);
   dw_ext_.assign(nn, 0.0);
@@ -48,7 +49,26 @@ Simulation::Simulation(Model model, SolverSettings settings)
   e_tet_.assign(nt, 0.0);
   diss_.assign(nj, 0.0);
   e_joint_.assign(nj, 0.0);
+  split_fused_tets();
+  joint_code_ = make_joint_codes(m_.topo);
   wall_start_ = last_thermo_ = omp_get_wtime();
+}
+
+void Simulation::split_fused_tets() {
+  const Topology& t = m_.topo;
+  std::vector<uint8_t> fused_node(t.n_nodes, 0);
+  for (int32_t e = 0; e < t.tet_count(); ++e) {
+    bool own = s_.fuse_tets_nodes;
+    for (int c = 0; c < 4; ++c) {
+      const int32_t n = t.tet_nodes[4 * e + c];
+      own = own && t.tet_inc.offset[n + 1] - t.tet_inc.offset[n] == 1;
+    }
+    (own ? fused_tets_ : other_tets_).push_back(e);
+    if (own)
+      for (int c = 0; c < 4; ++c) fused_node[t.tet_nodes[4 * e + c]] = 1;
+  }
+  for (int32_t n = 0; n < t.n_nodes; ++n)
+    if (!fused_node[n]) other_nodes_.push_back(n);
 }
 
 void Simulation::set_velocities(const std::vector<double>& v) {
@@ -85,6 +105,7 @@ void Simulation::precut_joints(const std::vector<int32_t>& joints) {
     for (int g = 0; g < kJointPoints; ++g)
       jstate_[kJointPoints * j + g] = {1.0, 0.0, JointStatus::Broken, FailureMode::None};
   }
+  jdamaged_step_ = -1;
 }
 
 void Simulation::refresh_crater() {
@@ -100,8 +121,7 @@ void Simulation::set_dt(double dt) {
   dt_.dt = dt;
 }
 
-void Simulation::compute_forces(bool energies) {
-  double t0 = omp_get_wtime();
+TetKernelView Simulation::tet_view(bool energies) {
   TetKernelView tk;
   tk.n_tets = m_.topo.tet_count();
   tk.tet_nodes = m_.topo.tet_nodes.data();
@@ -117,7 +137,20 @@ void Simulation::compute_forces(bool energies) {
   tk.energy = energies ? e_tet_.data() : nullptr;
   tk.parallel_min = s_.parallel_min;
   tk.skip = crater_ ? crater_->tet_skip() : nullptr;
-  tet_forces(tk, dt_.dt);
+  return tk;
+}
+
+// fused: the tets of fused_tets_ are left to update_nodes (tet_node_update); compact: the
+// joint force layout (compact_joints_).
+void Simulation::compute_forces(bool energies, bool fused, bool compact) {
+  compact_joints_ = compact;
+  double t0 = omp_get_wtime();
+  TetKernelView tk = tet_view(energies);
+  if (fused) {
+    tk.n_tets = static_cast<int32_t>(other_tets_.size());
+    tk.list = other_tets_.data();
+  }
+  if (tk.n_tets > 0) tet_forces(tk, dt_.dt);
   double t1 = omp_get_wtime();
   times_.tets += t1 - t0;
   if (m_.topo.joint_count() > 0) {
@@ -130,11 +163,15 @@ void Simulation::compute_forces(bool energies) {
     jk.x = x_.data();
     jk.state = jstate_.data();
     jk.f_slot = f_joint_.data();
+    jk.compact = compact;
     jk.dissipated = diss_.data();
     jk.energy = energies ? e_joint_.data() : nullptr;
     jk.parallel_min = s_.parallel_min;
     jk.skip = crater_ ? crater_->joint_skip() : nullptr;
+    if (jdamaged_step_ != step_) mark_damaged_joints(jstate_.data(), jk.n_joints, jdamaged_.data());
+    jk.damaged = jdamaged_.data();
     joint_forces_all(jk);
+    jdamaged_step_ = step_ + 1;  // the step this call belongs to ends with ++step_
   }
   double t2 = omp_get_wtime();
   times_.joints += t2 - t1;
@@ -146,7 +183,7 @@ void Simulation::compute_forces(bool energies) {
   times_.loads += omp_get_wtime() - t2;
 }
 
-void Simulation::update_nodes(bool audit_step) {
+void Simulation::update_nodes(bool audit_step, bool fused) {
   const double t0 = omp_get_wtime();
   NodeKernelView nk;
   nk.n_nodes = m_.topo.n_nodes;
@@ -155,6 +192,8 @@ void Simulation::update_nodes(bool audit_step) {
   nk.face_inc = &m_.topo.face_inc;
   nk.f_tet = f_tet_.data();
   nk.f_joint = m_.topo.joint_count() > 0 ? f_joint_.data() : nullptr;
+  nk.joint_compact = compact_joints_;
+  nk.joint_code = joint_code_.data();
   nk.f_face = f_face_.data();
   if (crater_) {
     nk.wet_inc = &crater_->incidence();
@@ -176,6 +215,18 @@ void Simulation::update_nodes(bool audit_step) {
   nk.dw_ext = audit_step ? dw_ext_.data() : nullptr;
   nk.dw_damp = audit_step ? dw_damp_.data() : nullptr;
   nk.parallel_min = 4 * s_.parallel_min;
+  if (fused) {
+    // Only this kernel's nodes and tets move: the others read no node of a fused tet.
+    tet_node_update(tet_view(audit_step), fused_tets_.data(),
+                    static_cast<int32_t>(fused_tets_.size()), nk, dt_.dt);
+    const double t1 = omp_get_wtime();
+    times_.tets_nodes += t1 - t0;
+    nk.n_nodes = static_cast<int32_t>(other_nodes_.size());
+    nk.list = other_nodes_.data();
+    if (nk.n_nodes > 0) node_update(nk, dt_.dt);
+    times_.nodes += omp_get_wtime() - t1;
+    return;
+  }
   node_update(nk, dt_.dt);
   times_.nodes += omp_get_wtime() - t0;
 }
@@ -183,11 +234,14 @@ void Simulation::update_nodes(bool audit_step) {
 void Simulation::step() {
   const bool audit_step = s_.audit_interval > 0 && (step_ + 1) % s_.audit_interval == 0;
   const bool refresh = crater_ && crater_->due(step_);
-  compute_forces(audit_step || refresh);  // a removal books the current stored energies
+  // A refresh needs every tet's forces and energies before it edits the state, so its
+  // steps run the tet kernel on its own; other steps fuse tets and nodes where they can.
+  const bool fused = !refresh && !fused_tets_.empty();
+  compute_forces(audit_step || refresh, fused, !refresh);  // a removal books the stored energies
   if (refresh) refresh_crater();
   double ke_minus = 0.0;
   if (audit_step) ke_minus = kinetic_energy(m_.mass.data(), v_.data(), m_.topo.n_nodes, scratch_);
-  update_nodes(audit_step);
+  update_nodes(audit_step, fused);
   if (crater_ && crater_->contact()) crater_->book_contact_work(v_, dt_.dt);
   ++step_;
   if (!frozen_time_) t_ += dt_.dt;
@@ -308,7 +362,8 @@ void Simulation::throw_nonfinite() const {
     int per;
   };
   std::vector<Where> w = {{"tets", "tet", f_tet_.data(), f_tet_.size(), 12},
-                          {"joints", "joint", f_joint_.data(), f_joint_.size(), 18},
+                          {"joints", "joint", f_joint_.data(), compact_joints_ ? f_joint_.size() / 2 : f_joint_.size(),
+                           compact_joints_ ? 9 : 18},
                           {"loads", "boundary face", f_face_.data(), f_face_.size(), 9}};
   if (crater_) {
     w.push_back({"loads", "wetted face (water on the crater)", crater_->slots(), 9 * crater_->wetted().faces().tet.size(), 9});
@@ -334,7 +389,11 @@ EnergyAudit Simulation::audit_now() {
   // (pure function of x, v) but the joint history must not change, so save and restore it.
   std::vector<JointPointState> saved = jstate_;
   std::vector<double> saved_diss = diss_, saved_visc = visc_;
-  compute_forces(true);
+  std::vector<uint8_t> saved_damaged = jdamaged_;
+  const int64_t saved_damaged_step = jdamaged_step_;
+  compute_forces(true, false, compact_joints_);
+  jdamaged_ = std::move(saved_damaged);
+  jdamaged_step_ = saved_damaged_step;
   jstate_ = std::move(saved);
   diss_ = std::move(saved_diss);
   visc_ = std::move(saved_visc);
@@ -366,24 +425,45 @@ int64_t Simulation::equilibrate(const EquilibriumSettings& eq) {
   frozen_time_ = true;
   const double saved = mass_damping_;
   mass_damping_ = eq.damping > 0.0 ? eq.damping : default_equilibrium_damping();
-  common::log_info("fdem") << "equilibrium phase: mass damping " << mass_damping_
-                           << " 1/s, stop at KE < " << eq.ke_tolerance << " x stored energy";
+  // Quasi-static application: the loads (confinement, Pb, gravity) rise from 0 with a
+  // half-cosine over 4 L / c (one period of the fundamental column mode, L / c = pi / c_auto).
+  // A sudden step excites every mode, and the local ones, which mass damping hardly damps,
+  // overshoot and broke weak joints of a hydrostatically loaded block (docs/fdem.md).
+  const double ramp = 4.0 * M_PI / default_equilibrium_damping();
+  std::vector<double> s0(m_.loads.size());
+  std::vector<TimeFunction> scales(m_.loads.size());
+  for (size_t i = 0; i < m_.loads.size(); ++i) {
+    s0[i] = m_.loads[i].scale(kEquilibriumClock);
+    scales[i] = m_.loads[i].scale;
+    m_.loads[i].scale = TimeFunction{{0.0}, {0.0}};
+  }
+  const double g0[3] = {m_.gravity[0], m_.gravity[1], m_.gravity[2]};
+  const auto apply = [&](double r) {
+    for (size_t i = 0; i < s0.size(); ++i) m_.loads[i].scale.f[0] = r * s0[i];
+    for (int d = 0; d < 3; ++d) m_.gravity[d] = r * g0[d];
+    if (crater_) crater_->set_load_factor(r);
+  };
+  common::log_info("fdem") << "equilibrium phase: loads ramped over " << ramp << " s, mass damping "
+                           << mass_damping_ << " 1/s, stop at KE < " << eq.ke_tolerance << " x stored energy";
   const int64_t start = step_;
   double tau = 0.0;
   const int check = std::max(1, s_.audit_interval);
   while (true) {
+    apply(tau < ramp ? 0.5 * (1.0 - std::cos(M_PI * tau / ramp)) : 1.0);
     step();
     tau += dt_.dt;
     if (step_ % check != 0 || audits_.empty()) continue;
     const double ke = kinetic_energy(m_.mass.data(), v_.data(), m_.topo.n_nodes, scratch_);
     const EnergyAudit& a = audits_.back();
     const double stored = a.elastic + a.joint_elastic;
-    if (tau >= eq.min_time && ke <= eq.ke_tolerance * stored) break;
+    if (tau >= std::max(eq.min_time, ramp) && ke <= eq.ke_tolerance * stored) break;
     if (!(eq.max_time > 0.0) || tau > eq.max_time)
       throw common::NumericsError(cat("fdem: equilibrium not reached after ", tau,
                                       " s of damped time (KE ", ke, " J, stored ", stored,
                                       " J); raise fdem.equilibrium.max_time or the damping"));
   }
+  apply(1.0);
+  for (size_t i = 0; i < s0.size(); ++i) m_.loads[i].scale = std::move(scales[i]);
   std::fill(v_.begin(), v_.end(), 0.0);
   mass_damping_ = saved;
   frozen_time_ = false;
@@ -424,11 +504,11 @@ std::string Simulation::thermo_line() const {
 
 std::string Simulation::timing_table() const {
   const double total = times_.tets + times_.joints + times_.loads + times_.nodes +
-                       times_.audit + times_.output + times_.fracture;
+                       times_.tets_nodes + times_.audit + times_.output + times_.fracture;
   const std::pair<const char*, double> rows[] = {
       {"tets", times_.tets},   {"joints", times_.joints}, {"loads", times_.loads},
-      {"nodes", times_.nodes}, {"audit", times_.audit},   {"output", times_.output},
-      {"fracture", times_.fracture}};
+      {"nodes", times_.nodes}, {"tets+nodes", times_.tets_nodes}, {"audit", times_.audit},
+      {"output", times_.output}, {"fracture", times_.fracture}};
   std::string out = "kernel      wall [s]   share   per step [us]\n";
   char buf[128];
   for (const auto& r : rows) {

@@ -35,6 +35,9 @@ struct SolverSettings {
   // that produced the first non-finite value exactly, a longer interval names the first kernel
   // with a non-finite output at the step of detection (the value may have spread).
   int finite_check_interval = 1;
+  // Fused tet + node kernel for tets whose nodes are theirs alone (tet_node_update): the same
+  // result, less memory traffic. Off: separate tet and node kernels (the bench's A/B).
+  bool fuse_tets_nodes = true;
 };
 
 // The non-finite guard found a NaN or Inf (message: step, kernel, index).
@@ -76,6 +79,7 @@ struct EnergyAudit {
 // Wall time per kernel [s].
 struct KernelTimes {
   double tets = 0, joints = 0, loads = 0, nodes = 0, audit = 0, output = 0, fracture = 0;
+  double tets_nodes = 0;  // the fused tet + node kernel (tet_node_update)
 };
 
 class Simulation {
@@ -116,6 +120,8 @@ public:
   const std::vector<JointPointState>& joint_state() const { return jstate_; }
   const std::vector<EnergyAudit>& audits() const { return audits_; }
   const KernelTimes& kernel_times() const { return times_; }
+  // Tets whose forces and nodes go through the fused kernel (tet_node_update) [-].
+  int32_t fused_tet_count() const { return static_cast<int32_t>(fused_tets_.size()); }
   std::string timing_table() const;
   std::string thermo_line() const;
   // Cauchy stress per tet, xx yy zz xy yz xz [Pa] (6T).
@@ -137,9 +143,11 @@ public:
   void add_output_time(double seconds) { times_.output += seconds; }
 
 private:
-  void compute_forces(bool energies);
+  void compute_forces(bool energies, bool fused, bool compact);
   void refresh_crater();
-  void update_nodes(bool audit_step);
+  void update_nodes(bool audit_step, bool fused);
+  TetKernelView tet_view(bool energies);
+  void split_fused_tets();
   EnergyAudit make_audit(double ke_minus);
   void check_audit(const EnergyAudit& a) const;
   void count_joints(EnergyAudit& a) const;
@@ -158,6 +166,17 @@ private:
   std::vector<double> x_, v_;                      // [3N]
   std::vector<double> f_tet_, f_joint_, f_face_;   // [12T], [18J], [9F]
   std::vector<JointPointState> jstate_;            // [3J]
+  // [J] 1 = a point of the joint has D > 0 (JointKernelView::damaged), valid while step_ ==
+  // jdamaged_step_; rebuilt from jstate_ otherwise (first step, checkpoint load, pre-cuts).
+  std::vector<uint8_t> jdamaged_;
+  int64_t jdamaged_step_ = -1;
+  // Tets whose 4 nodes have no other tet go through the fused tet + node kernel (steps without
+  // a crater refresh); the other tets and nodes through tet_forces and node_update.
+  std::vector<int32_t> fused_tets_, other_tets_, other_nodes_;
+  // Layout of the joint forces in f_joint_ this step (JointKernelView::compact): compact
+  // except on crater refresh steps, whose removals zero slots in the Topology layout.
+  bool compact_joints_ = false;
+  std::vector<int32_t> joint_code_;  // NodeKernelView::joint_code [joint_inc slots]
   // energy books
   std::vector<double> w_ext_, w_damp_, dw_ext_, dw_damp_;  // [N]
   std::vector<double> visc_, e_tet_;               // [T]

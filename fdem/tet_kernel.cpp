@@ -150,26 +150,30 @@ TetGeometry make_tet_geometry(const Topology& topo) {
   return g;
 }
 
+void tet_corner_forces(const TetKernelView& k, int32_t t, double dt, double f[12]) {
+  const int32_t* n = k.tet_nodes + 4 * t;
+  const double* dmi = k.dm_inv + 9 * t;
+  const TetLaw& law = k.laws[k.material[t]];
+  double F[9], E[9], S[9], P[9];
+  tet_deformation_gradient(k.x, n, dmi, F);
+  svk_stress(F, law, E, S);
+  matmul(F, S, P);
+  store_piola(P, dmi, k.volume[t], f);
+  if (k.eta) k.visc_work[t] += viscous_forces(k, t, F, f) * dt;
+  if (k.energy) {
+    const double tr = E[0] + E[4] + E[8];
+    double ee = 0.0;
+    for (int i = 0; i < 9; ++i) ee += E[i] * E[i];
+    k.energy[t] = k.volume[t] * (0.5 * law.lambda * tr * tr + law.mu * ee);
+  }
+}
+
 void tet_forces(const TetKernelView& k, double dt) {
 #pragma omp parallel for schedule(static) if (k.n_tets >= k.parallel_min)
-  for (int32_t t = 0; t < k.n_tets; ++t) {
+  for (int32_t i = 0; i < k.n_tets; ++i) {
+    const int32_t t = k.list ? k.list[i] : i;
     if (k.skip && k.skip[t]) continue;  // removed tet: slots were zeroed at removal
-    const int32_t* n = k.tet_nodes + 4 * t;
-    const double* dmi = k.dm_inv + 9 * t;
-    const TetLaw& law = k.laws[k.material[t]];
-    double F[9], E[9], S[9], P[9];
-    tet_deformation_gradient(k.x, n, dmi, F);
-    svk_stress(F, law, E, S);
-    matmul(F, S, P);
-    double* f = k.f_slot + 12 * t;
-    store_piola(P, dmi, k.volume[t], f);
-    if (k.eta) k.visc_work[t] += viscous_forces(k, t, F, f) * dt;
-    if (k.energy) {
-      const double tr = E[0] + E[4] + E[8];
-      double ee = 0.0;
-      for (int i = 0; i < 9; ++i) ee += E[i] * E[i];
-      k.energy[t] = k.volume[t] * (0.5 * law.lambda * tr * tr + law.mu * ee);
-    }
+    tet_corner_forces(k, t, dt, k.f_slot + 12 * static_cast<int64_t>(t));
   }
 }
 

@@ -44,6 +44,7 @@ struct TetKernelView {
   double* energy = nullptr;            // [T] out if non-null: strain energy now [J]
   int32_t parallel_min = 0;            // run serially below this many tets (OpenMP overhead)
   const uint8_t* skip = nullptr;       // [T] nonzero = removed: nothing written; null = none
+  const int32_t* list = nullptr;       // [n_tets] tet ids to evaluate; null = 0 .. n_tets-1
 };
 
 // Work per tet and call of tet_forces without damping, for the bench's roofline: reads 4
@@ -55,6 +56,10 @@ constexpr double kTetFlops = 54 + 63 + 17 + 45 + 66;                 // [flop]
 
 // Writes every tet's corner forces (elastic + viscous) into f_slot; OpenMP over tets.
 void tet_forces(const TetKernelView& k, double dt);
+
+// Corner forces of tet t (elastic + viscous) into f[12] [N], its viscous work booked and its
+// strain energy written (if k.energy): what tet_forces does per tet, for fused kernels.
+void tet_corner_forces(const TetKernelView& k, int32_t t, double dt, double f[12]);
 
 // Cauchy stress per tet, symmetric, stored xx yy zz xy yz xz [Pa], tension positive.
 void tet_cauchy_stress(const TetKernelView& k, double* stress6);

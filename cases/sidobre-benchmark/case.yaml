@@ -53,6 +53,9 @@ fdem:
     jet_target: {location: feldspar_center}
   time:
     end_time: 60 us
+    # Ends earlier once no joint broke and no fragment left for 5 us after the rise (issue 9,
+    # point 5). Not triggered by 30 us in this case (joints still break, ~2 per us).
+    early_stop: {enabled: true, window: 5 us, min_time: 20 us}
   equilibrium:
     max_time: 100 us
   loads:
@@ -61,6 +64,10 @@ fdem:
     confinement: [20 MPa, 20 MPa, 20 MPa]   # hydrostatic, sigma_b = sigma_c
     jet: true
   fracture:
-    removal_policy: exposed   # only fragments free to leave (PHYSICS.md section 3)
+    # Only fragments no longer held in their pit (half their boundary wetted surface, void or
+    # open crack); `exposed` removed the whole fracturable zone as one embedded fragment.
+    removal_policy: mobile
+  contact: {enabled: true}    # Coulomb friction on broken compressed joints (docs/fdem.md)
   output:
     vtu_interval: 10 us
+    crater_interval: 1 us

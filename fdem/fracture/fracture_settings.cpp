@@ -23,6 +23,8 @@ common::KeySpec fracture_schema() {
        KeySpec::integer("removal_interval", "steps between fragment refreshes").min(1).def("100"),
        KeySpec::number_list("crater_region", "m", "box [xmin, ymin, zmin, xmax, ymax, zmax] (policy free)").length(6).optional(),
        KeySpec::number("max_displacement", "m", "policy free: remove fragments displaced more than this").positive().optional(),
+       KeySpec::number("min_free_fraction", "", "policy mobile: remove a detached wetted fragment once this share of its boundary area is wetted surface, void or open crack").positive().def("0.5"),
+       KeySpec::number("open_aperture", "m", "policy mobile: a broken joint opened more than this no longer holds its fragment (absent: 1e-4 x the mean tet size)").non_negative().optional(),
        KeySpec::integer("profile_bins", "bins of the crater depth profile along the path").min(1).def("40")});
 }
 
@@ -38,6 +40,9 @@ FractureSettings parse_fracture_settings(const common::ConfigView& v) {
   s.removal_interval = static_cast<int>(v.integer("removal_interval"));
   s.profile_bins = static_cast<int>(v.integer("profile_bins"));
   if (v.has("max_displacement")) s.removal.max_displacement = v.number("max_displacement");
+  s.removal.min_free_fraction = v.number("min_free_fraction");
+  if (v.has("open_aperture")) s.removal.open_aperture = v.number("open_aperture");
+  if (s.removal.min_free_fraction > 1.0) v.fail("min_free_fraction", "expected a share in (0, 1]");
   if (v.has("crater_region")) {
     const std::vector<double>& b = v.numbers("crater_region");
     for (int k = 0; k < 3; ++k) {

@@ -8,6 +8,12 @@
 
 namespace jetgroove::fdem {
 
+// Shape of the two cushioned jaws. Flat: flat platens, the cushion pressure is parabolic over a
+// contact that widens with the load. Arc: curved jaws of the disc's own radius over a fixed arc
+// 2 alpha (sin alpha = contact_width / D), so the cushion presses almost uniformly over that arc
+// (q ~ cos phi): the distributed load of Hondros (1959), which keeps the contact stresses low.
+enum class JawShape { Flat, Arc };
+
 // Disc: axis along z, centre at the origin, z from 0 to thickness; platens press along y.
 struct BrazilianSpec {
   double diameter = 0.0;      // D [m] (10 mm in the calibration ladder)
@@ -22,6 +28,8 @@ struct BrazilianSpec {
   double max_displacement = 0.0;  // [m] stop at this platen displacement in any case
   double safety_factor = 1.0;     // time-step safety factor [-]
   double joint_free_cap = 0.0;    // [m] height of the joint-free (continuum) caps under the platens
+  JawShape jaws = JawShape::Flat;
+  double contact_mesh_size = 0.0;  // [m] tet size within contact_width of the loaded ends (0: mesh_size)
 };
 
 // Declaration of the `brazilian:` block's test keys (the case file, fdem/brazilian.hpp, adds the
@@ -44,6 +52,20 @@ double platen_velocity(const BrazilianSpec& s, double t);  // [m/s], the time de
 
 // Indirect tensile strength sigma_t = 2 P / (pi D t) [Pa] for the peak force P [N].
 double indirect_tensile_strength(double peak_force, double diameter, double thickness);
+
+// Half-angle alpha [rad] of the loaded arc at the force P [N]: Arc jaws asin(w / D) whatever
+// the force; Flat platens asin(2 b / D) with the cushion's half-width b = (w / 2) (P / P_ref)^(1/3)
+// (b^3 grows with P, cushion_stiffness), P_ref = pi D t T / 2 the force the cushion was made for.
+double contact_half_angle(const BrazilianSpec& s, double force, double reference_force);
+
+// Horizontal stress at the disc centre over 2 P / (pi D t) [-] for a radial pressure q(phi)
+// over |phi| < alpha (phi from the loaded diameter), by superposing diametral point-load pairs
+// (each gives 2 dF / (pi D t) (cos^2 phi - 3 sin^2 phi) at the centre):
+// k = int q (1 - 4 sin^2 phi) / int q cos phi. Arc: q ~ cos phi (a conforming jaw moved by u
+// overlaps the rim by u cos phi), within 1e-3 of Hondros' uniform load, k = (sin 2a - a) / sin a,
+// for 2a <= 30 degrees; Flat: q ~ cos phi - cos a (a flat pressed into the cushion). k -> 1 as
+// a -> 0; the corrected strength is k 2 P / (pi D t).
+double centre_stress_factor(JawShape shape, double alpha);
 
 // True if the point (x, y) [m] (disc centre at 0) lies in the central third of the loaded
 // diameter: |y| <= D / 6 and |x| <= D / 6 (where the Brazilian test must start to crack).

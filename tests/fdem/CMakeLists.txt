@@ -6,6 +6,8 @@ foreach(name mesh tet_kernel simulation model_builder jet_block stage step_alloc
 endforeach()
 # The fracture-to-crater chain in the solver (issue 6): labels fdem and fracture.
 jetgroove_add_test(NAME fdem_crater_test SOURCES crater_test.cpp LIBS fdem LABELS fdem fracture)
+# Issue 11: quasi-static equilibrium phase and the mobile removal policy.
+jetgroove_add_test(NAME fdem_crater_mobility_test SOURCES crater_mobility_test.cpp LIBS fdem LABELS fdem fracture)
 # Acceptance 6 (Macro block under the committed benchmark table): reads the golden table.
 jetgroove_add_test(NAME fdem_crater_block_test SOURCES crater_block_test.cpp LIBS fdem LABELS fdem fracture)
 target_compile_definitions(fdem_crater_block_test PRIVATE JETGROOVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

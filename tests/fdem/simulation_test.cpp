@@ -210,5 +210,32 @@ TEST(Simulation, BitwiseIdenticalForOneAndTwoThreads) {
   EXPECT_EQ(std::memcmp(r[0].data(), r[1].data(), r[0].size() * sizeof(double)), 0);
 }
 
+// The fused tet + node kernel (tet_node_update) against the separate tet and node kernels:
+// the same sums in the same order, so bitwise the same state, damage and audits, on a run
+// that cracks (softening and fallback joints) with viscous damping on (the cracking bar).
+TEST(Simulation, FusedTetNodeKernelBitwiseEqualsSeparateKernels) {
+  std::vector<double> x[2], v[2], d[2], r[2];
+  for (int k = 0; k < 2; ++k) {
+    SolverSettings ss;
+    ss.audit_interval = 20;
+    ss.audit_tolerance = 1.0;
+    ss.fuse_tets_nodes = k == 0;
+    Simulation sim(cracking_bar(0.05), ss);
+    EXPECT_EQ(sim.fused_tet_count() > 0, k == 0);
+    sim.run(2e-4);
+    EXPECT_GT(sim.audits().back().softening_joints + sim.audits().back().broken_joints, 0);
+    x[k] = sim.x();
+    v[k] = sim.v();
+    d[k] = sim.joint_damage();
+    for (const auto& a : sim.audits()) r[k].push_back(a.residual);
+  }
+  ASSERT_EQ(x[0].size(), x[1].size());
+  EXPECT_EQ(std::memcmp(x[0].data(), x[1].data(), x[0].size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(v[0].data(), v[1].data(), v[0].size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(d[0].data(), d[1].data(), d[0].size() * sizeof(double)), 0);
+  ASSERT_EQ(r[0].size(), r[1].size());
+  EXPECT_EQ(std::memcmp(r[0].data(), r[1].data(), r[0].size() * sizeof(double)), 0);
+}
+
 }  // namespace
 }  // namespace jetgroove::fdem

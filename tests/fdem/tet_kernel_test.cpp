@@ -205,5 +205,42 @@ TEST(JointKernel, IntactPathAndFallbackEqualTheElementFunction) {
   }
 }
 
+// The two force layouts of the joint kernel (JointKernelView::compact) hold the same face-B
+// forces bitwise, and the damaged flags the kernel maintains agree with the point states
+// (mark_damaged_joints) after the law has raised D on some joints (amplitude as above).
+TEST(JointKernel, CompactLayoutAndDamagedFlagsAgreeWithTheStates) {
+  Fixture fx(true);
+  const double A[9] = {1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0}, b[3] = {0, 0, 0};
+  fx.map(A, b);
+  for (size_t i = 0; i < fx.x.size(); ++i) fx.x[i] += 3e-6 * std::sin(1.7 * double(i) + 0.3);
+  const int32_t nj = fx.m.topo.joint_count();
+  std::vector<double> f[2], diss[2];
+  std::vector<JointPointState> st[2];
+  std::vector<uint8_t> damaged[2];
+  for (int k = 0; k < 2; ++k) {
+    f[k].assign(18 * size_t(nj), 0.0);
+    diss[k].assign(nj, 0.0);
+    st[k].assign(kJointPoints * size_t(nj), kIntactJointPoint);
+    damaged[k].assign(nj, 0);
+    JointKernelView jk{nj, fx.m.topo.joint_nodes.data(), fx.m.joint_h.data(),
+                       fx.m.joint_prop.data(), fx.m.joint_props.data(), fx.x.data(), st[k].data(),
+                       f[k].data(), diss[k].data()};
+    jk.damaged = damaged[k].data();
+    jk.compact = k == 1;
+    joint_forces_all(jk);
+  }
+  std::vector<uint8_t> expected(nj, 0);
+  mark_damaged_joints(st[0].data(), nj, expected.data());
+  int n_damaged = 0;
+  for (int32_t j = 0; j < nj; ++j) {
+    for (int i = 0; i < 9; ++i) ASSERT_EQ(f[0][18 * j + 9 + i], f[1][9 * j + i]) << "joint " << j;
+    ASSERT_EQ(damaged[0][j], expected[j]) << "joint " << j;
+    ASSERT_EQ(damaged[1][j], expected[j]) << "joint " << j;
+    n_damaged += expected[j];
+  }
+  EXPECT_GT(n_damaged, 0) << "the perturbation must raise D on some joints";
+  EXPECT_LT(n_damaged, nj) << "and leave some intact";
+}
+
 }  // namespace
 }  // namespace jetgroove::fdem

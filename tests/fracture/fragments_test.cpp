@@ -101,12 +101,12 @@ TEST(RemovalPolicy, RegistryAndSelection) {
   EXPECT_TRUE(labels_removed(pc, s).empty());
   s.region_max[2] = 0.1;  // tet 5's centroid (z = 0.5) now outside the region
   EXPECT_EQ(labels_removed(pc, s), (std::vector<int32_t>{5}));
-  EXPECT_EQ(removal_policies().size(), 3u);
+  EXPECT_EQ(removal_policies().size(), 4u);
   try {
     removal_policy("exposd");
     FAIL() << "unknown name accepted";
   } catch (const common::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("isolated, exposed, free"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("isolated, exposed, free, mobile"), std::string::npos);
   }
 }
 

@@ -40,6 +40,62 @@ TEST(BrazilianDisc, PlatenForceOfOneFlatFace) {
   EXPECT_EQ(platen_force(t, t.x0.data(), {0}, 1e12, 1.01e-3, 1), 0.0);  // no contact
 }
 
+TEST(BrazilianDisc, ArcJawOverlapsTheRimByUCosPhiWithinItsChord) {
+  // A conforming jaw (radius R = 5 mm, chord 2.6 mm) moved by u: the rim point at angle phi
+  // overlaps it by sqrt(R^2 + 2 R u cos(phi) + u^2) - R ~ u cos(phi); nothing outside the chord
+  // or on the other side of the disc.
+  const double r = 0.005, u = 1e-5;
+  const Jaw top{JawShape::Arc, 1, r, 0.0013, 1e12}, bottom{JawShape::Arc, -1, r, 0.0013, 1e12};
+  EXPECT_NEAR(top.penetration(0.0, r, u), u, 1e-18);
+  EXPECT_NEAR(bottom.penetration(0.0, -r, u), u, 1e-18);
+  const double phi = 0.2;
+  EXPECT_NEAR(top.penetration(r * std::sin(phi), r * std::cos(phi), u), u * std::cos(phi), 1e-3 * u);
+  EXPECT_EQ(top.penetration(0.0014, std::sqrt(r * r - 0.0014 * 0.0014), u), 0.0);  // beyond the chord
+  EXPECT_EQ(top.penetration(0.0, -r, u), 0.0);
+  EXPECT_EQ(top.penetration(0.0, r, 0.0), 0.0);  // no contact before the jaw moves
+  // Force of a small face at the top of the rim: k u A, up to the extra overlap x^2 / (2 R) of its
+  // points at |x| <= 1e-5 m, 1e-3 of u.
+  Topology t;
+  t.n_nodes = 3;
+  t.x0 = {-1e-5, r, 0, -1e-5, r, 2e-5, 1e-5, r, 0};  // area 2e-10 m^2, outward normal +y
+  t.face_nodes = {0, 1, 2};
+  EXPECT_NEAR(platen_force(t, t.x0.data(), {0}, top, u), 1e12 * u * 2e-10, 1e-3 * 1e12 * u * 2e-10);
+}
+
+TEST(BrazilianDisc, ContactRefinementMakesTheLoadedEndsFiner) {
+  // Mean edge length of the tets within 1 mm of a loaded end against those within 2 mm of the
+  // centre: ~0.5 mm against ~1 mm when the contact size is 0.5 mm.
+  BrazilianRun run = tiny_run();
+  run.spec.contact_mesh_size = 0.0005;
+  run.spec.jaws = JawShape::Arc;
+  const DiscModel d = build_disc_model(run);
+  const Topology& t = d.model.topo;
+  double near_sum = 0, far_sum = 0;
+  int near_n = 0, far_n = 0;
+  for (int32_t e = 0; e < t.tet_count(); ++e) {
+    double c[2] = {0, 0}, len = 0;
+    for (int a = 0; a < 4; ++a) {
+      const double* p = &t.x0[3 * t.tet_nodes[4 * e + a]];
+      c[0] += 0.25 * p[0];
+      c[1] += 0.25 * p[1];
+      for (int b = a + 1; b < 4; ++b) {
+        const double* q = &t.x0[3 * t.tet_nodes[4 * e + b]];
+        len += std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2])) / 6;
+      }
+    }
+    if (std::hypot(c[0], std::abs(c[1]) - 0.005) < 0.001) near_sum += len, ++near_n;
+    if (std::hypot(c[0], c[1]) < 0.002) far_sum += len, ++far_n;
+  }
+  ASSERT_GT(near_n, 0);
+  ASSERT_GT(far_n, 0);
+  EXPECT_LT(near_sum / near_n, 0.7 * far_sum / far_n);
+  // The arc jaws start at the outermost rim point inside their chord: the radius, less the sag
+  // of a 0.5 mm chord (h^2 / 8R = 6 um).
+  EXPECT_EQ(d.top.shape, JawShape::Arc);
+  EXPECT_NEAR(d.top.start, 0.005, 1e-5);
+  EXPECT_NEAR(d.bottom.start, 0.005, 1e-5);
+}
+
 TEST(BrazilianDisc, FirstCrackIsTheMeanOfTheBrokenJoints) {
   const DiscModel d = build_disc_model(tiny_run());
   const Topology& t = d.model.topo;

@@ -1,0 +1,254 @@
+// Issue 11 groundwork: the equilibrium phase applies its loads quasi-statically (a confined
+// jointed block with flaw-weak joints stays intact, the same load applied suddenly breaks it),
+// and the `mobile` removal policy keeps a large fragment clamped in its pit while it removes a
+// small loose one (where `exposed` removes both). Small structured blocks, ~1 s each.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "fdem/crater.hpp"
+#include "fdem/node_kernel.hpp"
+#include "fdem/run_model.hpp"
+#include "fdem/simulation.hpp"
+#include "fdem_test_util.hpp"
+
+namespace jetgroove::fdem {
+namespace {
+
+constexpr double kH = 1e-3;    // cell size [m]
+constexpr double kE = 67.3e9;  // [Pa]
+constexpr double kRho = 2630;  // [kg/m3]
+constexpr double kPb = 20e6;   // [Pa]
+
+PressureLoad uniform(const std::string& name, std::vector<int32_t> faces, double p) {
+  PressureLoad l;
+  l.name = name;
+  l.faces = std::move(faces);
+  l.pressure = p;
+  return l;
+}
+
+// n^3 cells of kH, every tet face jointed with joints of the given row, the base held in z
+// only (the side pressures balance exactly; mass damping holds the rigid drift), pressure `side` on the four sides
+// and the load "water" on the top (uniform kPb or the field).
+Model block(int n, const JointProps& joint, double side, const PressureField& field = {}) {
+  TetMesh mesh = testing::structured_box(n, n, n, n * kH, n * kH, n * kH);
+  Model m;
+  m.topo = build_topology(mesh, {});
+  m.laws = {make_tet_law(kRho, kE, 0.27)};
+  m.damping_ratio = {0.0};
+  // Joints touching the base get the Macro row: the base is held in z node by node, which the
+  // joint layer's normal compliance cannot follow there (a constraint artefact, not the load).
+  m.joint_props = {joint, {8.9e6, 22.9e6, 1.08, 0.1, 1.0, 10 * kE, 10 * kE}};
+  m.joint_prop.assign(m.topo.joint_count(), 0);
+  for (int32_t j = 0; j < m.topo.joint_count(); ++j)
+    for (int k = 0; k < 3; ++k)
+      if (m.topo.x0[3 * m.topo.joint_nodes[6 * j + k] + 2] == 0.0) m.joint_prop[j] = 1;
+  PressureLoad w = uniform("water", faces_on_plane(m.topo, 2, n * kH, 1e-12), kPb);
+  w.field = field;
+  m.loads.push_back(w);
+  for (int axis = 0; axis < 2; ++axis)
+    for (double at : {0.0, n * kH})
+      m.loads.push_back(uniform("side", faces_on_plane(m.topo, axis, at, 1e-12), side));
+  finish_model(m);
+  for (int32_t i : nodes_of_faces(m.topo, faces_on_plane(m.topo, 2, 0.0, 1e-12))) m.fixed[i] = kFixZ;
+  return m;
+}
+
+SolverSettings solver() {
+  SolverSettings ss;
+  ss.audit_interval = 10;
+  ss.thermo_interval = 1e9;
+  return ss;
+}
+
+// Joints with at least one point not intact (softening or broken).
+int damaged_joints(const Simulation& sim) {
+  int n = 0;
+  for (int32_t j = 0; j < sim.model().topo.joint_count(); ++j) {
+    bool d = false;
+    for (int g = 0; g < kJointPoints; ++g)
+      d = d || sim.joint_state()[kJointPoints * j + g].status != JointStatus::Intact;
+    n += d;
+  }
+  return n;
+}
+
+// Flaw-like joints (the Sidobre quartz-feldspar microcrack row: T 0.12 MPa, c 0.78 MPa,
+// tan phi 0.343) in a homogeneous block under 20 MPa on every loaded face: the static state is
+// a uniform hydrostatic compression (sides, top and the base reaction all 20 MPa; the base is
+// held in z only), so no joint sees tension or shear at equilibrium. The sudden-load control
+// (same damping, same number of steps, full load from the first step) shows the dynamic
+// overshoot that damaged and broke flaws in the benchmark's equilibrium phase.
+TEST(EquilibriumRamp, HydrostaticFlawJointedBlockStaysIntactWhileASuddenLoadBreaksIt) {
+  const JointProps flaw{0.1245e6, 0.775e6, 0.343, 0.0305, 0.183, 10 * kE, 10 * kE};
+  EquilibriumSettings eq{true, 0.0, 1e-6, 1e-3, 0.0};
+  Simulation ramped(block(3, flaw, kPb), solver());
+  const int64_t steps = ramped.equilibrate(eq);
+  const EnergyAudit a = ramped.audits().back();
+  std::printf("ramped: %lld steps, %d damaged joints, %d broken, residual %.2e\n",
+              static_cast<long long>(steps), damaged_joints(ramped), a.broken_joints, a.relative);
+  EXPECT_EQ(damaged_joints(ramped), 0);
+  EXPECT_EQ(a.broken_joints, 0);
+  // Uniform compression: every surface node moved by (20 MPa / 3K) x its distance from the
+  // held corner; checked on the top corner opposite it (K = E / (3 (1 - 2 nu))).
+  const double strain = kPb * 3 * (1 - 2 * 0.27) / (3 * kE);
+  const Topology& t = ramped.model().topo;
+  for (int32_t i = 0; i < t.n_nodes; ++i) {
+    if (t.x0[3 * i] == 3 * kH && t.x0[3 * i + 1] == 3 * kH && t.x0[3 * i + 2] == 3 * kH) {
+      EXPECT_NEAR(t.x0[3 * i + 2] - ramped.x()[3 * i + 2], strain * 3 * kH, 0.05 * strain * 3 * kH);
+    }
+  }
+
+  // Control: the full load from step 1 under the same mass damping (the automatic value,
+  // pi c / L), for the same number of steps.
+  Simulation sudden(block(3, flaw, kPb), solver());
+  sudden.set_mass_damping(M_PI * std::sqrt(kE / kRho) / (3 * kH));
+  for (int64_t s = 0; s < steps; ++s) sudden.step();
+  std::printf("sudden: %d damaged joints, %d broken\n", damaged_joints(sudden), sudden.audits().back().broken_joints);
+  EXPECT_GT(damaged_joints(sudden), 0);
+  EXPECT_GT(sudden.audits().back().broken_joints, 0);
+}
+
+// Joints with exactly one tet inside the cell box [lo, hi) (cell units): cutting them frees it.
+std::vector<int32_t> box_boundary_joints(const Topology& t, const int lo[3], const int hi[3]) {
+  const auto inside = [&](int32_t tet) {
+    bool in = true;
+    for (int k = 0; k < 3; ++k) {
+      double c = 0.0;
+      for (int a = 0; a < 4; ++a) c += 0.25 * t.x0[3 * t.tet_nodes[4 * tet + a] + k] / kH;
+      in = in && c > lo[k] && c < hi[k];
+    }
+    return in;
+  };
+  std::vector<int32_t> out;
+  for (int32_t j = 0; j < t.joint_count(); ++j)
+    if (inside(t.joint_tets[2 * j]) != inside(t.joint_tets[2 * j + 1])) out.push_back(j);
+  return out;
+}
+
+struct CutRun {
+  CraterRecord record;
+  double max_relative = 0.0;
+};
+
+// A 4^3-cell block with unbreakable joints under 40 MPa side confinement and a narrow jet on
+// the top (Pb + 150 MPa Gaussian of 0.5 kH radius around (cx, cy) kH); the cell box [lo, hi)
+// is cut free at step 0, loads applied by the (ramped, damped) equilibrium phase, then the chain
+// runs for 8 more refreshes with the given policy.
+CutRun run_cut(RemovalPolicy p, const int lo[3], const int hi[3], double cx, double cy) {
+  const PressureField jet = [cx, cy](const double* xyz, std::size_t n, double, double* out) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const double dx = xyz[3 * i] - cx * kH, dy = xyz[3 * i + 1] - cy * kH;
+      out[i] = kPb + 150e6 * std::exp(-(dx * dx + dy * dy) / (0.25 * kH * kH));
+    }
+  };
+  const JointProps strong{1e9, 3e9, 1.08, 100.0, 1000.0, 10 * kE, 10 * kE};
+  Simulation sim(block(4, strong, 40e6, jet), solver());
+  sim.precut_joints(box_boundary_joints(sim.model().topo, lo, hi));
+  FractureSettings fs;
+  fs.removal.policy = p;
+  fs.removal_interval = 10;
+  CraterSettings cs;
+  cs.surface_z = 4 * kH;
+  sim.enable_fracture(fs, cs, "water");
+  sim.equilibrate(EquilibriumSettings{true, 0.0, 1e-6, 1e-3, 0.0});
+  for (int s = 0; s < 80; ++s) sim.step();
+  CutRun r;
+  r.record = sim.crater()->record(sim.model(), sim.x(), sim.joint_state(), sim.time());
+  for (const auto& a : sim.audits()) r.max_relative = std::max(r.max_relative, a.relative);
+  return r;
+}
+
+// A 2 x 2 x 2-cell block cut free under the jet axis, its five cut faces against the rock:
+// water fills its cracks (they reach the top), but the 40 MPa confinement keeps the side cracks
+// closed, so it is held and `mobile` keeps it, while `exposed` (wetted and detached) removes
+// it. A one-cell cube on the axis, whose cracks the 150 MPa jet pressure opens, is removed by
+// both. Counts and depths are exact geometry (cells of kH).
+TEST(MobileRemoval, LargeFragmentClampedInItsPitStaysASmallLooseOneGoes) {
+  const int big_lo[3] = {1, 1, 2}, big_hi[3] = {3, 3, 4};
+  const int small_lo[3] = {1, 1, 3}, small_hi[3] = {2, 2, 4};
+  const CutRun big_mobile = run_cut(RemovalPolicy::Mobile, big_lo, big_hi, 2.0, 2.0);
+  const CutRun big_exposed = run_cut(RemovalPolicy::Exposed, big_lo, big_hi, 2.0, 2.0);
+  const CutRun small_mobile = run_cut(RemovalPolicy::Mobile, small_lo, small_hi, 1.5, 1.5);
+  std::printf("big: mobile removed %d tets (detached %d), exposed %d; small: mobile %d, depth %.3e m\n",
+              big_mobile.record.metrics.removed_tets, big_mobile.record.fragments.detached,
+              big_exposed.record.metrics.removed_tets, small_mobile.record.metrics.removed_tets,
+              small_mobile.record.metrics.max_depth);
+  EXPECT_EQ(big_mobile.record.metrics.removed_tets, 0);
+  EXPECT_EQ(big_mobile.record.fragments.detached, 1);  // kept as a body in its pit
+  EXPECT_EQ(big_exposed.record.metrics.removed_tets, 48);
+  EXPECT_EQ(small_mobile.record.metrics.removed_tets, 6);
+  EXPECT_NEAR(small_mobile.record.metrics.max_depth, kH, 1e-12 * kH);
+  for (const CutRun* r : {&big_mobile, &big_exposed, &small_mobile}) EXPECT_LT(r->max_relative, 0.02);
+}
+
+struct StopRun {
+  RunResult result;
+  int32_t removed_tets = 0, broken = 0;
+  double volume = 0.0, time = 0.0;  // removed volume [m3], end time [s]
+};
+
+// The one-cell cube on the jet axis held by weak joints (T 0.01 MPa, c 0.05 MPa, tan phi 0;
+// the rest unbreakable),
+// the jet and confinement applied at t = 0 (no equilibrium phase; mass damping, pi c / L, so
+// the block settles): most weak joints break within ~0.5 us (8; the rest stay softening under
+// the jet's compression, so the cube stays attached), then nothing changes. end_time 30 us.
+StopRun run_weak_cube(bool early_stop, double window) {
+  const PressureField jet = [](const double* xyz, std::size_t n, double, double* out) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const double dx = xyz[3 * i] - 1.5 * kH, dy = xyz[3 * i + 1] - 1.5 * kH;
+      out[i] = kPb + 150e6 * std::exp(-(dx * dx + dy * dy) / (0.25 * kH * kH));
+    }
+  };
+  const JointProps strong{1e9, 3e9, 1.08, 100.0, 1000.0, 10 * kE, 10 * kE};
+  Model m = block(4, strong, 40e6, jet);
+  m.loads[0].name = "jet";
+  m.joint_props.push_back({0.01e6, 0.05e6, 0.0, 0.003, 0.018, 10 * kE, 10 * kE});
+  const int lo[3] = {1, 1, 3}, hi[3] = {2, 2, 4};
+  for (int32_t j : box_boundary_joints(m.topo, lo, hi)) m.joint_prop[j] = static_cast<int32_t>(m.joint_props.size()) - 1;
+  FdemSettings s;
+  s.solver = solver();
+  s.solver.mass_damping = M_PI * std::sqrt(kE / kRho) / (4 * kH);  // settles after the sudden load
+  s.end_time = 30e-6;
+  s.fracture_enabled = true;
+  s.fracture.removal.policy = RemovalPolicy::Mobile;
+  s.fracture.removal_interval = 10;
+  s.early_stop = {early_stop, window, 0.0};
+  StopRun r;
+  r.result = run_model(s, std::move(m), {}, [&](const Simulation& sim) {
+    r.removed_tets = sim.crater()->removed_books().tets;
+    r.broken = sim.crater()->broken_joints();
+    r.time = sim.time();
+    r.volume = sim.crater()->removed_books().volume;
+  });
+  return r;
+}
+
+// Early stop (issue 9 point 5): the run ends one window after the last change, well before
+// end_time, with the state of the full run (same broken joints, same removed tets and volume:
+// nothing changes after the stop in the full run either); a window longer than the quiet
+// time left never stops.
+TEST(EarlyStop, EndsOneWindowAfterTheLastChangeWithTheFullRunsCrater) {
+  const StopRun full = run_weak_cube(false, 1e-6);
+  const StopRun early = run_weak_cube(true, 2e-6);
+  const StopRun never = run_weak_cube(true, 40e-6);
+  std::printf("full: t %.3e s, %lld steps, removed %d tets, %d broken; early: stop %.3e s, %lld steps, removed %d, %d broken\n",
+              full.time, static_cast<long long>(full.result.steps), full.removed_tets, full.broken,
+              early.result.early_stop_time, static_cast<long long>(early.result.steps), early.removed_tets, early.broken);
+  EXPECT_EQ(full.result.early_stop_time, -1.0);
+  EXPECT_NEAR(full.time, 30e-6, full.result.time_step.dt);
+  ASSERT_GT(full.broken, 0);
+  EXPECT_GT(early.result.early_stop_time, 2e-6);
+  EXPECT_LT(early.result.early_stop_time, 0.5 * 30e-6);
+  EXPECT_EQ(early.time, early.result.early_stop_time);
+  EXPECT_EQ(early.removed_tets, full.removed_tets);
+  EXPECT_EQ(early.broken, full.broken);
+  EXPECT_EQ(early.volume, full.volume);
+  EXPECT_EQ(never.result.early_stop_time, -1.0);
+  EXPECT_NEAR(never.time, 30e-6, never.result.time_step.dt);
+}
+
+}  // namespace
+}  // namespace jetgroove::fdem
