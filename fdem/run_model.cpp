@@ -73,9 +73,9 @@ std::string pvd_text(const std::vector<double>& times, const std::string& stem) 
 // the interrupted run's numbering, and rewrites the .pvd files (OutputSeries' format).
 class Frames {
 public:
-  Frames(const std::filesystem::path& dir, const std::string& prefix, std::vector<double> earlier)
-      : dir_(dir), prefix_(prefix), times_(std::move(earlier)), resumed_(!times_.empty()) {
-    if (!resumed_) series_ = std::make_unique<OutputSeries>(dir, prefix);
+  Frames(const std::filesystem::path& dir, const std::string& prefix, OutputSelection sel, std::vector<double> earlier)
+      : dir_(dir), prefix_(prefix), sel_(std::move(sel)), times_(std::move(earlier)), resumed_(!times_.empty()) {
+    if (!resumed_) series_ = std::make_unique<OutputSeries>(dir, prefix, sel_);
   }
   void write(Simulation& sim) {
     const double t0 = omp_get_wtime();
@@ -85,15 +85,18 @@ public:
     sim.add_output_time(omp_get_wtime() - t0);
   }
   const std::vector<double>& times() const { return times_; }
-  std::vector<std::string> files() const { return {prefix_ + ".pvd", prefix_ + "_joints.pvd"}; }
+  std::vector<std::string> files() const {
+    if (!sel_.joints) return {prefix_ + ".pvd"};
+    return {prefix_ + ".pvd", prefix_ + "_joints.pvd"};
+  }
 
 private:
   void write_resumed(const Simulation& sim) {
     const std::filesystem::path scratch = dir_ / ".resumed_frame";
     std::filesystem::remove_all(scratch);
-    OutputSeries one(scratch, prefix_);
+    OutputSeries one(scratch, prefix_, sel_);
     one.write(sim);
-    const bool joints = sim.model().topo.joint_count() > 0;
+    const bool joints = sel_.joints && sim.model().topo.joint_count() > 0;
     char num[32];
     std::snprintf(num, sizeof num, "_%05zu.vtu", times_.size());
     std::filesystem::rename(scratch / (prefix_ + "_00000.vtu"), dir_ / (prefix_ + num));
@@ -106,6 +109,7 @@ private:
   }
   std::filesystem::path dir_;
   std::string prefix_;
+  OutputSelection sel_;
   std::vector<double> times_;
   bool resumed_;
   std::unique_ptr<OutputSeries> series_;
@@ -155,7 +159,7 @@ public:
     equilibrium_steps_ = r.equilibrium_steps = resumed ? resumed->equilibrium_steps : sim_.equilibrate(s_.equilibrium);
     r.time_step = sim_.time_step();
     if (!out_dir_.empty()) {
-      out_ = std::make_unique<Frames>(out_dir_, s_.output.prefix, resumed ? resumed->frame_times : std::vector<double>{});
+      out_ = std::make_unique<Frames>(out_dir_, s_.output.prefix, s_.output.selection, resumed ? resumed->frame_times : std::vector<double>{});
       clog_.file = out_dir_ / "crater.csv";
     }
     if (resumed) {

@@ -82,6 +82,7 @@ void run_stage(const common::StageContext& ctx) {
   man.notes["time_step"] = r.time_step.describe();
   man.notes["steps"] = std::to_string(r.steps);
   man.notes["equilibrium_steps"] = std::to_string(r.equilibrium_steps);
+  if (r.early_stop_time >= 0) man.notes["early_stop_time_s"] = common::cat(r.early_stop_time);
   man.notes["max_relative_energy_residual"] = common::cat(r.max_relative_residual);
   man.notes["broken_joints"] = std::to_string(r.final_audit.broken_joints);
   if (r.resumed_from_step >= 0) man.notes["resumed_from_step"] = std::to_string(r.resumed_from_step);

@@ -58,4 +58,5 @@ fdem:
     confinement: [20 MPa, 20 MPa, 20 MPa]
     jet: true
   fracture:
-    removal_policy: exposed
+    removal_policy: mobile    # only fragments free to leave (PHYSICS.md section 3, docs/fdem.md)
+  contact: {enabled: true}    # Coulomb friction on broken compressed joints

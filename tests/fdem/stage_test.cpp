@@ -131,6 +131,21 @@ TEST(FdemStage, RunsACaseAndWritesItsOutputs) {
   std::filesystem::remove_all(dir);
 }
 
+// fdem.output.fields / joints: the frames carry only the requested arrays, no joint series.
+TEST(FdemStage, OutputSelectionWritesOnlyTheRequestedArrays) {
+  const std::string text = std::string(kCase) + "  output:\n    fields: [displacement, mineral]\n    joints: false\n";
+  const auto dir = run_case(text, "jetgroove_fdem_stage_output_test");
+  const auto out = dir / "fdem";
+  const std::string vtu = common::read_file(out / "fdem_00000.vtu");
+  for (const char* a : {"\"displacement\"", "\"mineral\""}) EXPECT_NE(vtu.find(a), std::string::npos) << a;
+  for (const char* a : {"\"velocity\"", "\"stress\"", "\"von_mises\"", "\"damage\"", "\"grain\""})
+    EXPECT_EQ(vtu.find(a), std::string::npos) << a;
+  EXPECT_FALSE(std::filesystem::exists(out / "fdem_joints.pvd"));
+  EXPECT_FALSE(std::filesystem::exists(out / "fdem_joints_00000.vtu"));
+  EXPECT_TRUE(std::filesystem::exists(out / "fdem.pvd"));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(FdemStage, FractureBlockWritesCraterSeriesAndSurface) {
   const std::string text = std::string(kCase) + "  fracture:\n    removal_policy: isolated\n";
   const auto dir = run_case(text, "jetgroove_fdem_stage_fracture_test");

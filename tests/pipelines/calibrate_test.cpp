@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 
 #include "common/config.hpp"
@@ -114,9 +115,11 @@ TEST(Calibrate, FileNeedsExactlyOneOfTargetAndRange) {
   }
 }
 
-// Issue 11, point 3: a synthetic target made by the model itself (the seed-mean maximum crater
-// depth of the small granite case at DI 0.5) is recovered by `jetgroove calibrate` within the
+// Issue 11, point 3: a synthetic target made by the model itself (the seed-mean count of broken
+// joints of the small granite case at DI 0.5) is recovered by `jetgroove calibrate` within the
 // seed scatter (2 sigma of the per-seed crossings; the scatter is what the data can resolve).
+// Broken joints, not depth: the 3 x 3 x 1.5 mm block's crater reaches its floor at every DI
+// (depth 2 mm from DI 0.2 to 0.8), so depth cannot discriminate here; the count grows with DI.
 TEST(CalibrateEndToEnd, RecoversTheDefectIntensityOfASyntheticTarget) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / "jetgroove_calibrate_e2e";
@@ -132,13 +135,14 @@ TEST(CalibrateEndToEnd, RecoversTheDefectIntensityOfASyntheticTarget) {
   jp::run_sweep_local(target, 2, JETGROOVE_BINARY);
   double mean = 0.0;
   for (const auto& v : target.variants)
-    mean += YAML::LoadFile((dir / "runs" / "target" / v.name / "fdem" / "crater.yaml").string())["max_depth_m"]
+    mean += YAML::LoadFile((dir / "runs" / "target" / v.name / "fdem" / "crater.yaml").string())["broken_joints"]
                 .as<double>() / 2.0;
-  ASSERT_GT(mean, 0.0) << "the case must crater at DI 0.5 for the test to mean anything";
+  ASSERT_GT(mean, 0.0) << "the case must crack at DI 0.5 for the test to mean anything";
   std::ofstream(dir / "calib.yaml") << "calibrate:\n  name: di\n  base: " << base.string()
-                                    << "\n  bounds: [0.1, 0.9]\n  target: " << mean
+                                    << "\n  bounds: [0.1, 0.9]\n  output: broken_joints\n  target: " << mean
                                     << "\n  seeds: [\"1\", \"2\"]\n  max_runs: 7\n";
   const jp::CalibrationResult r = jp::run_calibration(dir / "calib.yaml", dir / "runs", 2, JETGROOVE_BINARY);
+  std::printf("target %.1f broken joints: calibrated DI %.4f +- %.4f\n", mean, r.value, r.uncertainty);
   EXPECT_GT(r.uncertainty, 0.0);
   EXPECT_NEAR(r.value, 0.5, 2.0 * r.uncertainty) << "uncertainty " << r.uncertainty;
   for (const char* f : {"calibration.csv", "calibration.yaml", "calibration.png"})

@@ -24,6 +24,7 @@ coupling:
   table: {nr: 41, ns: 21}
   maps: {resolution: 21}
   path: {kind: fixed}
+  time: {ramp: 4 us}   # 5 us of jetting: the block cracks (broken joints grow with DI) and craters
 
 fdem:
   mesh:
