@@ -184,57 +184,49 @@ TEST(Simulation, TooLargeTimeStepIsCaught) {
   EXPECT_THROW(sim.run(5e-4), common::NumericsError);
 }
 
+// End state of a cracking-bar run (audits every 20 steps), for bitwise comparisons.
+struct BarRun {
+  std::vector<double> x, v, damage, residuals;
+};
+
+BarRun run_cracking_bar(SolverSettings ss, bool expect_fused) {
+  ss.audit_interval = 20;
+  ss.audit_tolerance = 1.0;
+  Simulation sim(cracking_bar(0.05), ss);
+  EXPECT_EQ(sim.fused_tet_count() > 0, expect_fused);
+  sim.run(2e-4);
+  EXPECT_GT(sim.audits().back().softening_joints + sim.audits().back().broken_joints, 0);
+  BarRun r{sim.x(), sim.v(), sim.joint_damage(), {}};
+  for (const auto& a : sim.audits()) r.residuals.push_back(a.residual);
+  return r;
+}
+
+void expect_bitwise_equal(const BarRun& a, const BarRun& b) {
+  const auto same = [](const std::vector<double>& p, const std::vector<double>& q) {
+    return p.size() == q.size() && std::memcmp(p.data(), q.data(), p.size() * sizeof(double)) == 0;
+  };
+  EXPECT_TRUE(same(a.x, b.x));
+  EXPECT_TRUE(same(a.v, b.v));
+  EXPECT_TRUE(same(a.damage, b.damage));
+  EXPECT_TRUE(same(a.residuals, b.residuals));
+}
+
 TEST(Simulation, BitwiseIdenticalForOneAndTwoThreads) {
-  std::vector<double> x[2], v[2];
-  std::vector<double> d[2], r[2];
-  for (int k = 0; k < 2; ++k) {
-    omp_set_num_threads(k + 1);
-    SolverSettings ss;
-    ss.audit_interval = 20;
-    ss.audit_tolerance = 1.0;
-    ss.parallel_min = 0;  // really split the small test model between the threads
-    Simulation sim(cracking_bar(0.05), ss);
-    sim.run(2e-4);
-    EXPECT_GT(sim.audits().back().softening_joints + sim.audits().back().broken_joints, 0);
-    x[k] = sim.x();
-    v[k] = sim.v();
-    d[k] = sim.joint_damage();
-    for (const auto& a : sim.audits()) r[k].push_back(a.residual);
-  }
+  SolverSettings ss;
+  ss.parallel_min = 0;  // really split the small test model between the threads
+  omp_set_num_threads(1);
+  const BarRun one = run_cracking_bar(ss, true);
   omp_set_num_threads(2);
-  ASSERT_EQ(x[0].size(), x[1].size());
-  EXPECT_EQ(std::memcmp(x[0].data(), x[1].data(), x[0].size() * sizeof(double)), 0);
-  EXPECT_EQ(std::memcmp(v[0].data(), v[1].data(), v[0].size() * sizeof(double)), 0);
-  EXPECT_EQ(std::memcmp(d[0].data(), d[1].data(), d[0].size() * sizeof(double)), 0);
-  ASSERT_EQ(r[0].size(), r[1].size());
-  EXPECT_EQ(std::memcmp(r[0].data(), r[1].data(), r[0].size() * sizeof(double)), 0);
+  expect_bitwise_equal(one, run_cracking_bar(ss, true));
 }
 
 // The fused tet + node kernel (tet_node_update) against the separate tet and node kernels:
 // the same sums in the same order, so bitwise the same state, damage and audits, on a run
 // that cracks (softening and fallback joints) with viscous damping on (the cracking bar).
 TEST(Simulation, FusedTetNodeKernelBitwiseEqualsSeparateKernels) {
-  std::vector<double> x[2], v[2], d[2], r[2];
-  for (int k = 0; k < 2; ++k) {
-    SolverSettings ss;
-    ss.audit_interval = 20;
-    ss.audit_tolerance = 1.0;
-    ss.fuse_tets_nodes = k == 0;
-    Simulation sim(cracking_bar(0.05), ss);
-    EXPECT_EQ(sim.fused_tet_count() > 0, k == 0);
-    sim.run(2e-4);
-    EXPECT_GT(sim.audits().back().softening_joints + sim.audits().back().broken_joints, 0);
-    x[k] = sim.x();
-    v[k] = sim.v();
-    d[k] = sim.joint_damage();
-    for (const auto& a : sim.audits()) r[k].push_back(a.residual);
-  }
-  ASSERT_EQ(x[0].size(), x[1].size());
-  EXPECT_EQ(std::memcmp(x[0].data(), x[1].data(), x[0].size() * sizeof(double)), 0);
-  EXPECT_EQ(std::memcmp(v[0].data(), v[1].data(), v[0].size() * sizeof(double)), 0);
-  EXPECT_EQ(std::memcmp(d[0].data(), d[1].data(), d[0].size() * sizeof(double)), 0);
-  ASSERT_EQ(r[0].size(), r[1].size());
-  EXPECT_EQ(std::memcmp(r[0].data(), r[1].data(), r[0].size() * sizeof(double)), 0);
+  SolverSettings fused, separate;
+  separate.fuse_tets_nodes = false;
+  expect_bitwise_equal(run_cracking_bar(fused, true), run_cracking_bar(separate, false));
 }
 
 }  // namespace
