@@ -272,12 +272,8 @@ std::string residual_excerpt(const ResidualLog& r) {
 void discard_after(const fs::path& case_dir, int it) {
   for (const fs::path& dir : {case_dir, case_dir / "postProcessing" / "targetPressure", case_dir / "postProcessing" / "exitPlane"}) {
     std::error_code ec;
-    for (const auto& e : fs::directory_iterator(dir, ec)) {
-      const std::string name = e.path().filename().string();
-      char* end = nullptr;
-      const double t = std::strtod(name.c_str(), &end);
-      if (e.is_directory() && end != name.c_str() && *end == '\0' && t > it) fs::remove_all(e.path());
-    }
+    for (const auto& e : fs::directory_iterator(dir, ec))
+      if (time_of_dir(e) > it) fs::remove_all(e.path());
   }
 }
 

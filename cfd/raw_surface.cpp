@@ -94,17 +94,20 @@ RawSurface read_raw_surface(const fs::path& file) {
   return s;
 }
 
+double time_of_dir(const fs::directory_entry& e) {
+  if (!e.is_directory()) return -1;
+  char* end = nullptr;
+  const std::string name = e.path().filename().string();
+  const double t = std::strtod(name.c_str(), &end);
+  return end != name.c_str() && *end == '\0' && t >= 0 ? t : -1;
+}
+
 fs::path latest_time_dir(const fs::path& dir) {
   fs::path best;
   double best_t = -1;
   std::error_code ec;
-  for (const auto& e : fs::directory_iterator(dir, ec)) {
-    if (!e.is_directory()) continue;
-    char* end = nullptr;
-    const std::string name = e.path().filename().string();
-    const double t = std::strtod(name.c_str(), &end);
-    if (end != name.c_str() && *end == '\0' && t > best_t) best_t = t, best = e.path();
-  }
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (const double t = time_of_dir(e); t > best_t) best_t = t, best = e.path();
   if (best.empty()) throw IoError(cat(dir.string(), ": no time directories (did the solver write any output?)"));
   return best;
 }

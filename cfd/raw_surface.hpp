@@ -21,4 +21,7 @@ RawSurface read_raw_surface(const std::filesystem::path& file);
 // The newest time directory below dir (by numeric name), e.g. postProcessing/targetPressure/2130.
 std::filesystem::path latest_time_dir(const std::filesystem::path& dir);
 
+// The time of an OpenFOAM time directory ("0", "300", "1.5e-3"), -1 if the entry is not one.
+double time_of_dir(const std::filesystem::directory_entry& e);
+
 }  // namespace jetgroove::cfd

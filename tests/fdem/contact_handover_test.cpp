@@ -68,12 +68,7 @@ FractureSettings contact_settings(double mu) {
   return fs;
 }
 
-SolverSettings solver() {
-  SolverSettings ss;
-  ss.audit_interval = 10;
-  ss.thermo_interval = 1e9;
-  return ss;
-}
+SolverSettings solver() { return testing::quiet_solver(); }
 
 // Mass-weighted mean of the block's nodes: displacement (d = 0..2) or velocity (d = 3..5).
 double block_mean(const Simulation& s, int d) {

@@ -56,12 +56,7 @@ Model block(int n, const JointProps& joint, double side, const PressureField& fi
   return m;
 }
 
-SolverSettings solver() {
-  SolverSettings ss;
-  ss.audit_interval = 10;
-  ss.thermo_interval = 1e9;
-  return ss;
-}
+SolverSettings solver() { return testing::quiet_solver(); }
 
 // Joints with at least one point not intact (softening or broken).
 int damaged_joints(const Simulation& sim) {

@@ -98,12 +98,7 @@ FractureSettings settings(RemovalPolicy p, int interval = 10) {
   return fs;
 }
 
-SolverSettings solver() {
-  SolverSettings ss;
-  ss.audit_interval = 10;
-  ss.thermo_interval = 1e9;
-  return ss;
-}
+SolverSettings solver() { return testing::quiet_solver(); }
 
 TEST(CraterPressure, ClosedFullyWettedCavityHasNoNetForce) {
   // Every face of every tet wetted (all joints cut, water on the whole outer surface): each

@@ -73,4 +73,12 @@ inline FdemSettings macro_jet_block(const char* h_env, double end_time) {
   return s;
 }
 
+// Solver settings of the small crater/contact tests: an audit every 10 steps, no thermo log.
+inline SolverSettings quiet_solver() {
+  SolverSettings ss;
+  ss.audit_interval = 10;
+  ss.thermo_interval = 1e9;
+  return ss;
+}
+
 }  // namespace jetgroove::fdem::testing
