@@ -218,7 +218,11 @@ Model build_model(const FdemSettings& s, const TetMesh& mesh, const PressureFiel
   GraniteBuild& gb = granite ? *granite : local;
   gb = GraniteBuild{};
   if (s.granite_enabled) apply_granite(s, m, gb);
-  for (int d = 0; d < 3; ++d) m.gravity[d] = s.loads.gravity[d];
+  // Mass scaling changes inertia only: every later use of rho (masses, stable step, damping
+  // coefficients, contact step) sees the scaled density, and gravity is divided by the factor
+  // so that scaled mass x scaled gravity stays the true weight.
+  for (auto& law : m.laws) law.rho *= s.mass_scaling;
+  for (int d = 0; d < 3; ++d) m.gravity[d] = s.loads.gravity[d] / s.mass_scaling;
   add_loads(s, shifted_field(jet, gb.jet_offset[0], gb.jet_offset[1]), m);
   finish_model(m);
   if (s.jointed) log_brittle_joints(m, s);

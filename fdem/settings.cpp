@@ -58,6 +58,7 @@ KeySpec time_schema() {
       "time", "time integration",
       {KeySpec::number("end_time", "s", "simulated time of the loading phase").positive(),
        KeySpec::number("safety_factor", "", "multiplies the stable step estimate").positive().def("1"),
+       KeySpec::number("mass_scaling", "", "multiplies every density for inertia only (>= 1; the step grows with its square root, gravity keeps the true weight)").min(1).def("1"),
        KeySpec::integer("audit_interval", "steps between energy audits").min(1).def("100"),
        KeySpec::number("audit_tolerance", "", "stop if |energy residual| exceeds this fraction of the energy scale").positive().def("0.02"),
        KeySpec::number("mass_damping", "1/s", "mass-proportional damping during loading").non_negative().def("0"),
@@ -296,6 +297,7 @@ FdemSettings parse_fdem_settings(const common::ConfigView& v) {
   const auto t = v.map("time");
   s.end_time = t.number("end_time");
   s.solver.safety_factor = t.number("safety_factor");
+  s.mass_scaling = t.number("mass_scaling");
   s.solver.audit_interval = static_cast<int>(t.integer("audit_interval"));
   s.solver.audit_tolerance = t.number("audit_tolerance");
   s.solver.mass_damping = t.number("mass_damping");

@@ -105,6 +105,9 @@ struct FdemSettings {
   JointSettings joints;
   double end_time = 0.0;  // [s] simulated time of the loading phase
   EarlyStopSettings early_stop;  // fdem.time.early_stop: end before end_time once converged
+  // fdem.time.mass_scaling: densities multiplied by this for inertia (>= 1, 1 = physical);
+  // the stable step grows by its square root, wave speeds fall by it (issue 9 table e).
+  double mass_scaling = 1.0;  // [-]
   SolverSettings solver;
   EquilibriumSettings equilibrium;
   LoadSettings loads;

@@ -3,9 +3,14 @@
 // (cfd, coupling) from runs/.cache/ by input hash. This is the only result cache.
 #include "pipelines/runner.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
+#include <optional>
 #include <sstream>
 
 #include "common/error.hpp"
@@ -115,6 +120,31 @@ bool prepare_stage_dir(const fs::path& dir, const std::string& key, bool force) 
   return resume;
 }
 
+// Exclusive lock on runs/.cache/<stage>/<key>.lock while a shareable stage is looked up, run
+// and published, so concurrent runs with the same inputs (a sweep with --jobs 2) compute it
+// once: the second waits and then reuses the cached result. The kernel drops the lock when
+// the holder ends, however it ends.
+class CacheLock {
+public:
+  explicit CacheLock(const fs::path& lock_file) {
+    fs::create_directories(lock_file.parent_path());
+    fd_ = ::open(lock_file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0)
+      throw common::IoError(cat(lock_file.string(), ": cannot open the cache lock (", std::strerror(errno), ")"));
+    if (::flock(fd_, LOCK_EX | LOCK_NB) == 0) return;
+    common::log_info("run") << "waiting for another run computing the same inputs (" << lock_file.string() << ")";
+    while (::flock(fd_, LOCK_EX) != 0)
+      if (errno != EINTR)
+        throw common::IoError(cat(lock_file.string(), ": cannot lock (", std::strerror(errno), ")"));
+  }
+  ~CacheLock() { ::close(fd_); }
+  CacheLock(const CacheLock&) = delete;
+  CacheLock& operator=(const CacheLock&) = delete;
+
+private:
+  int fd_ = -1;
+};
+
 void run_one(const Stage& s, common::StageContext ctx, const fs::path& cache_root, bool force) {
   const fs::path dir = ctx.stage_dir(s.name);
   const std::string inputs = stage_inputs(s, ctx);
@@ -124,6 +154,8 @@ void run_one(const Stage& s, common::StageContext ctx, const fs::path& cache_roo
     return;
   }
   const fs::path cached = cache_root / s.name / key;
+  std::optional<CacheLock> lock;
+  if (s.shared_cache) lock.emplace(cache_root / s.name / (key + ".lock"));
   if (!force && s.shared_cache && fs::exists(cached / "inputs.sha256")) {
     restore_from_cache(cached, dir);
     common::log_info("run") << "stage " << s.name << ": same inputs as a cached run, reused " << cached.string();

@@ -3,6 +3,7 @@
 // continuum and a fully jointed block, and convergence of the continuum with refinement.
 #include "fdem/model_builder.hpp"
 #include "fdem/run_model.hpp"
+#include "fdem/time_step.hpp"
 
 #include <gtest/gtest.h>
 
@@ -128,40 +129,62 @@ FdemSettings confined_cube(double g) {
   return s;
 }
 
-TEST(Equilibrium, ConfinementAndGravityGiveTheStaticStressField) {
-  for (double g : {0.0, 9810.0}) {
-    const FdemSettings s = confined_cube(g);
-    const TetMesh mesh = make_mesh(s.mesh);
-    const double ref[6] = {-20e6, -10e6, -5e6 - 0.5 * kRho * g, 0, 0, 0};
-    double worst = 0, avg[6] = {0, 0, 0, 0, 0, 0}, vol = 0;
-    run_model(s, build_model(s, mesh), {}, [&](const Simulation& sim) {
-      const std::vector<double> st = sim.tet_stress();
-      const Model& m = sim.model();
-      for (int32_t e = 0; e < m.topo.tet_count(); ++e) {
-        // current volume = J V0; the average is over the deformed body
-        double F[9];
-        tet_deformation_gradient(sim.x().data(), &m.topo.tet_nodes[4 * e], &m.geom.dm_inv[9 * e], F);
-        const double v = m.geom.volume[e] * (F[0] * (F[4] * F[8] - F[5] * F[7]) -
-                                             F[1] * (F[3] * F[8] - F[5] * F[6]) +
-                                             F[2] * (F[3] * F[7] - F[4] * F[6]));
-        vol += v;
-        for (int c = 0; c < 6; ++c) {
-          avg[c] += v * st[6 * e + c];
-          worst = std::max(worst, std::abs(st[6 * e + c] - ref[c]));
-        }
+struct StaticError {
+  double worst = 0.0;  // largest per-tet stress error [Pa]
+  double average = 0.0;  // largest error of the volume-averaged normal stresses [Pa]
+};
+
+// Equilibrium of the confined cube against the static field -confinement - rho g depth.
+StaticError static_error(const FdemSettings& s, double g) {
+  const TetMesh mesh = make_mesh(s.mesh);
+  const double ref[6] = {-20e6, -10e6, -5e6 - 0.5 * kRho * g, 0, 0, 0};
+  StaticError r;
+  double avg[6] = {0, 0, 0, 0, 0, 0}, vol = 0;
+  run_model(s, build_model(s, mesh), {}, [&](const Simulation& sim) {
+    const std::vector<double> st = sim.tet_stress();
+    const Model& m = sim.model();
+    for (int32_t e = 0; e < m.topo.tet_count(); ++e) {
+      // current volume = J V0; the average is over the deformed body
+      double F[9];
+      tet_deformation_gradient(sim.x().data(), &m.topo.tet_nodes[4 * e], &m.geom.dm_inv[9 * e], F);
+      const double v = m.geom.volume[e] * (F[0] * (F[4] * F[8] - F[5] * F[7]) -
+                                           F[1] * (F[3] * F[8] - F[5] * F[6]) +
+                                           F[2] * (F[3] * F[7] - F[4] * F[6]));
+      vol += v;
+      for (int c = 0; c < 6; ++c) {
+        avg[c] += v * st[6 * e + c];
+        r.worst = std::max(r.worst, std::abs(st[6 * e + c] - ref[c]));
       }
-    });
-    double err_avg = 0;
-    // normal components only: the mean shear depends on how the rollers' reactions vary
-    // along the faces, which the average-stress theorem does not fix when nu > 0
-    for (int c = 0; c < 3; ++c) err_avg = std::max(err_avg, std::abs(avg[c] / vol - ref[c]));
-    std::printf("confined cube, g = %.0f m/s2: per-tet worst error %.3e Pa, average error %.3e Pa "
-                "(relative %.2e)\n", g, worst, err_avg, err_avg / 20e6);
-    if (g == 0.0)
-      EXPECT_LT(worst / 20e6, 1e-4);
-    else
-      EXPECT_LT(err_avg / 20e6, 1e-3);
-  }
+    }
+  });
+  // normal components only: the mean shear depends on how the rollers' reactions vary
+  // along the faces, which the average-stress theorem does not fix when nu > 0
+  for (int c = 0; c < 3; ++c) r.average = std::max(r.average, std::abs(avg[c] / vol - ref[c]));
+  std::printf("confined cube, g = %.0f m/s2, mass scaling %g: per-tet worst error %.3e Pa, "
+              "average error %.3e Pa (relative %.2e)\n", g, s.mass_scaling, r.worst, r.average,
+              r.average / 20e6);
+  return r;
+}
+
+TEST(Equilibrium, ConfinementAndGravityGiveTheStaticStressField) {
+  EXPECT_LT(static_error(confined_cube(0.0), 0.0).worst / 20e6, 1e-4);
+  EXPECT_LT(static_error(confined_cube(9810.0), 9810.0).average / 20e6, 1e-3);
+}
+
+// Mass scaling (fdem.time.mass_scaling) changes inertia only: masses x f, the stable step x
+// sqrt(f) (exact for f = 4: scaling by a power of 4 is exact in floating point), and the static
+// state under confinement and gravity keeps the true weight, to the same tolerance as above.
+TEST(MassScaling, ScalesInertiaNotTheStaticState) {
+  FdemSettings s = confined_cube(9810.0);
+  const TetMesh mesh = make_mesh(s.mesh);
+  const Model m1 = build_model(s, mesh);
+  s.mass_scaling = 4.0;
+  const Model m4 = build_model(s, mesh);
+  ASSERT_EQ(m1.mass.size(), m4.mass.size());
+  for (size_t i = 0; i < m1.mass.size(); ++i) EXPECT_DOUBLE_EQ(m4.mass[i], 4.0 * m1.mass[i]);
+  EXPECT_DOUBLE_EQ(estimate_time_step(m4, 1.0).dt, 2.0 * estimate_time_step(m1, 1.0).dt);
+  EXPECT_DOUBLE_EQ(m4.gravity[2], 0.25 * m1.gravity[2]);
+  EXPECT_LT(static_error(s, 9810.0).average / 20e6, 1e-3);
 }
 
 }  // namespace

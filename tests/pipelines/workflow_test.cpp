@@ -55,6 +55,16 @@ TEST(Snakemake, EmittedWorkflowMatchesTheLocalPoolBitwise) {
   const fs::path sweep = write_tiny_sweep(dir);
   const Outcome local = run_binary("sweep " + sweep.string() + " --jobs 2 --runs-dir " + (dir / "local").string());
   ASSERT_EQ(local.status, 0) << local.output;
+  // The two concurrent runs have the same cfd inputs: one computes the stage, the other waits
+  // on the cache lock and reuses it (issue 8 point 4: cached CFD shared between runs).
+  int computed = 0, reused = 0;
+  for (const auto& v : kVariants) {
+    const std::string log = common::read_file(dir / "local" / "snk" / v / "run.log");
+    computed += log.find("stage cfd done in") != std::string::npos;
+    reused += log.find("stage cfd: same inputs as a cached run, reused") != std::string::npos;
+  }
+  EXPECT_EQ(computed, 1);
+  EXPECT_EQ(reused, 1);
   const fs::path wf = dir / "workflow";
   const Outcome emit = run_binary("sweep " + sweep.string() + " --emit-snakemake " + wf.string() + " --runs-dir " +
                                   (dir / "snake").string());
