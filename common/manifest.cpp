@@ -4,8 +4,11 @@
 #include <H5public.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
+#include <filesystem>
+#include <vector>
 
 #include "common/error.hpp"
 #include "common/files.hpp"
@@ -76,13 +79,63 @@ std::string git_revision() {
   while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
   return out.empty() ? "unknown" : out;
 }
+
+struct BuildInfo {
+  bool set = false;
+  std::string rev;
+  std::map<std::string, std::string> modules;
+};
+BuildInfo& build_info() {
+  static BuildInfo b;
+  return b;
+}
+
+// Run-time stand-in for the build-time fingerprint (cmake/build_info.cmake hashes the same
+// files the same way; the two need not agree, only each be stable for an unchanged tree).
+std::string tree_fingerprint(const std::string& module) {
+  const std::filesystem::path root = std::filesystem::path(JETGROOVE_SOURCE_DIR) / module;
+  std::vector<std::string> files;
+  if (std::filesystem::is_directory(root))
+    for (const auto& e : std::filesystem::recursive_directory_iterator(root)) {
+      const std::string rel = std::filesystem::relative(e.path(), JETGROOVE_SOURCE_DIR).string();
+      if (e.is_regular_file() && rel.find("__pycache__") == std::string::npos) files.push_back(rel);
+    }
+  std::sort(files.begin(), files.end());
+  std::string acc;
+  for (const auto& f : files) acc += cat(f, " ", sha256_file(std::filesystem::path(JETGROOVE_SOURCE_DIR) / f), "\n");
+  return sha256_hex(acc).substr(0, 16);
+}
+}  // namespace
+
+void set_build_info(std::string git_revision, std::map<std::string, std::string> module_fingerprints) {
+  build_info() = {true, std::move(git_revision), std::move(module_fingerprints)};
+}
+
+std::string code_fingerprint(const std::vector<std::string>& modules) {
+  static const std::vector<std::string> known = {"common", "cfd", "coupling", "fdem", "pipelines", "cmake"};
+  std::string acc;
+  for (const auto& m : modules) {
+    if (std::find(known.begin(), known.end(), m) == known.end())
+      throw InternalError(cat("code_fingerprint: unknown module \"", m, "\""));
+    const BuildInfo& b = build_info();
+    const auto it = b.modules.find(m);
+    acc += cat(m, " ", b.set && it != b.modules.end() ? it->second : tree_fingerprint(m), "\n");
+  }
+  return sha256_hex(acc).substr(0, 16);
+}
+
+namespace {
+std::string revision() {
+  if (build_info().set) return build_info().rev;
+  static const std::string runtime = git_revision();
+  return runtime;
+}
 }  // namespace
 
 std::map<std::string, std::string> base_versions() {
-  static const std::string rev = git_revision();
   return {
       {"jetgroove", JETGROOVE_VERSION},
-      {"git_revision", rev},
+      {"git_revision", revision()},
       {"compiler", cat("gcc ", __GNUC__, ".", __GNUC_MINOR__, ".", __GNUC_PATCHLEVEL__)},
       {"hdf5", cat(H5_VERS_MAJOR, ".", H5_VERS_MINOR, ".", H5_VERS_RELEASE)},
   };

@@ -1,5 +1,5 @@
 // Runs the selected stages in order, each in runs/<case>/<stage>/; skips a stage whose inputs
-// (case blocks, upstream files, code revision) are unchanged and restores shareable stages
+// (case blocks, upstream files, the code of its modules) are unchanged and restores shareable stages
 // (cfd, coupling) from runs/.cache/ by input hash. This is the only result cache.
 #include "pipelines/runner.hpp"
 
@@ -58,9 +58,11 @@ std::string string_at(const common::Value& root, const std::string& dotted) {
 std::string stage_inputs(const Stage& s, const common::StageContext& ctx) {
   std::ostringstream os;
   os << "stage " << s.name << "\n";
-  // The code that makes the result is an input too: a new revision invalidates the cache.
+  // The code that makes the result is an input too: a change in the stage's source modules
+  // (or the build flags) invalidates the cache; a change elsewhere does not.
   const auto versions = common::base_versions();
-  os << "jetgroove " << versions.at("jetgroove") << " git " << versions.at("git_revision") << "\n";
+  os << "jetgroove " << versions.at("jetgroove") << " " << versions.at("compiler") << " hdf5 " << versions.at("hdf5")
+     << " code " << common::code_fingerprint(s.code) << "\n";
   for (const auto& b : s.blocks) os << "[" << b << "]\n" << ctx.config->resolved_yaml(b);
   for (const auto& in : s.inputs) {
     const fs::path p = ctx.run_dir / in;

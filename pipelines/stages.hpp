@@ -16,6 +16,9 @@ struct Stage {
   std::string output;                        // the stage's main output, relative to its directory
   bool shared_cache = false;                 // reuse results across cases (runs/.cache/<stage>/<key>/)
   void (*run)(const common::StageContext&);  // nullptr: not available in this build
+  // Source modules whose code makes the result (common::code_fingerprint; "cmake" = build
+  // files and flags): part of the cache key, so a change elsewhere keeps the cached result.
+  std::vector<std::string> code;
 };
 
 const std::vector<Stage>& stages();

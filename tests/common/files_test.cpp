@@ -69,3 +69,20 @@ TEST(Manifest, RoundTripsAndKeysOnConfigAndInputs) {
   EXPECT_FALSE(Manifest::read(dir / "none"));
   fs::remove_all(dir);
 }
+
+// Cache keys take the code of a stage's modules: stable for an unchanged tree, different per
+// module set, the build-time values when registered, and an unknown module is a bug.
+TEST(CodeFingerprint, PerModuleStableAndTakenFromTheBuildWhenRegistered) {
+  const std::string cfd = code_fingerprint({"common", "cfd"});
+  EXPECT_EQ(cfd, code_fingerprint({"common", "cfd"}));
+  EXPECT_NE(cfd, code_fingerprint({"common", "fdem"}));
+  EXPECT_EQ(cfd.size(), 16u);
+  EXPECT_THROW(code_fingerprint({"nonsense"}), InternalError);
+  set_build_info("abc1234", {{"common", "1111"}, {"cfd", "2222"}, {"fdem", "3333"}});
+  const std::string built = code_fingerprint({"common", "cfd"});
+  EXPECT_NE(built, cfd);
+  set_build_info("abc1234", {{"common", "1111"}, {"cfd", "2222"}, {"fdem", "4444"}});
+  EXPECT_EQ(code_fingerprint({"common", "cfd"}), built);  // fdem changed: the cfd key does not
+  EXPECT_NE(code_fingerprint({"common", "fdem"}), built);
+  EXPECT_EQ(base_versions().at("git_revision"), "abc1234");
+}

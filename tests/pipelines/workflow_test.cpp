@@ -131,9 +131,9 @@ TEST(Runner, InterruptedStageKeepsItsDirectoryChangedInputsDoNot) {
   const fs::path fdem = runs / "tiny" / "fdem";
   const std::string marker = common::read_file(fdem / "inputs.sha256");
   const std::string key = marker.substr(0, marker.find('\n'));
-  // The code revision is part of every stage's key.
+  // The code of the stage's modules is part of every stage's key.
   EXPECT_NE(marker.find("\njetgroove "), std::string::npos);
-  EXPECT_NE(marker.find(" git "), std::string::npos);
+  EXPECT_NE(marker.find(" code "), std::string::npos);
   // What an interrupted run leaves: inputs.pending with its key, no inputs.sha256.
   fs::remove(fdem / "inputs.sha256");
   common::write_file_atomic(fdem / "inputs.pending", key + "\n");
