@@ -202,10 +202,25 @@ void Crater::pressure_forces(const double* x, double t) {
   } else {
     std::fill_n(pq_.begin(), 3 * n, water_.pressure * scale);
   }
+  if (fs_.crack_pressure_factor < 1.0) scale_crack_pressures(scale);
   face_pressure_forces(w_.faces(), active_, xs, std::span<const double>(pq_.data(), 3 * n),
                        std::span<double>(fq_.data(), 9 * n));
   for (size_t i = 0; i < n; ++i)
     std::copy_n(fq_.begin() + 9 * i, 9, f_wet_.begin() + 9 * static_cast<size_t>(active_[i]));
+}
+
+// Crack faces (a broken joint's side whose partner tet is still there) keep the still pressure
+// plus crack_pressure_factor of the jet's increment: p = scale (Pb + k (p_field - Pb)).
+void Crater::scale_crack_pressures(double scale) {
+  const SurfaceFaces& sf = w_.faces();
+  const double pb = fs_.still_pressure * scale, k = fs_.crack_pressure_factor;
+  for (size_t i = 0; i < active_.size(); ++i) {
+    const int32_t f = active_[i];
+    if (f < sf.n_boundary) continue;
+    const int32_t side = (f - sf.n_boundary) % 2;
+    if (removed_[sf.tet[side == 0 ? f + 1 : f - 1]]) continue;  // a void wall: crater face
+    for (int q = 0; q < 3; ++q) pq_[3 * i + q] = pb + k * (pq_[3 * i + q] - pb);
+  }
 }
 
 bool Crater::scan_breaks(const std::vector<JointPointState>& js) {

@@ -118,6 +118,7 @@ private:
   void load_contact_state(const H5::Group& g);
   bool scan_breaks(const std::vector<JointPointState>& js);
   void rebuild_active();
+  void scale_crack_pressures(double scale);  // pq_ of crack faces: Pb + factor x increment
   double apply_removal(Model& m, const CraterSolverArrays& a);
 
   void refresh_participants(const Model& m);

@@ -61,6 +61,7 @@ void run_stage(const common::StageContext& ctx) {
     s.crater.path_origin = {a0[0], a0[1], 0.0};
     if (std::hypot(a1[0] - a0[0], a1[1] - a0[1]) > 0.0)
       s.crater.path_direction = {a1[0] - a0[0], a1[1] - a0[1], 0.0};
+    s.fracture.still_pressure = jet->back_pressure();
     const coupling::JetLoad* jl = jet.get();
     field = [jl](const double* xyz, std::size_t n, double t, double* p) {
       jl->pressure_batch(xyz, n, t, p);

@@ -19,6 +19,7 @@ common::KeySpec fracture_schema() {
        KeySpec::number("normal_damping", "Pa s/m", "contact viscous normal damping c (force -c A v_n)").non_negative().def("0"),
        KeySpec::number("buffer_factor", "", "Verlet buffer of contact detection / mean tet edge").positive().def("0.1"),
        KeySpec::number("aperture_threshold", "m", "crack opening above which broken joints are wettable (0: any)").non_negative().def("0"),
+       KeySpec::number("crack_pressure_factor", "", "share of the jet's increment above Pb on wetted crack faces (1: the full jet enters connected cracks; 0: cracks hold still fluid at Pb, only crater faces see the jet)").fraction().def("1"),
        KeySpec::choice("removal_policy", policies, "fragment removal policy"),
        KeySpec::integer("removal_interval", "steps between fragment refreshes").min(1).def("100"),
        KeySpec::number_list("crater_region", "m", "box [xmin, ymin, zmin, xmax, ymax, zmax] (policy free)").length(6).optional(),
@@ -36,6 +37,7 @@ FractureSettings parse_fracture_settings(const common::ConfigView& v) {
   s.normal_damping = v.number("normal_damping");
   s.buffer_factor = v.number("buffer_factor");
   s.aperture_threshold = v.number("aperture_threshold");
+  s.crack_pressure_factor = v.number("crack_pressure_factor");
   s.removal.policy = removal_policy(v.string("removal_policy"));
   s.removal_interval = static_cast<int>(v.integer("removal_interval"));
   s.profile_bins = static_cast<int>(v.integer("profile_bins"));

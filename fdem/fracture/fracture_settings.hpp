@@ -20,6 +20,11 @@ struct FractureSettings {
   double normal_damping = 0.0;              // contact viscous normal damping c [Pa s/m]
   double buffer_factor = 0.1;               // Verlet buffer / mean tet edge length [-]
   double aperture_threshold = 0.0;          // wettable crack opening [m] (0 = any broken joint)
+  // Share of the jet's increment above the still pressure that loads wetted crack faces (faces
+  // of broken joints whose partner tet is present); crater faces (the top, void walls) carry
+  // the full jet. 1 = the jet pressure enters connected cracks undiminished. [-]
+  double crack_pressure_factor = 1.0;
+  double still_pressure = 0.0;  // Pb [Pa]: set by the fdem stage from the boundary table, not a key
   RemovalSettings removal;                  // policy, region box [m], displacement limit [m]
   int removal_interval = 100;               // steps between fragment refreshes [-]
   int profile_bins = 40;                    // bins of the crater depth profile [-]

@@ -192,6 +192,43 @@ TEST(CraterPressure, DisconnectedCrackStaysDryAndAConnectedOneIsWettedInOneUpdat
       EXPECT_GT(slot_norm(c, c.wetted().faces().joint_face(j, k)), 0.0);
 }
 
+// fracture.crack_pressure_factor k: a wetted crack face carries Pb + k (p - Pb), the top the
+// full p. The crack is dry until the refresh that wets it, so both runs are bitwise equal up to
+// the first evaluation after it: there the crack slots scale by exactly (Pb + k dp)/(Pb + dp)
+// (the face forces are linear in the pressure; tolerance: rounding of that ratio, 1e-12).
+TEST(CraterPressure, CrackFacesCarryTheFactorOfTheJetIncrement) {
+  constexpr double kDp = 100e6;
+  const PressureField jet = [](const double*, std::size_t n, double, double* out) {
+    std::fill_n(out, n, kPb + kDp);
+  };
+  const int interval = 10;
+  auto run = [&](double k, std::vector<double>& crack, std::vector<double>& top) {
+    Simulation sim(block(4, false, jet), solver());
+    double lo_v[2] = {kH * 1.01, 2 * kH}, hi_v[2] = {3 * kH * 0.99, 4 * kH};  // (y, z) on x = 2h
+    const std::vector<int32_t> vertical = joints_on_plane(sim.model().topo, 0, 2 * kH, lo_v, hi_v);
+    FractureSettings fs = settings(RemovalPolicy::Exposed, interval);
+    fs.crack_pressure_factor = k;
+    fs.still_pressure = kPb;
+    sim.enable_fracture(fs, CraterSettings{}, "water");
+    const Crater& c = *sim.crater();
+    for (int32_t f : c.active_faces()) top.push_back(slot_norm(c, f));
+    sim.precut_joints(vertical);
+    for (int s = 0; s < interval + 1; ++s) sim.step();
+    for (int32_t j : vertical)
+      for (int s = 0; s < 2; ++s) crack.push_back(slot_norm(c, c.wetted().faces().joint_face(j, s)));
+  };
+  std::vector<double> crack1, top1, crack_k, top_k;
+  run(1.0, crack1, top1);
+  run(0.25, crack_k, top_k);
+  ASSERT_EQ(crack1.size(), 16u);
+  EXPECT_EQ(top1, top_k);
+  const double ratio = (kPb + 0.25 * kDp) / (kPb + kDp);
+  for (size_t i = 0; i < crack1.size(); ++i) {
+    ASSERT_GT(crack1[i], 0.0);
+    EXPECT_NEAR(crack_k[i] / crack1[i], ratio, 1e-12) << i;
+  }
+}
+
 struct RemovalRun {
   CraterRecord record;
   double removed_energy = 0.0, max_relative = 0.0;
