@@ -5,6 +5,8 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <sstream>
 
@@ -238,6 +240,61 @@ void plot_first_metric(const Sweep& s, const std::vector<std::string>& cols,
   for (auto& [k, l] : lines) spec.series.push_back(l);
   if (!spec.series.empty()) common::plot_png(dir / "comparison.png", spec);
 }
+// With a seed axis (a key ending in ".seed", two values or more): per point of the other axes,
+// mean, sample standard deviation, min and max of each metric over the seeds, as
+// comparison_by_seed.{csv,md} and, against the first other axis when it is numeric, a plot
+// with scatter bars (comparison_by_seed.png).
+void write_seed_summary(const Sweep& s, const std::vector<std::string>& cols,
+                        const std::vector<std::map<std::string, double>>& rows, const fs::path& dir) {
+  size_t seed_axis = s.parameters.size();
+  for (size_t k = 0; k < s.parameters.size(); ++k)
+    if (s.parameters[k].key.ends_with(".seed") && s.parameters[k].values.size() > 1) seed_axis = k;
+  if (seed_axis == s.parameters.size() || cols.empty()) return;
+  std::map<std::string, std::vector<size_t>> groups;  // other axes' values -> variants
+  for (size_t i = 0; i < s.variants.size(); ++i) {
+    std::string g;
+    for (size_t k = 0; k < s.variants[i].values.size(); ++k)
+      if (k != seed_axis) g += (g.empty() ? "" : ",") + s.variants[i].values[k].second;
+    groups[g].push_back(i);
+  }
+  std::ostringstream csv, md, plot;
+  csv.precision(8);
+  md.precision(4);
+  plot.precision(8);
+  csv << "point,metric,mean,std,min,max,n\n";
+  md << "| point | metric | mean | std | min | max | seeds |\n|---|---|---|---|---|---|---|\n";
+  const size_t x_axis = seed_axis == 0 ? 1 : 0;
+  const bool numeric_x = x_axis < s.parameters.size();
+  plot << s.name << ": mean +- std over " << s.parameters[seed_axis].values.size() << " seeds\n"
+       << (numeric_x ? s.parameters[x_axis].key : std::string("point")) << "\n";
+  for (const auto& [g, members] : groups)
+    for (const auto& c : cols) {
+      std::vector<double> v;
+      for (size_t i : members)
+        if (const auto it = rows[i].find(c); it != rows[i].end()) v.push_back(it->second);
+      if (v.empty()) continue;
+      double mean = 0, var = 0;
+      for (double x : v) mean += x / static_cast<double>(v.size());
+      for (double x : v) var += (x - mean) * (x - mean) / std::max<double>(1.0, static_cast<double>(v.size() - 1));
+      const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+      csv << "\"" << g << "\"," << c << "," << mean << "," << std::sqrt(var) << "," << *lo << "," << *hi << "," << v.size() << "\n";
+      md << "| " << g << " | " << c << " | " << mean << " | " << std::sqrt(var) << " | " << *lo << " | " << *hi << " | " << v.size() << " |\n";
+      if (numeric_x)
+        plot << c << "," << s.variants[members.front()].values[x_axis].second << "," << mean << "," << std::sqrt(var)
+             << "," << *lo << "," << *hi << "," << v.size() << "\n";
+    }
+  common::write_file_atomic(dir / "comparison_by_seed.csv", csv.str());
+  common::write_file_atomic(dir / "comparison_by_seed.md", md.str());
+  if (!numeric_x) return;
+  try {
+    std::stod(s.parameters[x_axis].values.front());
+  } catch (const std::exception&) {
+    return;  // a named axis (e.g. a jet target): the table says it all
+  }
+  common::write_file_atomic(dir / "comparison_by_seed_plot.csv", plot.str());
+  common::run_plot_script("pipelines/plot/seed_scatter.py", dir / "comparison_by_seed_plot.csv",
+                          dir / "comparison_by_seed.png", "the sweep's seed scatter plot");
+}
 }  // namespace
 
 void write_comparison(const Sweep& s) {
@@ -287,6 +344,7 @@ void write_comparison(const Sweep& s) {
   common::write_file_atomic(dir / "comparison.md", md.str());
   common::log_info("sweep") << "comparison table: " << (dir / "comparison.md").string();
   plot_first_metric(s, cols, rows, dir);
+  write_seed_summary(s, cols, rows, dir);
 }
 
 }  // namespace jetgroove::pipelines
