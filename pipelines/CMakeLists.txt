@@ -1,6 +1,6 @@
 # pipelines: the command-line front end and the stage runner. Depends on every stage; no physics.
 add_library(pipelines STATIC args.cpp case_file.cpp cli.cpp runner.cpp stages.cpp sweep.cpp calibrate.cpp report_document.cpp report_stage.cpp
-            crater_section.cpp pressure_map_plot.cpp)
+            crater_section.cpp pressure_map_plot.cpp threshold_model.cpp)
 target_link_libraries(pipelines PUBLIC common bench cfd coupling fdem)
 target_link_libraries(pipelines PRIVATE VTK::IOXML VTK::CommonDataModel VTK::CommonCore)  # crater_section
 jetgroove_target_defaults(pipelines)

@@ -7,6 +7,7 @@
 #include "bench/bench.hpp"
 #include "cfd/cfd_stage.hpp"
 #include "common/error.hpp"
+#include "common/files.hpp"
 #include "common/interrupt.hpp"
 #include "common/nozzle.hpp"
 #include "coupling/regression.hpp"
@@ -17,6 +18,7 @@
 #include "pipelines/runner.hpp"
 #include "pipelines/stages.hpp"
 #include "pipelines/sweep.hpp"
+#include "pipelines/threshold_model.hpp"
 
 namespace jetgroove::pipelines {
 
@@ -120,6 +122,22 @@ int cmd_fdem(const Args& a) {
 }
 int cmd_report(const Args& a) { return run_single_stage(a, "report", "report"); }
 
+// `jetgroove threshold RUN...`: the threshold-model cross-check of finished runs
+// (pipelines/threshold_model.hpp); writes RUN/fdem/threshold.yaml, optionally one CSV row per run.
+int cmd_threshold(const Args& a) {
+  if (a.positional().empty()) throw common::ConfigError("jetgroove threshold: expected RUN_DIR [RUN_DIR...] (see --help)");
+  std::string csv = threshold_csv_header();
+  for (const auto& run : a.positional()) {
+    const ThresholdCrossCheck c = threshold_cross_check(run);
+    std::printf("%s\n", run.c_str());
+    for (const auto& row : threshold_summary(c)) std::printf("  %-52s %s\n", row[0].c_str(), row[1].c_str());
+    common::write_file_atomic(std::filesystem::path(run) / "fdem" / "threshold.yaml", threshold_yaml(c));
+    csv += threshold_csv_row(c);
+  }
+  if (a.flag("csv")) common::write_file_atomic(a.get("csv"), csv);
+  return 0;
+}
+
 int cmd_regress(const Args& a) {
   if (a.positional().size() != 2) throw common::ConfigError("jetgroove regress: expected RUN REFERENCE (see --help)");
   const auto r = coupling::regress(a.positional()[0], a.positional()[1], a.flag("update-golden"));
@@ -194,6 +212,13 @@ const std::vector<Command>& commands() {
        "run table, the fitted value with the scatter of the per-seed solutions, and a plot.",
        {{"jobs", "N", "concurrent runs (default 1)"}, {"runs-dir", "DIR", "where run directories go (default runs)"}},
        cmd_calibrate},
+      {"threshold", "fit the PHYSICS.md threshold model to finished runs' crater histories",
+       "jetgroove threshold RUN_DIR [RUN_DIR...] [--csv OUT]",
+       "For each run directory (runs/<case> with coupling/boundary_table.h5 and fdem/crater.csv) fits\n"
+       "dh/dt = k (f(t) p(h) - p_th)+ / p_th, p(h) = p_core min(1, (x_c / (S + h))^n) from the table, to the\n"
+       "FDEM depth history; prints p_th, k, the rms residual, the static depth and the bracket for S = 3-4 mm,\n"
+       "and writes RUN_DIR/fdem/threshold.yaml (docs/validation.md, Threshold-model cross-check).",
+       {{"csv", "OUT", "also write one row per run to OUT"}}, cmd_threshold},
       {"bench", "run the benchmarks, results to bench/results/", "jetgroove bench [--quick] [--filter NAME]",
        "Measures kernel throughput against the machine's measured roofline (STREAM triad, peak FMA)\n"
        "and writes bench/results/<date>-<host>.md and .json.",

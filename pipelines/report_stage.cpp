@@ -20,6 +20,7 @@
 #include "pipelines/crater_section.hpp"
 #include "pipelines/pressure_map_plot.hpp"
 #include "pipelines/report_document.hpp"
+#include "pipelines/threshold_model.hpp"
 
 namespace jetgroove::pipelines {
 
@@ -176,6 +177,38 @@ void fdem_section(ReportDocument& doc, const fs::path& run, const fs::path& out)
   }
 }
 
+// Threshold-model cross-check (pipelines/threshold_model.hpp) of the crater history: shown for
+// 3 or more rows of nonzero depth; a failure of the fit is stated, never fatal to the report.
+void threshold_section(ReportDocument& doc, const fs::path& run, const fs::path& out) {
+  doc.heading("Threshold-model cross-check");
+  const fs::path csv = run / "fdem" / "crater.csv";
+  try {
+    if (!fs::exists(csv)) return doc.paragraph("Not shown: this run has no fdem/crater.csv.");
+    if (const int n = nonzero_depth_rows(read_depth_series(csv)); n < 3)
+      return doc.paragraph(cat("Not shown: ", n, " rows of fdem/crater.csv have a nonzero depth; fitting p_th needs 3."));
+    const ThresholdCrossCheck c = threshold_cross_check(run);
+    doc.paragraph("PHYSICS.md section 5: erosion dh/dt = k (f(t) p(h) - p_th)+ / p_th with p(h) = p_core min(1, "
+                  "(x_c / (S + h))^n) from the boundary table, least squares on the FDEM depth history (`jetgroove "
+                  "threshold RUN`). A history that jumps to a bound fits poorly: read the rms residual.");
+    doc.table({"quantity", "value"}, threshold_summary(c));
+    common::PlotSpec spec{"FDEM depth and the fitted threshold model", "time [us]", "depth [mm]", false, false,
+                          {{"FDEM max_depth_m", {}, {}, "o"}, {"threshold model", {}, {}, "-"}}};
+    for (size_t i = 0; i < c.series.t.size(); ++i) {
+      spec.series[0].x.push_back(c.series.t[i] * 1e6), spec.series[0].y.push_back(c.series.h[i] * 1e3);
+      spec.series[1].x.push_back(c.series.t[i] * 1e6), spec.series[1].y.push_back(c.fit.h_fit[i] * 1e3);
+    }
+    try {
+      common::plot_png(out / "threshold_fit.png", spec);
+      doc.image(out / "threshold_fit.png", "FDEM crater depth against the fitted erosion law at the sample times");
+    } catch (const common::ExternalToolError& e) {
+      common::log_warn("report") << "threshold fit plot left out: " << e.what();
+    }
+  } catch (const common::Error& e) {
+    common::log_warn("report") << "threshold cross-check left out: " << e.what();
+    doc.paragraph(cat("Not shown: ", e.what()));
+  }
+}
+
 // Jet axis at the start and the horizontal direction of the path. The granite jet target
 // shifts the table's axis; the fdem stage records where it landed (granite.yaml).
 struct AxisLine {
@@ -268,6 +301,7 @@ void run_report(const common::StageContext& ctx) {
   cfd_section(doc, ctx.run_dir);
   coupling_section(doc, ctx.run_dir, out);
   fdem_section(doc, ctx.run_dir, out);
+  threshold_section(doc, ctx.run_dir, out);
   crater_geometry_section(doc, ctx, out);
   timing_section(doc, ctx.run_dir);
   common::write_file_atomic(out / "report.md", doc.markdown(out));

@@ -37,7 +37,7 @@ KeySpec sweep_schema() {
                                              KeySpec::string_list("values", "as many values as the axis has")})
                               .optional()})
            .at_least(1),
-       KeySpec::string_list("metrics", "crater.yaml keys to tabulate (default: all)").def("[]")}));
+       KeySpec::string_list("metrics", "crater.yaml keys to tabulate (default: all), plus fdem_wall_s and fdem_steps from the fdem manifest when listed").def("[]")}));
   return root;
 }
 
@@ -311,6 +311,15 @@ void write_comparison(const Sweep& s) {
           } catch (const YAML::Exception&) {
           }
         }
+    // Cost columns from the fdem manifest when listed in `metrics` (never by default: wall time
+    // differs between runs of the same case): fdem_wall_s (stage wall time), fdem_steps.
+    const fs::path man = s.runs_dir / s.name / v.name / "fdem" / "manifest.yaml";
+    const auto listed = [&](const char* k) { return std::find(s.metrics.begin(), s.metrics.end(), k) != s.metrics.end(); };
+    if ((listed("fdem_wall_s") || listed("fdem_steps")) && fs::exists(man)) {
+      const YAML::Node m = YAML::LoadFile(man.string());
+      if (m["timings_s"] && m["timings_s"]["total"]) r["fdem_wall_s"] = m["timings_s"]["total"].as<double>();
+      if (m["notes"] && m["notes"]["steps"]) r["fdem_steps"] = m["notes"]["steps"].as<double>();
+    }
     if (s.metrics.empty())
       for (const auto& [k, x] : r)
         if (std::find(cols.begin(), cols.end(), k) == cols.end()) cols.push_back(k);

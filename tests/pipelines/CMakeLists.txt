@@ -12,4 +12,5 @@ jetgroove_add_test(NAME pipelines_calibrate_test SOURCES calibrate_test.cpp LIBS
 jetgroove_add_test(NAME pipelines_crater_section_test SOURCES crater_section_test.cpp LIBS pipelines LABELS "pipelines;pipeline")
 target_compile_definitions(pipelines_calibrate_test PRIVATE JETGROOVE_BINARY="$<TARGET_FILE:jetgroove>")
 add_dependencies(pipelines_calibrate_test jetgroove)
+jetgroove_add_test(NAME pipelines_threshold_model_test SOURCES threshold_model_test.cpp LIBS pipelines LABELS "pipelines;pipeline")
 jetgroove_add_test(NAME pipelines_sweep_summary_test SOURCES sweep_summary_test.cpp LIBS pipelines LABELS "pipelines;pipeline")
