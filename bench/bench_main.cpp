@@ -1,12 +1,27 @@
 // `jetgroove-bench`: the benchmarks without the rest of the CLI (same as `jetgroove bench`;
 // handy while another module does not link). Usage: jetgroove-bench [--quick] [--filter NAME]
-// [--out DIR].
+// [--out DIR] [--threads 1,2].
 #include <cstring>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 #include "bench/bench.hpp"
 #include "common/error.hpp"
+
+// "1,2" -> {1, 2}; false unless every entry is a positive integer.
+bool parse_threads(const std::string& list, std::vector<int>& out) {
+  std::vector<int> t;
+  std::stringstream in(list);
+  for (std::string item; std::getline(in, item, ',');) {
+    if (item.empty() || item.find_first_not_of("0123456789") != std::string::npos) return false;
+    t.push_back(std::stoi(item));
+    if (t.back() < 1) return false;
+  }
+  if (t.empty()) return false;
+  out = t;
+  return true;
+}
 
 int main(int argc, char** argv) {
   jetgroove::bench::BenchOptions o;
@@ -16,9 +31,10 @@ int main(int argc, char** argv) {
       o.quick = true;
     } else if ((a == "--filter" || a == "--out") && i + 1 < argc) {
       (a == "--filter" ? o.filter : o.out_dir) = argv[++i];
+    } else if (a == "--threads" && i + 1 < argc && parse_threads(argv[++i], o.threads)) {
     } else {
       std::cerr << "jetgroove-bench: unknown argument '" << a
-                << "' (expected --quick, --filter NAME, --out DIR)\n";
+                << "' (expected --quick, --filter NAME, --out DIR, --threads 1,2)\n";
       return 2;
     }
   }

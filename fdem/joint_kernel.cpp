@@ -156,6 +156,24 @@ inline double* face_b_slots(const JointKernelView& k, int32_t j) {
   return k.f_slot + (k.compact ? 9 * static_cast<int64_t>(j) : 18 * static_cast<int64_t>(j) + 9);
 }
 
+// Joint j's face-B forces fb[9] (face A: their negatives) in the layout of the call.
+inline void store_forces(const JointKernelView& k, int32_t j, const double* fb) {
+  if (k.node_order) {
+    const int32_t* pos = k.node_order + 6 * static_cast<int64_t>(j);
+    for (int c = 0; c < 3; ++c) {
+      double* fa = k.f_slot + 3 * static_cast<int64_t>(pos[c]);
+      double* fbn = k.f_slot + 3 * static_cast<int64_t>(pos[3 + c]);
+      for (int d = 0; d < 3; ++d) {
+        fa[d] = -fb[3 * c + d];
+        fbn[d] = fb[3 * c + d];
+      }
+    }
+    return;
+  }
+  double* out = face_b_slots(k, j);
+  for (int i = 0; i < 9; ++i) out[i] = fb[i];
+}
+
 // Any joint off the intact path: the element function with the full law.
 void full_joint(const JointKernelView& k, int32_t j) {
   const int32_t* n = k.joint_nodes + 6 * j;
@@ -166,8 +184,7 @@ void full_joint(const JointKernelView& k, int32_t j) {
   double f[18];
   JointEval ev{0.0, 0.0};
   joint_forces(xl, k.h[j], k.props[k.prop[j]], st, f, &ev);
-  double* fb = face_b_slots(k, j);
-  for (int i = 0; i < 9; ++i) fb[i] = f[9 + i];
+  store_forces(k, j, f + 9);
   if (ev.dissipated != 0.0) k.dissipated[j] += ev.dissipated;
   if (k.energy) k.energy[j] = ev.elastic_energy;
   if (k.damaged && !all_intact(st)) k.damaged[j] = 1;
@@ -187,9 +204,9 @@ void joint_forces_all(const JointKernelView& k) {
     intact_block(b, o);
     for (int l = 0; l < L && j0 + l < k.n_joints; ++l) {
       const int32_t j = j0 + l;
-      double* fb = face_b_slots(k, j);
+      double fb[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
       if (k.skip && k.skip[j]) {  // joint of a removed tet, or handed over to contact
-        for (int i = 0; i < 9; ++i) fb[i] = 0.0;
+        store_forces(k, j, fb);
         continue;
       }
       if (!(b.take[l] && o.elastic[l] != 0.0)) {
@@ -197,9 +214,16 @@ void joint_forces_all(const JointKernelView& k) {
         continue;
       }
       for (int i = 0; i < 9; ++i) fb[i] = o.fb[i][l];
+      store_forces(k, j, fb);
       if (k.energy) k.energy[j] = o.psi[l];
     }
   }
+}
+
+std::vector<int32_t> make_joint_node_order(const Topology& t) {
+  std::vector<int32_t> pos(t.joint_inc.slot.size());
+  for (size_t p = 0; p < pos.size(); ++p) pos[t.joint_inc.slot[p]] = static_cast<int32_t>(p);
+  return pos;
 }
 
 void mark_damaged_joints(const JointPointState* st, int32_t n_joints, uint8_t* damaged) {

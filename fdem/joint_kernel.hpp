@@ -2,8 +2,10 @@
 // slots, accumulating the fracture energy dissipated per joint. OpenMP over joints.
 #pragma once
 #include <cstdint>
+#include <vector>
 
 #include "fdem/joints/joint_element.hpp"
+#include "fdem/topology.hpp"
 
 namespace jetgroove::fdem {
 
@@ -33,6 +35,12 @@ struct JointKernelView {
   // (mark_damaged_joints). Null: the kernel reads the states.
   uint8_t* damaged = nullptr;
   bool compact = false;  // layout of f_slot (above)
+  // [6J] optional, node layout: slot 6j + c at f_slot[3 node_order[6j + c]], i.e. in the order
+  // of Topology::joint_inc (make_joint_node_order), both faces written (face A as the negated
+  // face B), so the node kernel reads each node's joint forces as one contiguous run. Takes
+  // precedence over compact. Not used by the solver: measured against the compact layout by
+  // the bench row fdem_joint_layout (the scattered writes cost more than the gathers save).
+  const int32_t* node_order = nullptr;
 };
 
 // Joints are evaluated in fixed blocks of kJointLanes (SIMD lanes of the intact path); the
@@ -44,8 +52,12 @@ void joint_forces_all(const JointKernelView& k);
 // damaged[j] = 1 if a point of joint j has D > 0, else 0 (n_joints entries of st / 3).
 void mark_damaged_joints(const JointPointState* st, int32_t n_joints, uint8_t* damaged);
 
-// Work of the kernel per joint and call on the intact path, for the bench's roofline
-// (formulas in joint_kernel.cpp): bytes moved to and from memory, double-precision flops.
+// JointKernelView::node_order for the topology: the position of each joint slot in joint_inc.
+std::vector<int32_t> make_joint_node_order(const Topology& t);
+
+// Work of the kernel per joint and call on the intact path in the compact layout, for the
+// bench's roofline (formulas in joint_kernel.cpp): bytes moved to and from memory,
+// double-precision flops.
 constexpr double kJointIntactBytes = 6 * 4 + 8 + 4 + 1 + 2 * 9 * 8 + 6 * 3 * 8;  // [B]
 constexpr double kJointIntactFlops = 36 + 18 + 3 * (9 * 2 + 5 + 6 + 8 + 9) + 3 * 9 * 2 + 10;
 

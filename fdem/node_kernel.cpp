@@ -27,12 +27,28 @@ inline const double* joint_slot_force(const double* f, int32_t slot, bool compac
   return f + (compact ? 9 * static_cast<int64_t>(j) + 3 * b : 18 * static_cast<int64_t>(j) + 9 + 3 * b);
 }
 
-inline void gather_joint(const Incidence& inc, const double* f, bool compact,
-                         const int32_t* code, int32_t i, double s[3]) {
+constexpr double kSlotSign[2] = {1.0, -1.0};  // face B, face A (times -1 is exact)
+
+inline void gather_joint(const NodeKernelView& k, int32_t i, double s[3]) {
+  const Incidence& inc = *k.joint_inc;
+  const double* f = k.f_joint;
+  const bool compact = k.joint_compact;
+  const int32_t* code = k.joint_code;
+  if (k.joint_by_node) {  // both faces stored, in this node's slot order: one contiguous run
+    for (int32_t p = inc.offset[i]; p < inc.offset[i + 1]; ++p) {
+      const double* fs = f + 3 * static_cast<int64_t>(p);
+      s[0] += fs[0];
+      s[1] += fs[1];
+      s[2] += fs[2];
+    }
+    return;
+  }
   if (compact && code) {
     for (int32_t p = inc.offset[i]; p < inc.offset[i + 1]; ++p) {
       const double* fs = f + (code[p] >> 1);
-      const double sign = code[p] & 1 ? -1.0 : 1.0;
+      // Sign from a table, not a conditional: GCC turns the conditional into a branch on
+      // the face side, which is unpredictable (half the slots of a node are face A).
+      const double sign = kSlotSign[code[p] & 1];
       s[0] += sign * fs[0];
       s[1] += sign * fs[1];
       s[2] += sign * fs[2];
@@ -42,7 +58,7 @@ inline void gather_joint(const Incidence& inc, const double* f, bool compact,
   for (int32_t p = inc.offset[i]; p < inc.offset[i + 1]; ++p) {
     const int32_t slot = inc.slot[p];
     const double* fs = joint_slot_force(f, slot, compact);
-    const double sign = slot % 6 < 3 ? -1.0 : 1.0;
+    const double sign = kSlotSign[slot % 6 < 3 ? 1 : 0];
     s[0] += sign * fs[0];
     s[1] += sign * fs[1];
     s[2] += sign * fs[2];
@@ -51,53 +67,104 @@ inline void gather_joint(const Incidence& inc, const double* f, bool compact,
 
 constexpr int64_t kBlock = 4096;  // reduction block: fixed, so sums do not depend on threads
 
-// Node i: gathers its slots (tet slots from f_tet, or the given forces ftet[3] of its only
-// tet), integrates and books. a1, a2: the semi-implicit damping factors of node_update.
+// Nodes are integrated NL = 4 kTetLanes at a time in structure-of-arrays form: the 4 corners
+// of a block of kTetLanes tets (fused kernel) or NL entries of the node list. The gathers
+// are scalar (each node has its own slot count); the integration is one SIMD loop, the same
+// code for every node, so a node's update depends neither on its block nor on the kernel.
+constexpr int NL = 4 * kTetLanes;
+
+struct NodeBlock {
+  double fi[3][NL], fl[3][NL];  // internal forces; loads and gravity [N]
+  double x[3][NL], v[3][NL];    // positions [m], velocities [m/s]
+  double m[NL];                 // lumped mass [kg]
+  double held[3][NL];           // 1 = component fixed, else 0
+  double wext[NL], wdamp[NL];   // this step's work of the loads, of the mass damping [J]
+};
+
+// Node i into lane p: its forces summed (the given forces ftet[0], ftet[kTetLanes],
+// ftet[2 kTetLanes] of its only tet, lane-major as TetLaneForces, or its tet slots), joints, loads, wetted surface, contact, in this fixed order.
 // Always inlined: a call per node costs as much as the update (the view's fields reloaded).
-[[gnu::always_inline]] inline void update_node(const NodeKernelView& k, int32_t i,
-                                               const double* ftet, double dt, double a1,
-                                               double a2) {
-  const double c = k.mass_damping;
+[[gnu::always_inline]] inline void gather_node(const NodeKernelView& k, int32_t i,
+                                               const double* ftet, NodeBlock& b, int p) {
   const double m = k.mass[i];
   double fi[3] = {0, 0, 0}, fl[3] = {m * k.gravity[0], m * k.gravity[1], m * k.gravity[2]};
   if (ftet) {
-    for (int d = 0; d < 3; ++d) fi[d] += ftet[d];
+    for (int d = 0; d < 3; ++d) fi[d] += ftet[d * kTetLanes];
   } else {
     gather(*k.tet_inc, k.f_tet, i, fi);
   }
-  if (k.f_joint) gather_joint(*k.joint_inc, k.f_joint, k.joint_compact, k.joint_code, i, fi);
+  if (k.f_joint) gather_joint(k, i, fi);
   gather(*k.face_inc, k.f_face, i, fl);
   if (k.f_wet) gather(*k.wet_inc, k.f_wet, i, fl);
   if (k.f_contact)
-    for (int32_t p = k.c_off[i]; p < k.c_off[i + 1]; ++p)
-      for (int d = 0; d < 3; ++d) fi[d] += k.f_contact[3 * static_cast<int64_t>(k.c_slot[p]) + d];
-  double wext = 0.0, wdamp = 0.0;
+    for (int32_t p2 = k.c_off[i]; p2 < k.c_off[i + 1]; ++p2)
+      for (int d = 0; d < 3; ++d) fi[d] += k.f_contact[3 * static_cast<int64_t>(k.c_slot[p2]) + d];
   const uint8_t fx = k.fixed[i];
-  const double dt_m = dt / m;  // one division per node, not one per component
+  const double* xi = k.x + 3 * static_cast<int64_t>(i);
+  const double* vi = k.v + 3 * static_cast<int64_t>(i);
   for (int d = 0; d < 3; ++d) {
-    const double vo = k.v[3 * i + d];
-    // semi-implicit damping: v_new = (v_old (1 - c dt/2) + a dt) / (1 + c dt/2)
-    double vn = (vo * a1 + (fi[d] + fl[d]) * dt_m) * a2;
-    if (fx & (1u << d)) vn = 0.0;
-    const double vm = 0.5 * (vo + vn);
-    wext += fl[d] * vm * dt;
-    wdamp += c * m * vm * vm * dt;
-    k.v[3 * i + d] = vn;
-    k.x[3 * i + d] += vn * dt;
+    b.fi[d][p] = fi[d];
+    b.fl[d][p] = fl[d];
+    b.x[d][p] = xi[d];
+    b.v[d][p] = vi[d];
+    b.held[d][p] = fx & (1u << d) ? 1.0 : 0.0;
+  }
+  b.m[p] = m;
+}
+
+// Unused lanes p0 .. NL: a free unit mass at rest with no force (finite, never stored).
+inline void clear_lanes(NodeBlock& b, int p0) {
+  for (int p = p0; p < NL; ++p) {
+    for (int d = 0; d < 3; ++d) b.fi[d][p] = b.fl[d][p] = b.x[d][p] = b.v[d][p] = b.held[d][p] = 0.0;
+    b.m[p] = 1.0;
+  }
+}
+
+// The explicit scheme with semi-implicit mass damping, v_new = (v_old (1 - c dt/2) + a dt) /
+// (1 + c dt/2) (a1, a2 those factors), x += v_new dt, and the work of loads and damping over
+// the mid-step velocity. One division per node (dt / m), not one per component. Out of line:
+// one copy of the code for both kernels (the same instructions, so the same rounding).
+[[gnu::noinline]] void integrate_block(NodeBlock& b, double dt, double c, double a1, double a2) {
+#pragma omp simd
+  for (int p = 0; p < NL; ++p) {
+    const double m = b.m[p], dt_m = dt / m;
+    double wext = 0.0, wdamp = 0.0;
+    for (int d = 0; d < 3; ++d) {
+      const double vo = b.v[d][p];
+      double vn = (vo * a1 + (b.fi[d][p] + b.fl[d][p]) * dt_m) * a2;
+      vn = b.held[d][p] != 0.0 ? 0.0 : vn;
+      const double vm = 0.5 * (vo + vn);
+      wext += b.fl[d][p] * vm * dt;
+      wdamp += c * m * vm * vm * dt;
+      b.v[d][p] = vn;
+      b.x[d][p] += vn * dt;
+    }
+    b.wext[p] = wext;
+    b.wdamp[p] = wdamp;
+  }
+}
+
+[[gnu::always_inline]] inline void store_node(const NodeKernelView& k, int32_t i,
+                                              const NodeBlock& b, int p) {
+  double* xi = k.x + 3 * static_cast<int64_t>(i);
+  double* vi = k.v + 3 * static_cast<int64_t>(i);
+  for (int d = 0; d < 3; ++d) {
+    vi[d] = b.v[d][p];
+    xi[d] = b.x[d][p];
   }
   // Skipping a zero increment changes nothing (the books are never -0) and saves the
   // write-back of two arrays for the unloaded interior nodes.
-  if (wext != 0.0) k.w_ext[i] += wext;
-  if (wdamp != 0.0) k.w_damp[i] += wdamp;
-  if (k.dw_ext) k.dw_ext[i] = wext;
-  if (k.dw_damp) k.dw_damp[i] = wdamp;
+  if (b.wext[p] != 0.0) k.w_ext[i] += b.wext[p];
+  if (b.wdamp[p] != 0.0) k.w_damp[i] += b.wdamp[p];
+  if (k.dw_ext) k.dw_ext[i] = b.wext[p];
+  if (k.dw_damp) k.dw_damp[i] = b.wdamp[p];
 }
 
 // Requests the joint force slots node i will gather: a node's joints on the far side of its
 // faces were written by neighbour tets anywhere along the tet order, a pattern the hardware
 // prefetcher cannot follow (at 1e5 tets these misses set the node kernel's time).
 inline void prefetch_joint_slots(const NodeKernelView& k, int32_t i) {
-  if (!k.f_joint) return;
+  if (!k.f_joint || k.joint_by_node) return;  // the node layout streams: no prefetch needed
   const Incidence& inc = *k.joint_inc;
   if (k.joint_compact && k.joint_code) {
     for (int32_t p = inc.offset[i]; p < inc.offset[i + 1]; ++p)
@@ -108,16 +175,16 @@ inline void prefetch_joint_slots(const NodeKernelView& k, int32_t i) {
     __builtin_prefetch(joint_slot_force(k.f_joint, inc.slot[p], k.joint_compact));
 }
 
-constexpr int32_t kPrefetchTets = 8;    // fused kernel: tets ahead whose slots are requested
-constexpr int32_t kPrefetchNodes = 32;  // node kernel: nodes ahead
+constexpr int32_t kPrefetchTets = 2 * kTetLanes;  // fused kernel: tets ahead whose slots are requested
+constexpr int32_t kPrefetchNodes = NL;        // node kernel: nodes ahead
 
-// True unless a value of f[0 .. 12) is NaN or Inf (exponent bits all set): no branch per value.
-inline bool finite12(const double* f) {
+// True unless a force of lane l is NaN or Inf (exponent bits all set): no branch per value.
+inline bool finite_lane(const TetLaneForces& tf, int l) {
   constexpr uint64_t kExponent = 0x7ff0000000000000ull;
   uint64_t bad = 0;
   for (int i = 0; i < 12; ++i) {
     uint64_t bits;
-    std::memcpy(&bits, f + i, sizeof bits);
+    std::memcpy(&bits, &tf.f[i][l], sizeof bits);
     bad |= static_cast<uint64_t>((bits & kExponent) == kExponent);
   }
   return bad == 0;
@@ -128,39 +195,58 @@ inline bool finite12(const double* f) {
 void node_update(const NodeKernelView& k, double dt) {
   const double c = k.mass_damping;
   const double a1 = 1.0 - 0.5 * c * dt, a2 = 1.0 / (1.0 + 0.5 * c * dt);
+  const int32_t nb = (k.n_nodes + NL - 1) / NL;
 #pragma omp parallel for schedule(static) if (k.n_nodes >= k.parallel_min)
-  for (int32_t q = 0; q < k.n_nodes; ++q) {
-    if (q + kPrefetchNodes < k.n_nodes)
-      prefetch_joint_slots(k, k.list ? k.list[q + kPrefetchNodes] : q + kPrefetchNodes);
-    update_node(k, k.list ? k.list[q] : q, nullptr, dt, a1, a2);
+  for (int32_t blk = 0; blk < nb; ++blk) {
+    const int32_t q0 = blk * NL;
+    const int n = k.n_nodes - q0 < NL ? k.n_nodes - q0 : NL;
+    for (int32_t q = q0 + kPrefetchNodes; q < q0 + kPrefetchNodes + n && q < k.n_nodes; ++q)
+      prefetch_joint_slots(k, k.list ? k.list[q] : q);
+    NodeBlock b;
+    for (int p = 0; p < n; ++p) gather_node(k, k.list ? k.list[q0 + p] : q0 + p, nullptr, b, p);
+    clear_lanes(b, n);
+    integrate_block(b, dt, c, a1, a2);
+    for (int p = 0; p < n; ++p) store_node(k, k.list ? k.list[q0 + p] : q0 + p, b, p);
   }
 }
 
 void tet_node_update(const TetKernelView& tk, const int32_t* tets, int32_t n_tets,
                      const NodeKernelView& k, double dt) {
+  constexpr int L = kTetLanes;
   const double c = k.mass_damping;
   const double a1 = 1.0 - 0.5 * c * dt, a2 = 1.0 / (1.0 + 0.5 * c * dt);
+  const int32_t nb = (n_tets + L - 1) / L;
 #pragma omp parallel for schedule(static) if (n_tets >= tk.parallel_min)
-  for (int32_t q = 0; q < n_tets; ++q) {
-    if (q + kPrefetchTets < n_tets)
-      for (int a = 0; a < 4; ++a) prefetch_joint_slots(k, tk.tet_nodes[4 * tets[q + kPrefetchTets] + a]);
-    const int32_t t = tets[q];
-    double f[12] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};  // a removed tet: zero, as its slots
-    if (!(tk.skip && tk.skip[t])) {
-      tet_corner_forces(tk, t, dt, f);
+  for (int32_t blk = 0; blk < nb; ++blk) {
+    const int32_t q0 = blk * L;
+    const int n = n_tets - q0 < L ? n_tets - q0 : L;
+    for (int32_t q = q0 + kPrefetchTets; q < q0 + kPrefetchTets + n && q < n_tets; ++q)
+      for (int a = 0; a < 4; ++a) prefetch_joint_slots(k, tk.tet_nodes[4 * tets[q] + a]);
+    TetLaneForces tf;  // a removed tet: zero, as its slots
+    tet_lane_forces(tk, tets + q0, n, dt, tf);
+    NodeBlock b;
+    for (int l = 0; l < n; ++l) {
+      const int32_t t = tets[q0 + l];
       // The non-finite guard searches f_tet first: a bad force goes there to be named.
-      if (!finite12(f))
-        for (int i = 0; i < 12; ++i) tk.f_slot[12 * static_cast<int64_t>(t) + i] = f[i];
+      if (!finite_lane(tf, l))
+        for (int i = 0; i < 12; ++i) tk.f_slot[12 * static_cast<int64_t>(t) + i] = tf.f[i][l];
+      const int32_t* nd = tk.tet_nodes + 4 * static_cast<int64_t>(t);
+      for (int a = 0; a < 4; ++a) gather_node(k, nd[a], &tf.f[3 * a][l], b, 4 * l + a);
     }
-    const int32_t* n = tk.tet_nodes + 4 * t;
-    for (int a = 0; a < 4; ++a) update_node(k, n[a], f + 3 * a, dt, a1, a2);
+    clear_lanes(b, 4 * n);
+    integrate_block(b, dt, c, a1, a2);
+    for (int l = 0; l < n; ++l) {
+      const int32_t* nd = tk.tet_nodes + 4 * static_cast<int64_t>(tets[q0 + l]);
+      for (int a = 0; a < 4; ++a) store_node(k, nd[a], b, 4 * l + a);
+    }
   }
 }
 
 // Per node: 3 x 2 offsets (12 B, each read once), mass, flags, x and v read and written
-// (105 B); per slot its id and 3 forces (28 B); w_ext read and written at loaded nodes only
-// (boundary-face slots, counted per slot: an upper bound). Flops: per node 3 for gravity and
-// 16 per component; per slot 3 adds (joint slots 6: the sign).
+// (105 B); per slot its id (joint slots: gather code) and 3 forces (28 B); w_ext read and
+// written at loaded nodes only (boundary-face slots, counted per slot: an upper bound).
+// Flops: per node 3 for gravity and 16 per component; per slot 3 adds (joint slots 6: the
+// sign, a multiply-add).
 double node_update_bytes(const Topology& t) {
   const double slots = static_cast<double>(t.tet_inc.slot.size() + t.joint_inc.slot.size() +
                                            t.face_inc.slot.size());

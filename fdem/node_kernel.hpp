@@ -21,6 +21,9 @@ struct NodeKernelView {
   const double* f_tet = nullptr;    // [12T] tet corner forces [N]
   const double* f_joint = nullptr;  // [18J] joint forces [N]; face-B half (JointKernelView)
   bool joint_compact = false;       // f_joint in the compact layout (JointKernelView::compact)
+  // f_joint in the node layout (JointKernelView::node_order): node i's joint forces at
+  // f_joint[3 p], p = joint_inc.offset[i] .. offset[i+1], contiguous. Takes precedence.
+  bool joint_by_node = false;
   // [joint_inc slots] optional, compact layout only: slot p's force offset in f_joint times 2,
   // plus 1 for a face-A slot (make_joint_codes): saves decoding 6 j + c at every gather.
   const int32_t* joint_code = nullptr;
@@ -46,16 +49,18 @@ struct NodeKernelView {
 };
 
 // Work uses the mid-step velocity (v_old + v_new) / 2, which makes the kinetic energy
-// telescope exactly in the audit.
+// telescope exactly in the audit. Nodes go in fixed blocks of 4 kTetLanes list entries
+// (gathers scalar, integration SIMD).
 void node_update(const NodeKernelView& k, double dt);
 
 // Tet forces and node update fused, for tets whose 4 nodes have no other tet (every
-// fracturable tet): each of tets[0 .. n_tets) computes its corner forces (tet_corner_forces,
-// viscous work and energy booked as tet_forces does) and updates its 4 nodes with them, as
-// node_update would from its slots (the same sums in the same order, so the same result);
-// the forces do not go through tk.f_slot (written only when non-finite, for the guard).
-// k.n_nodes and k.list are not used. Saves per tet the 96 B of slot writes, their
-// write-allocate and read-back, and the second read of the corner positions.
+// fracturable tet): each block of kTetLanes tets of tets[0 .. n_tets) computes its corner
+// forces (tet_lane_forces, viscous work and energy booked as tet_forces does) and updates its
+// 4 kTetLanes nodes with them, as node_update would from their slots (the same sums in the
+// same order and the same lane code, so the same result); the forces do not go through
+// tk.f_slot (written only when non-finite, for the guard). k.n_nodes and k.list are not used.
+// Saves per tet the 96 B of slot writes, their write-allocate and read-back, and the second
+// read of the corner positions.
 void tet_node_update(const TetKernelView& tk, const int32_t* tets, int32_t n_tets,
                      const NodeKernelView& k, double dt);
 

@@ -49,17 +49,34 @@ struct TetKernelView {
 
 // Work per tet and call of tet_forces without damping, for the bench's roofline: reads 4
 // node ids, Dm^-1, volume, material (100 B) and 4 positions (96 B, counted in full), writes
-// 12 force components (96 B plus 96 B write-allocate). Flops: F 54, Green strain 63, SVK
-// stress 17, P = F S 45, corner forces 66.
+// 12 force components (96 B plus 96 B write-allocate). Flops of the lane code: F 54 (edges 9,
+// product 45), Green strain 39 (6 entries: E is symmetric), SVK stress 13, P = F S 45,
+// corner forces 66.
 constexpr double kTetBytes = 16 + 72 + 8 + 4 + 4 * 24 + 2 * 12 * 8;  // [B]
-constexpr double kTetFlops = 54 + 63 + 17 + 45 + 66;                 // [flop]
+constexpr double kTetFlops = 54 + 39 + 13 + 45 + 66;                 // [flop]
 
-// Writes every tet's corner forces (elastic + viscous) into f_slot; OpenMP over tets.
+// Tets are evaluated kTetLanes at a time in structure-of-arrays form (one SIMD loop per
+// formula). Every tet, in a full block or in a short last block (unused lanes hold a dummy
+// unit tet), goes through the same lane code, so its forces depend neither on the block it
+// falls in nor on the thread count nor on the kernel calling it (tet_forces, tet_node_update).
+constexpr int kTetLanes = 8;
+
+// Corner forces of one block of tets, lane-major: f[3 a + c][l] = component c of the force
+// ON corner a of the block's tet l [N].
+struct TetLaneForces {
+  alignas(64) double f[12][kTetLanes];
+};
+
+// Writes every tet's corner forces (elastic + viscous) into f_slot; OpenMP over fixed blocks
+// of kTetLanes entries of k.list (or of 0 .. n_tets-1).
 void tet_forces(const TetKernelView& k, double dt);
 
-// Corner forces of tet t (elastic + viscous) into f[12] [N], its viscous work booked and its
-// strain energy written (if k.energy): what tet_forces does per tet, for fused kernels.
-void tet_corner_forces(const TetKernelView& k, int32_t t, double dt, double f[12]);
+// Corner forces of tets ids[0 .. n), n <= kTetLanes, into lanes 0 .. n of out (elastic +
+// viscous), their viscous work booked and their strain energy written (if k.energy): what
+// tet_forces does per block, for fused kernels. A skipped tet (k.skip) gets zero forces and
+// no books.
+void tet_lane_forces(const TetKernelView& k, const int32_t* ids, int n, double dt,
+                     TetLaneForces& out);
 
 // Cauchy stress per tet, symmetric, stored xx yy zz xy yz xz [Pa], tension positive.
 void tet_cauchy_stress(const TetKernelView& k, double* stress6);
