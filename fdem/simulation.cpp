@@ -457,6 +457,13 @@ int64_t Simulation::equilibrate(const EquilibriumSettings& eq) {
     const EnergyAudit& a = audits_.back();
     const double stored = a.elastic + a.joint_elastic;
     if (tau >= std::max(eq.min_time, ramp) && ke <= eq.ke_tolerance * stored) break;
+    if (const double now = omp_get_wtime(); now - last_thermo_ >= s_.thermo_interval) {
+      last_thermo_ = now;  // progress of the damped phase, like the thermo line of the loading one
+      common::log_info("fdem") << "equilibrium: damped time " << tau << " s (loads at "
+                               << std::lround(100.0 * std::min(1.0, tau / ramp)) << " %), step " << step_ - start
+                               << ", KE / stored " << (stored > 0.0 ? ke / stored : 0.0) << " (stop below "
+                               << eq.ke_tolerance << "), wall " << now - wall_start_ << " s";
+    }
     if (!(eq.max_time > 0.0) || tau > eq.max_time)
       throw common::NumericsError(cat("fdem: equilibrium not reached after ", tau,
                                       " s of damped time (KE ", ke, " J, stored ", stored,

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <sstream>
 
@@ -149,7 +150,21 @@ void expand_sweep(Sweep& s) {
   common::log_info("sweep") << s.name << ": " << s.variants.size() << " runs";
 }
 
+// Threads per run when the user did not choose (OMP_NUM_THREADS unset): the cores shared out
+// over the concurrent runs, at least one. More threads than cores makes OpenMP's spinning
+// barriers wait for descheduled threads (a 2-thread run next to another one ran several times
+// slower here); the results do not depend on the thread count.
+std::string threads_per_run(int jobs) {
+  const char* user = std::getenv("OMP_NUM_THREADS");
+  if (user && *user) return user;
+  const long cores = ::sysconf(_SC_NPROCESSORS_ONLN);
+  return std::to_string(std::max<long>(1, (cores > 0 ? cores : 1) / std::max(1, jobs)));
+}
+
 void run_sweep_local(const Sweep& s, int jobs, const std::string& bin) {
+  const std::string threads = threads_per_run(jobs);
+  common::log_info("sweep") << jobs << " run(s) at a time, " << threads << " thread(s) each"
+                            << (std::getenv("OMP_NUM_THREADS") ? " (OMP_NUM_THREADS)" : " (cores / jobs)");
   std::map<pid_t, std::string> running;
   size_t next = 0, failed = 0;
   auto wait_one = [&]() {
@@ -170,6 +185,7 @@ void run_sweep_local(const Sweep& s, int jobs, const std::string& bin) {
       if (pid == 0) {
         std::freopen(log.c_str(), "w", stderr);
         std::freopen(log.c_str(), "a", stdout);
+        ::setenv("OMP_NUM_THREADS", threads.c_str(), 1);
         const std::string to = s.last_stage.empty() ? stages().back().name : s.last_stage;
         ::execl(bin.c_str(), bin.c_str(), "run", v.case_file.c_str(), "--jobs", "1", "--runs-dir",
                 s.runs_dir.c_str(), "--to", to.c_str(), static_cast<char*>(nullptr));
