@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <functional>
 #include <string>
 
 #include "bench/bench.hpp"
@@ -42,6 +43,24 @@ fdem::FdemSettings macro_block_settings(double h, const std::string& time_map) {
 }
 
 namespace {
+
+// Best wall time of one call of a and of b [s], called alternately (so both see the same
+// machine state) for warmup untimed rounds and then `rounds` timed ones.
+std::pair<double, double> best_alternating(int rounds, int warmup, const std::function<void()>& a,
+                                           const std::function<void()>& b) {
+  double best_a = 1e30, best_b = 1e30;
+  for (int i = 0; i < rounds + warmup; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    a();
+    const auto t1 = std::chrono::steady_clock::now();
+    b();
+    const auto t2 = std::chrono::steady_clock::now();
+    if (i < warmup) continue;
+    best_a = std::min(best_a, std::chrono::duration<double>(t1 - t0).count());
+    best_b = std::min(best_b, std::chrono::duration<double>(t2 - t1).count());
+  }
+  return {best_a, best_b};
+}
 
 constexpr double kBoxVolume = 1e-6;  // the 10 mm cube below [m3]
 constexpr double kBoxEdge = 1e-2;    // [m]
@@ -220,17 +239,7 @@ BenchRow fused_kernel_ab(const fdem::Model& model, const fdem::FdemSettings& s, 
   fdem::SolverSettings off = s.solver;
   off.fuse_tets_nodes = false;
   fdem::Simulation a(model, s.solver), b(model, off);
-  double best_a = 1e30, best_b = 1e30;
-  for (int i = 0; i < steps + 5; ++i) {
-    auto t0 = std::chrono::steady_clock::now();
-    a.step();
-    auto t1 = std::chrono::steady_clock::now();
-    b.step();
-    auto t2 = std::chrono::steady_clock::now();
-    if (i < 5) continue;  // warm-up
-    best_a = std::min(best_a, std::chrono::duration<double>(t1 - t0).count());
-    best_b = std::min(best_b, std::chrono::duration<double>(t2 - t1).count());
-  }
+  const auto [best_a, best_b] = best_alternating(steps, 5, [&] { a.step(); }, [&] { b.step(); });
   omp_set_num_threads(saved);
   BenchRow r{"fdem_fused_kernel", {{"threads", "1"}, {"tets", cat(model.topo.tet_count())}, {"steps", cat(steps)}}, {}};
   r.figures["fused_best_time_per_step_s"] = best_a;
@@ -274,13 +283,7 @@ void kernel_step(const fdem::Model& m, KernelState& s, const std::vector<int32_t
   jk.compact = true;
   jk.node_order = order ? order->data() : nullptr;
   fdem::joint_forces_all(jk);
-  fdem::TetKernelView tk;
-  tk.n_tets = m.topo.tet_count();
-  tk.tet_nodes = m.topo.tet_nodes.data();
-  tk.dm_inv = m.geom.dm_inv.data();
-  tk.volume = m.geom.volume.data();
-  tk.material = m.tet_material.data();
-  tk.laws = m.laws.data();
+  fdem::TetKernelView tk = fdem::model_tet_view(m);
   tk.x = s.x.data();
   tk.v = s.v.data();
   tk.f_slot = s.f_tet.data();
@@ -316,17 +319,8 @@ BenchRow joint_layout_ab(const fdem::Model& model, const std::vector<double>& x,
   const std::vector<int32_t> order = fdem::make_joint_node_order(model.topo);
   const std::vector<int32_t> codes = fdem::make_joint_codes(model.topo);
   KernelState a(model, x), b(model, x);
-  double best_a = 1e30, best_b = 1e30;
-  for (int i = 0; i < steps + 3; ++i) {
-    const auto t0 = std::chrono::steady_clock::now();
-    kernel_step(model, a, tets, &order, codes, dt);
-    const auto t1 = std::chrono::steady_clock::now();
-    kernel_step(model, b, tets, nullptr, codes, dt);
-    const auto t2 = std::chrono::steady_clock::now();
-    if (i < 3) continue;  // warm-up
-    best_a = std::min(best_a, std::chrono::duration<double>(t1 - t0).count());
-    best_b = std::min(best_b, std::chrono::duration<double>(t2 - t1).count());
-  }
+  const auto [best_a, best_b] = best_alternating(steps, 3, [&] { kernel_step(model, a, tets, &order, codes, dt); },
+                                                 [&] { kernel_step(model, b, tets, nullptr, codes, dt); });
   omp_set_num_threads(saved);
   BenchRow r{"fdem_joint_layout", {{"threads", "1"}, {"tets", cat(model.topo.tet_count())}, {"steps", cat(steps)}}, {}};
   r.figures["node_layout_best_time_per_step_s"] = best_a;

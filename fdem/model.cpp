@@ -60,6 +60,17 @@ double model_memory_bytes(const Model& m) {
   return b;
 }
 
+TetKernelView model_tet_view(const Model& m) {
+  TetKernelView k;
+  k.n_tets = m.topo.tet_count();
+  k.tet_nodes = m.topo.tet_nodes.data();
+  k.dm_inv = m.geom.dm_inv.data();
+  k.volume = m.geom.volume.data();
+  k.material = m.tet_material.data();
+  k.laws = m.laws.data();
+  return k;
+}
+
 std::vector<double> viscous_coefficients(const Model& m) {
   bool any = false;
   for (double xi : m.damping_ratio) any = any || xi > 0.0;

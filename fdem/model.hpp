@@ -39,4 +39,8 @@ double model_memory_bytes(const Model& m);
 // Viscous coefficient per tet eta = xi 2 h sqrt(E rho) [Pa s]; empty if every xi is 0.
 std::vector<double> viscous_coefficients(const Model& m);
 
+// A tet kernel view of the model's own arrays (every tet, connectivity, Dm^-1, volumes,
+// materials, laws); the caller adds the state (x, v, f_slot, ...) and the options.
+TetKernelView model_tet_view(const Model& m);
+
 }  // namespace jetgroove::fdem

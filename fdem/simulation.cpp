@@ -122,13 +122,7 @@ void Simulation::set_dt(double dt) {
 }
 
 TetKernelView Simulation::tet_view(bool energies) {
-  TetKernelView tk;
-  tk.n_tets = m_.topo.tet_count();
-  tk.tet_nodes = m_.topo.tet_nodes.data();
-  tk.dm_inv = m_.geom.dm_inv.data();
-  tk.volume = m_.geom.volume.data();
-  tk.material = m_.tet_material.data();
-  tk.laws = m_.laws.data();
+  TetKernelView tk = model_tet_view(m_);
   tk.eta = eta_.empty() ? nullptr : eta_.data();
   tk.x = x_.data();
   tk.v = v_.data();
@@ -532,12 +526,7 @@ std::string Simulation::timing_table() const {
 }
 
 std::vector<double> Simulation::tet_stress() const {
-  TetKernelView tk;
-  tk.n_tets = m_.topo.tet_count();
-  tk.tet_nodes = m_.topo.tet_nodes.data();
-  tk.dm_inv = m_.geom.dm_inv.data();
-  tk.material = m_.tet_material.data();
-  tk.laws = m_.laws.data();
+  TetKernelView tk = model_tet_view(m_);
   tk.x = x_.data();
   tk.parallel_min = s_.parallel_min;
   std::vector<double> s(6 * static_cast<size_t>(tk.n_tets));

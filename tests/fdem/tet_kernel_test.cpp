@@ -43,13 +43,7 @@ struct Fixture {
                        A[3 * r + 2] * m.topo.x0[3 * i + 2];
   }
   TetKernelView view() {
-    TetKernelView k;
-    k.n_tets = m.topo.tet_count();
-    k.tet_nodes = m.topo.tet_nodes.data();
-    k.dm_inv = m.geom.dm_inv.data();
-    k.volume = m.geom.volume.data();
-    k.material = m.tet_material.data();
-    k.laws = m.laws.data();
+    TetKernelView k = model_tet_view(m);
     k.x = x.data();
     k.v = v.data();
     k.f_slot = f.data();
