@@ -84,9 +84,9 @@ struct TetBlock {
   bool on[L];         // lane holds a tet to evaluate
 };
 
-// A lane without a tet holds the unit tet at rest (F = I, no stress, no volume): its
+// A padding lane (no tet) holds the unit tet at rest (F = I, no stress, no volume): its
 // arithmetic stays finite, and its results are never stored.
-void load_dummy_lane(TetBlock& b, int l) {
+void load_padding_lane(TetBlock& b, int l) {
   for (int i = 0; i < 12; ++i) b.x[i][l] = b.v[i][l] = 0.0;
   for (int i = 0; i < 9; ++i) b.dmi[i][l] = i % 4 == 0 ? 1.0 : 0.0;
   b.x[3][l] = b.x[7][l] = b.x[11][l] = 1.0;
@@ -98,7 +98,7 @@ void load_tet_block(const TetKernelView& k, const int32_t* ids, int n, TetBlock&
     const int32_t t = l < n ? ids[l] : -1;
     b.on[l] = t >= 0 && !(k.skip && k.skip[t]);
     if (!b.on[l]) {
-      load_dummy_lane(b, l);
+      load_padding_lane(b, l);
       continue;
     }
     const int32_t* nd = k.tet_nodes + 4 * static_cast<int64_t>(t);

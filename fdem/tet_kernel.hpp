@@ -56,7 +56,7 @@ constexpr double kTetBytes = 16 + 72 + 8 + 4 + 4 * 24 + 2 * 12 * 8;  // [B]
 constexpr double kTetFlops = 54 + 39 + 13 + 45 + 66;                 // [flop]
 
 // Tets are evaluated kTetLanes at a time in structure-of-arrays form (one SIMD loop per
-// formula). Every tet, in a full block or in a short last block (unused lanes hold a dummy
+// formula). Every tet, in a full block or in a short last block (unused lanes hold a padding
 // unit tet), goes through the same lane code, so its forces depend neither on the block it
 // falls in nor on the thread count nor on the kernel calling it (tet_forces, tet_node_update).
 constexpr int kTetLanes = 8;
