@@ -14,6 +14,7 @@
 
 #include "common/error.hpp"
 #include "common/files.hpp"
+#include "common/interrupt.hpp"
 #include "common/log.hpp"
 #include "fdem/crater.hpp"
 #include "fdem/output.hpp"
@@ -179,11 +180,13 @@ public:
   }
 
   // The loading phase; a NumericsError names the newest (finite) checkpoint as the last good state.
+  // SIGINT / SIGTERM / SIGHUP are deferred to the end of the step in progress, which is then
+  // checkpointed before the run stops (InterruptedError), so --resume loses no work.
   void run() {
-    const bool observe = (out_ && every_ > 0) || sim_.crater() || cp_.active();
+    const common::InterruptScope interrupts;
     try {
-      if (s_.early_stop.enabled) run_until_converged(observe);
-      else sim_.run(s_.end_time, [this](const Simulation&) { after_step(); }, observe ? 1 : 0);
+      if (s_.early_stop.enabled) run_until_converged();
+      else sim_.run(s_.end_time, [this](const Simulation&) { after_step(); }, 1);
     } catch (const common::NumericsError& e) {
       if (cp_.last().empty()) throw;
       throw common::NumericsError(cat(e.what(), "; last good state: ", cp_.last().string(), " (step ",
@@ -215,14 +218,13 @@ private:
   // fdem.time.early_stop: the loading phase in chunks of window / 20 of simulated time (the
   // same steps as one run() call); a new broken joint or removal restarts the quiet clock, and
   // a quiet window ending after min_time ends the run. A resumed run restarts the clock.
-  void run_until_converged(bool observe) {
+  void run_until_converged() {
     const EarlyStopSettings& es = s_.early_stop;
     const double chunk = std::max(sim_.dt(), es.window / 20.0);
     std::pair<int32_t, int32_t> last = progress();
     double quiet_since = sim_.time();
     while (sim_.time() < s_.end_time - 1e-12 * sim_.dt()) {
-      sim_.run(std::min(s_.end_time, sim_.time() + chunk), [this](const Simulation&) { after_step(); },
-               observe ? 1 : 0);
+      sim_.run(std::min(s_.end_time, sim_.time() + chunk), [this](const Simulation&) { after_step(); }, 1);
       const std::pair<int32_t, int32_t> now = progress();
       if (now != last) {
         last = now;
@@ -253,6 +255,11 @@ private:
       events_ = c->removal_events();
     }
     if (cp_.due(sim_)) cp_.write_now(sim_, runner_state());
+    if (common::interrupt_signal() != 0) {
+      cp_.write_now(sim_, runner_state());
+      common::throw_if_interrupted(cat("fdem: loading phase at t = ", sim_.time(), " s, step ", n,
+                                       cp_.active() ? cat(", checkpoint ", cp_.last().string()) : std::string()));
+    }
   }
 
   const FdemSettings& s_;

@@ -1,6 +1,7 @@
 // Checkpoint/restart (issue 10 point 3): a small jointed block under the benchmark jet with
 // the crater chain on (contact off, then on), run to the end in one go, and run in a forked
-// child that is SIGKILLed after its first checkpoint past step 0 and then resumed, must end
+// child that is SIGKILLed after its first checkpoint past step 0 (or SIGTERMed: it then
+// checkpoints the step it was at and exits 143) and then resumed, must end
 // bitwise identical (x, v, joint states, crater metrics, contact state) with byte-identical
 // outputs (frames, .pvd, energy.csv, crater.csv, crater.yaml). Also: refusal of another
 // case's checkpoint, a truncated newest checkpoint, and the non-finite guard naming the kernel
@@ -21,6 +22,7 @@
 #include "common/error.hpp"
 #include "common/files.hpp"
 #include "common/h5.hpp"
+#include "common/interrupt.hpp"
 #include "coupling/table/boundary_table.hpp"
 #include "coupling/table/jet_load.hpp"
 #include "fdem/checkpoint.hpp"
@@ -89,14 +91,21 @@ CheckpointOptions options(const fs::path& out, ResumeMode mode) {
 
 int64_t step_of(const fs::path& file) { return std::stoll(file.stem().string().substr(11)); }
 
-// Forks a child that runs the block with checkpoints and SIGKILLs it once a checkpoint
-// `after` steps past the first one (the start of the loading phase) exists. Returns the step
-// of the newest checkpoint left behind (-1 if the child was not killed).
-int64_t run_and_kill(const FdemSettings& s, const fs::path& out, int64_t after) {
+// Forks a child that runs the block with checkpoints and stops it with `sig` once a
+// checkpoint `after` steps past the first one (the start of the loading phase) exists.
+// SIGKILL: the newest periodic checkpoint is what is left. SIGTERM: periodic checkpoints are
+// off after the first, the child must write the step it is at and exit with 128 + sig.
+// Returns the step of the newest checkpoint left behind (-1 if the child was not stopped).
+int64_t run_and_kill(const FdemSettings& s, const fs::path& out, int64_t after, int sig) {
+  CheckpointOptions ck = options(out, ResumeMode::Never);
+  if (sig != SIGKILL) ck.settings.interval_steps = std::numeric_limits<int32_t>::max();
   const pid_t pid = fork();
   if (pid == 0) {
+    common::install_interrupt_handlers();
     try {
-      run_model(s, block_model(s), out, {}, options(out, ResumeMode::Never));
+      run_model(s, block_model(s), out, {}, ck);
+    } catch (const common::InterruptedError& e) {
+      _exit(static_cast<int>(e.exit_code()));
     } catch (...) {
       _exit(3);
     }
@@ -109,8 +118,12 @@ int64_t run_and_kill(const FdemSettings& s, const fs::path& out, int64_t after) 
   while (std::chrono::steady_clock::now() < deadline) {
     const auto files = list_checkpoints(out / "checkpoints");
     if (!files.empty() && first < 0) first = step_of(files.back());
-    if (!files.empty() && step_of(files.front()) >= first + after) {
-      kill(pid, SIGKILL);
+    // SIGTERM: once the loading phase has written its second frame (t = vtu_interval), a
+    // third of the way through, so the signal lands mid-run whatever the machine's speed.
+    const bool due = sig == SIGKILL ? !files.empty() && step_of(files.front()) >= first + after
+                                    : first >= 0 && fs::exists(out / (s.output.prefix + "_00001.vtu"));
+    if (due) {
+      kill(pid, sig);
       killed = true;
       break;
     }
@@ -119,9 +132,11 @@ int64_t run_and_kill(const FdemSettings& s, const fs::path& out, int64_t after) 
   }
   if (!killed) kill(pid, SIGKILL);
   waitpid(pid, &status, 0);
-  if (!WIFSIGNALED(status)) return -1;
+  if (sig == SIGKILL ? !WIFSIGNALED(status) : !(WIFEXITED(status) && WEXITSTATUS(status) == 128 + sig)) return -1;
   const auto files = list_checkpoints(out / "checkpoints");
-  return files.empty() ? -1 : step_of(files.front());
+  if (files.empty()) return -1;
+  if (sig != SIGKILL && step_of(files.front()) <= first) return -1;  // nothing written on the signal
+  return step_of(files.front());
 }
 
 std::vector<std::string> output_files(const fs::path& dir) {
@@ -139,13 +154,14 @@ struct KillReport {
 
 // Runs s to the end in one go and in a child killed `after` steps past its first checkpoint,
 // then resumed; everything must match bitwise and every output byte for byte.
-KillReport kill_and_resume(const FdemSettings& s, const std::string& name, int64_t after) {
+KillReport kill_and_resume(const FdemSettings& s, const std::string& name, int64_t after, int sig = SIGKILL) {
   const fs::path base = fs::temp_directory_path() / (name + "_" + std::to_string(getpid()));
   fs::remove_all(base);
   KillReport k;
   // Fork first: the parent has not started OpenMP yet.
-  const int64_t killed_at = run_and_kill(s, base / "resumed", after);
-  EXPECT_GT(killed_at, 0) << "the child must be killed after a checkpoint past the start";
+  const int64_t killed_at = run_and_kill(s, base / "resumed", after, sig);
+  EXPECT_GT(killed_at, 0) << "the child must be stopped after a checkpoint past the start (and, for "
+                             "SIGTERM, exit 128 + 15 after checkpointing the step it was at)";
   if (killed_at <= 0) return k;
   {
     const H5::H5File f(list_checkpoints(base / "resumed" / "checkpoints").front().string(), H5F_ACC_RDONLY);
@@ -209,6 +225,13 @@ TEST(CheckpointResume, KilledRunWithContactResumesBitwiseIdentical) {
   EXPECT_GT(k.paired_at_kill + k.handed_over_at_kill, 0) << "broken joints in the hand-over";
   EXPECT_GT(k.events_at_kill, 0) << "fragments removed before the checkpoint";
   EXPECT_GT(k.events_at_end, k.events_at_kill) << "and after it";
+}
+
+// SIGTERM (a job scheduler's stop, Ctrl-C is SIGINT alike) is deferred to the end of the step
+// in progress, which is checkpointed: the resumed run loses no step and ends bitwise identical.
+TEST(CheckpointResume, TerminatedRunCheckpointsTheStepItWasAtAndResumesBitwiseIdentical) {
+  const KillReport k = kill_and_resume(block(), "jetgroove_checkpoint_term", 0, SIGTERM);
+  EXPECT_GE(k.events_at_end, k.events_at_kill);
 }
 
 // A short run with checkpoints that leaves them behind for the refusal tests.
