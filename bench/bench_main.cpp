@@ -27,14 +27,23 @@ int main(int argc, char** argv) {
   jetgroove::bench::BenchOptions o;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--quick") {
+    if (a == "--help" || a == "-h") {
+      std::cout << "usage: jetgroove-bench [--quick] [--filter NAME] [--out DIR] [--threads 1,2]\n"
+                   "Runs the benchmarks (the same as `jetgroove bench`) and writes\n"
+                   "DIR/<date>-<host>.md and .json (default bench/results).\n"
+                   "  --quick          smaller sizes, for a smoke run\n"
+                   "  --filter NAME    only benchmarks whose name contains NAME\n"
+                   "  --out DIR        results directory\n"
+                   "  --threads LIST   thread counts to measure (default 1,2)\n";
+      return 0;
+    } else if (a == "--quick") {
       o.quick = true;
     } else if ((a == "--filter" || a == "--out") && i + 1 < argc) {
       (a == "--filter" ? o.filter : o.out_dir) = argv[++i];
     } else if (a == "--threads" && i + 1 < argc && parse_threads(argv[++i], o.threads)) {
     } else {
       std::cerr << "jetgroove-bench: unknown argument '" << a
-                << "' (expected --quick, --filter NAME, --out DIR, --threads 1,2)\n";
+                << "' (expected --quick, --filter NAME, --out DIR, --threads 1,2; see --help)\n";
       return 2;
     }
   }
