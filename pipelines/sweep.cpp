@@ -88,6 +88,13 @@ std::string sanitize(const std::string& s) {
   return o;
 }
 
+// The values an axis sets at position i: its own and its linked keys'.
+std::vector<std::string> axis_point(const SweepParameter& axis, size_t i) {
+  std::vector<std::string> v{axis.values[i]};
+  for (const auto& l : axis.linked) v.push_back(l.second[i]);
+  return v;
+}
+
 }  // namespace
 
 Sweep load_sweep(const fs::path& file, const fs::path& runs_dir) {
@@ -113,6 +120,13 @@ Sweep load_sweep(const fs::path& file, const fs::path& runs_dir) {
                                l.strings("values").size()));
         axis.linked.emplace_back(l.string("key"), l.strings("values"));
       }
+    // A value may repeat when its linked values tell the runs apart (their names then carry the
+    // linked values); a repeat with the same linked values would be the same run twice.
+    for (size_t i = 0; i < axis.values.size(); ++i)
+      for (size_t j = i + 1; j < axis.values.size(); ++j)
+        if (axis_point(axis, i) == axis_point(axis, j))
+          p.fail("values", cat("values ", i + 1, " and ", j + 1, " (", axis.values[i],
+                               ") and their linked values are the same: the two runs would be identical"));
     s.parameters.push_back(axis);
   }
   return s;
@@ -134,6 +148,8 @@ void expand_sweep(Sweep& s) {
       v.values.emplace_back(p.key, val);
       const std::string leaf = p.key.substr(p.key.rfind('.') + 1);
       v.name += (v.name.empty() ? "" : "_") + leaf + "-" + sanitize(val);
+      if (std::count(p.values.begin(), p.values.end(), val) > 1)
+        for (const auto& [key, vals] : p.linked) v.name += cat("_", key.substr(key.rfind('.') + 1), "-", sanitize(vals[idx[i]]));
     }
     doc["case"]["name"] = s.name + "/" + v.name;
     v.case_file = s.runs_dir / s.name / "cases" / v.name / "case.yaml";

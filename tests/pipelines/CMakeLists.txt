@@ -14,3 +14,4 @@ target_compile_definitions(pipelines_calibrate_test PRIVATE JETGROOVE_BINARY="$<
 add_dependencies(pipelines_calibrate_test jetgroove)
 jetgroove_add_test(NAME pipelines_threshold_model_test SOURCES threshold_model_test.cpp LIBS pipelines LABELS "pipelines;pipeline")
 jetgroove_add_test(NAME pipelines_sweep_summary_test SOURCES sweep_summary_test.cpp LIBS pipelines LABELS "pipelines;pipeline")
+target_compile_definitions(pipelines_sweep_summary_test PRIVATE JETGROOVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

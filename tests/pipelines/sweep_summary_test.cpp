@@ -1,11 +1,13 @@
 // The sweep's seed summary (comparison_by_seed.*): mean, sample standard deviation, min and max
 // over the seeds of each metric, per point of the other axis, computed from crater.yaml files
-// written by hand (values chosen so the statistics are exact in decimal).
+// written by hand (values chosen so the statistics are exact in decimal). Also the names of
+// the runs of an axis whose value repeats with different linked values.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <string>
 
+#include "common/error.hpp"
 #include "common/files.hpp"
 #include "pipelines/sweep.hpp"
 
@@ -36,5 +38,47 @@ TEST(SweepSummary, SeedAxisGivesMeanStdMinMaxPerPoint) {
   EXPECT_NE(csv.find("\"0.2\",max_depth_m,0.0004,0.0002,0.0002,0.0006,3"), std::string::npos) << csv;
   EXPECT_NE(csv.find("\"0.3\",max_depth_m,0.0006,0.0003,0.0003,0.0009,3"), std::string::npos) << csv;
   EXPECT_TRUE(fs::exists(runs / "di" / "comparison_by_seed.png"));
+  fs::remove_all(runs);
+}
+
+namespace {
+
+// A sweep over the tiny case: mass_scaling with vtu_interval linked, written to runs/sweep.yaml.
+jp::Sweep tiny_sweep(const fs::path& runs, const std::string& linked_values) {
+  fs::remove_all(runs);
+  jetgroove::common::write_file_atomic(
+      runs / "sweep.yaml",
+      "sweep:\n  name: names\n  base: " JETGROOVE_SOURCE_DIR "/tests/pipelines/tiny\n  parameters:\n"
+      "    - key: fdem.time.mass_scaling\n      values: [1, 4, 1]\n      linked:\n"
+      "        - key: fdem.output.vtu_interval\n          values: " + linked_values + "\n"
+      "  metrics: [max_depth_m]\n");
+  return jp::load_sweep(runs / "sweep.yaml", runs);
+}
+
+}  // namespace
+
+// Before, both runs with mass_scaling 1 were named mass_scaling-1 and shared one directory.
+TEST(SweepNames, ARepeatedValueIsToldApartByItsLinkedValues) {
+  const fs::path runs = fs::temp_directory_path() / "jetgroove_sweep_names";
+  jp::Sweep s = tiny_sweep(runs, "[1 us, 1 us, 2 us]");
+  jp::expand_sweep(s);
+  ASSERT_EQ(s.variants.size(), 3u);
+  EXPECT_EQ(s.variants[0].name, "mass_scaling-1_vtu_interval-1_us");
+  EXPECT_EQ(s.variants[1].name, "mass_scaling-4");
+  EXPECT_EQ(s.variants[2].name, "mass_scaling-1_vtu_interval-2_us");
+  for (const auto& v : s.variants) EXPECT_TRUE(fs::exists(v.case_file)) << v.case_file;
+  fs::remove_all(runs);
+}
+
+TEST(SweepNames, TheSameRunTwiceIsRefusedNamingTheFileAndTheValues) {
+  const fs::path runs = fs::temp_directory_path() / "jetgroove_sweep_names_same";
+  try {
+    tiny_sweep(runs, "[1 us, 2 us, 1 us]");
+    ADD_FAILURE() << "expected a ConfigError";
+  } catch (const jetgroove::common::ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("sweep.yaml"), std::string::npos) << m;
+    EXPECT_NE(m.find("values 1 and 3 (1)"), std::string::npos) << m;
+  }
   fs::remove_all(runs);
 }
