@@ -1,6 +1,8 @@
 # bench: `jetgroove bench` benchmarks (not part of ctest). Sees every stage, like pipelines.
-add_library(bench STATIC bench.cpp machine_limits.cpp fdem_bench.cpp error_tables.cpp)
-target_link_libraries(bench PUBLIC common PRIVATE fdem fdem_fracture OpenMP::OpenMP_CXX)
+add_library(bench STATIC bench.cpp machine_limits.cpp fdem_bench.cpp error_tables.cpp cfd_tables.cpp)
+target_link_libraries(bench PUBLIC common PRIVATE fdem fdem_fracture cfd OpenMP::OpenMP_CXX)
+# cfd_tables.cpp reads the committed benchmark nozzle case cfd/cases/benchmark.yaml.
+target_compile_definitions(bench PRIVATE JETGROOVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
 set(_flags "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bt}}")
 if(JETGROOVE_NATIVE)

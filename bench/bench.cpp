@@ -107,6 +107,8 @@ const std::vector<Benchmark>& benchmarks() {
        fdem_benchmarks_halfspace},
       {"fdem_safety_factor", "table (d): time-step safety factor vs audit residual vs time",
        fdem_benchmarks_safety},
+      {"cfd_mesh_levels", "table (b): CFD p0 and r_half at s = 3 mm vs mesh level vs time (full bench only)",
+       cfd_benchmarks_mesh_levels},
   };
   return b;
 }

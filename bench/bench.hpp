@@ -44,6 +44,9 @@ std::vector<BenchRow> fdem_benchmarks_detection(const BenchOptions& o);
 // Run time against error tables (error_tables.cpp): (a) half-space, (d) safety factor.
 std::vector<BenchRow> fdem_benchmarks_halfspace(const BenchOptions& o);
 std::vector<BenchRow> fdem_benchmarks_safety(const BenchOptions& o);
+// Table (b) (cfd_tables.cpp): cfd at s = 3 mm per mesh level (full bench only; the levels
+// can be limited with JETGROOVE_BENCH_CFD_LEVELS=coarse,medium,fine).
+std::vector<BenchRow> cfd_benchmarks_mesh_levels(const BenchOptions& o);
 
 // Machine limits measured in the same run (machine_limits.cpp).
 double stream_triad_bytes_per_s(int threads, bool quick);  // [B/s]

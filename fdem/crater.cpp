@@ -103,6 +103,10 @@ Crater::Crater(Model& m, const FractureSettings& fs, const CraterSettings& cs,
     groups_.emplace(m.topo.tet_nodes, m.topo.n_nodes, m.topo.joint_tets);
     refresh_groups();
     refresh_participants(m);
+    common::log_info("fdem") << "contact: candidates "
+                             << (fs_.all_contact_candidates ? "all" : "free_faces") << ", "
+                             << std::count(participant_.begin(), participant_.end(), uint8_t{1}) << " of " << nt
+                             << " tets take part in the detection";
   }
   common::log_info("fdem") << "fracture: " << active_.size() << " wetted faces from load \""
                            << water_load << "\", removal policy "
@@ -113,6 +117,11 @@ Crater::Crater(Model& m, const FractureSettings& fs, const CraterSettings& cs,
 void Crater::refresh_participants(const Model& m) {
   free_face_participants(m.topo.tet_count(), m.topo.face_tet, m.topo.joint_tets, intact_, removed_,
                          participant_);
+  // fdem.contact.candidates: all, to measure what the free-face filter saves. A tet without a
+  // free face is bonded to its face neighbours, so its extra pairs are apart, except where its
+  // edge or vertex touches another fragment (docs/fdem.md, Performance, "Skip switches").
+  if (fs_.all_contact_candidates)
+    add_zone_participants(m.topo.tet_zone, static_cast<uint8_t>(Zone::Fracturable), removed_, participant_);
   det_->request_detection();
 }
 

@@ -45,16 +45,61 @@ TetMesh make_mesh(const MeshSettings& s) {
 
 namespace {
 
-std::vector<uint8_t> zones(const FdemSettings& s, const TetMesh& mesh) {
-  std::vector<uint8_t> z(mesh.tet_count(), static_cast<uint8_t>(Zone::Fracturable));
+// [T] 1 = the tet's centroid lies outside fdem.mesh.fracturable (the surround), 0 inside.
+std::vector<uint8_t> surround_tets(const FdemSettings& s, const TetMesh& mesh) {
+  std::vector<uint8_t> out(mesh.tet_count(), 0);
+  if (!s.mesh.has_fracturable_box) return out;
   for (int32_t t = 0; t < mesh.tet_count(); ++t) {
     double c[3] = {0, 0, 0};
     for (int a = 0; a < 4; ++a)
       for (int k = 0; k < 3; ++k) c[k] += 0.25 * mesh.x[3 * mesh.tets[4 * t + a] + k];
-    const bool frac = s.jointed && (!s.mesh.has_fracturable_box || s.mesh.fracturable.contains(c));
+    out[t] = s.mesh.fracturable.contains(c) ? 0 : 1;
+  }
+  return out;
+}
+
+// Topology zones: without joints everything is continuum; a continuum surround shares nodes,
+// a jointed one is discrete like the zone (its joints get the unbreakable row, see below).
+std::vector<uint8_t> zones(const FdemSettings& s, const std::vector<uint8_t>& surround) {
+  std::vector<uint8_t> z(surround.size(), static_cast<uint8_t>(Zone::Fracturable));
+  for (size_t t = 0; t < z.size(); ++t) {
+    const bool frac = s.jointed && (s.mesh.jointed_surround || !surround[t]);
     z[t] = static_cast<uint8_t>(frac ? Zone::Fracturable : Zone::Continuum);
   }
   return z;
+}
+
+// fdem.mesh.surround: jointed. A joint with both tets in the surround gets a row of its own
+// with the Macro penalties and strengths of kSurroundStrength: the law's elastic fast path
+// (sigma_n <= T, |tau| <= c - sigma_n tan(phi)) then holds for any stress a finite model
+// reaches, so these joints never soften, break, wet or release fragments, and cost what an
+// intact joint costs. Joints between a zone tet and a surround tet keep their own row, as the
+// interface joints of the continuum surround do. Returns the row (-1 if none).
+constexpr double kSurroundStrength = 1e20;  // [Pa]
+
+int32_t add_surround_joints(const FdemSettings& s, const std::vector<uint8_t>& surround, Model& m) {
+  if (!s.jointed || !s.mesh.jointed_surround) return -1;
+  const JointSettings& js = s.joints;
+  const double e = s.material.youngs_modulus;  // the Macro block (= the library's Macro row)
+  const JointProps row{kSurroundStrength, kSurroundStrength * (1.0 + js.tan_phi), js.tan_phi, js.g_ic,
+                       js.g_iic, js.normal_penalty_factor * e, js.tangential_penalty_factor * e};
+  validate_joint_props(row, "fdem.mesh.surround: jointed");
+  // Granite rows come in (sound, flaw) pairs read from the index parity: keep the row even.
+  if (s.granite_enabled && m.joint_props.size() % 2 == 1) m.joint_props.push_back(m.joint_props.back());
+  const int32_t r = static_cast<int32_t>(m.joint_props.size());
+  m.joint_props.push_back(row);
+  if (s.granite_enabled) m.joint_props.push_back(row);
+  const auto& jt = m.topo.joint_tets;
+  m.joint_prop.resize(jt.size() / 2, 0);
+  int32_t n = 0, tets = 0;
+  for (size_t j = 0; j < jt.size() / 2; ++j)
+    if (surround[jt[2 * j]] && surround[jt[2 * j + 1]]) m.joint_prop[j] = r, ++n;
+  for (uint8_t o : surround) tets += o;
+  common::log_info("fdem") << "surround: jointed, " << tets << " of " << surround.size()
+                           << " tets outside fdem.mesh.fracturable are discrete with " << n << " unbreakable joints ("
+                           << jt.size() / 2 - n << " zone and interface joints; "
+                           << m.topo.n_nodes << " nodes, " << jt.size() / 2 << " joints in all)";
+  return r;
 }
 
 PressureLoad uniform(const Topology& topo, const std::string& faces, double p, const char* name) {
@@ -90,20 +135,23 @@ void add_loads(const FdemSettings& s, const PressureField& jet, Model& m) {
 
 // The joint law dissipates exactly G only below a critical joint length (docs/fdem.md, Joint
 // law); say how many joints exceed it (each its own row's) at the most compressive confinement.
-void log_brittle_joints(const Model& m, const FdemSettings& s) {
+// The unbreakable surround rows (from `first_skipped` on, -1 = none) never soften: not counted.
+void log_brittle_joints(const Model& m, const FdemSettings& s, int32_t first_skipped) {
   double sn_min = 0.0;
   if (s.loads.has_confinement)
     for (double c : s.loads.confinement) sn_min = std::min(sn_min, -c);
-  std::vector<double> crit(m.joint_props.size());
-  for (size_t k = 0; k < crit.size(); ++k) crit[k] = joint_critical_length(m.joint_props[k], sn_min);
+  const size_t rows = first_skipped >= 0 ? static_cast<size_t>(first_skipped) : m.joint_props.size();
+  std::vector<double> crit(m.joint_props.size(), 1e300);
+  for (size_t k = 0; k < rows; ++k) crit[k] = joint_critical_length(m.joint_props[k], sn_min);
   int32_t over = 0;
   double hmax = 0.0;
   for (size_t j = 0; j < m.joint_h.size(); ++j) {
+    if (m.joint_prop[j] >= static_cast<int32_t>(rows)) continue;
     over += m.joint_h[j] > crit[m.joint_prop[j]];
     hmax = std::max(hmax, m.joint_h[j]);
   }
   auto line = over > 0 ? common::log_warn("fdem") : common::log_info("fdem");
-  line << "joint critical length " << *std::min_element(crit.begin(), crit.end())
+  line << "joint critical length " << *std::min_element(crit.begin(), crit.begin() + static_cast<std::ptrdiff_t>(rows))
        << " m (smallest over the joint rows; exact fracture energy below it, at sigma_n >= " << sn_min
        << " Pa); " << over << " of " << m.joint_h.size() << " joints are longer than their row's (largest h "
        << hmax << " m) and behave brittle";
@@ -205,7 +253,8 @@ void apply_granite(const FdemSettings& s, Model& m, GraniteBuild& b) {
 
 Model build_model(const FdemSettings& s, const TetMesh& mesh, const PressureField& jet, GraniteBuild* granite) {
   Model m;
-  m.topo = build_topology(mesh, zones(s, mesh));
+  const std::vector<uint8_t> surround = surround_tets(s, mesh);
+  m.topo = build_topology(mesh, zones(s, surround));
   const MaterialSettings& ms = s.material;
   m.laws = {make_tet_law(ms.density, ms.youngs_modulus, ms.poisson_ratio)};
   m.damping_ratio = {ms.damping_ratio};
@@ -218,6 +267,7 @@ Model build_model(const FdemSettings& s, const TetMesh& mesh, const PressureFiel
   GraniteBuild& gb = granite ? *granite : local;
   gb = GraniteBuild{};
   if (s.granite_enabled) apply_granite(s, m, gb);
+  const int32_t surround_row = add_surround_joints(s, surround, m);
   // Mass scaling changes inertia only: every later use of rho (masses, stable step, damping
   // coefficients, contact step) sees the scaled density, and gravity is divided by the factor
   // so that scaled mass x scaled gravity stays the true weight.
@@ -225,7 +275,7 @@ Model build_model(const FdemSettings& s, const TetMesh& mesh, const PressureFiel
   for (int d = 0; d < 3; ++d) m.gravity[d] = s.loads.gravity[d] / s.mass_scaling;
   add_loads(s, shifted_field(jet, gb.jet_offset[0], gb.jet_offset[1]), m);
   finish_model(m);
-  if (s.jointed) log_brittle_joints(m, s);
+  if (s.jointed) log_brittle_joints(m, s, surround_row);
   for (const auto& c : s.loads.constraints) {
     uint8_t mask = 0;
     for (char ch : c.components) mask |= static_cast<uint8_t>(1u << (ch - 'x'));

@@ -28,7 +28,8 @@ KeySpec mesh_schema() {
        KeySpec::number("disc_thickness", "m", "disc thickness (source: disc)").positive().optional(),
        KeySpec::number("disc_h", "m", "disc element size (source: disc)").positive().optional(),
        KeySpec::number("min_quality", "", "reject tets whose shape quality 6 sqrt(2) V / l_rms^3 is below this").min(0.0, true).max(1.0).def("0.05"),
-       KeySpec::number_list("fracturable", "m", "box [xmin, ymin, zmin, xmax, ymax, zmax] of the fracturable zone (tets by centroid); absent = everything").length(6).optional()});
+       KeySpec::number_list("fracturable", "m", "box [xmin, ymin, zmin, xmax, ymax, zmax] of the fracturable zone (tets by centroid); absent = everything").length(6).optional(),
+       KeySpec::choice("surround", {"continuum", "jointed"}, "tets outside `fracturable`: continuum (shared nodes) or jointed (discrete, joints that never break, Macro penalties)").def("continuum")});
 }
 
 KeySpec material_schema() {
@@ -161,6 +162,7 @@ MeshSettings parse_mesh(const common::ConfigView& v) {
     m.has_fracturable_box = true;
     m.fracturable = box_of(v.numbers("fracturable"));
   }
+  m.jointed_surround = v.string("surround") == "jointed";
   auto need = [&](const char* key) {
     if (!v.has(key)) v.fail("source", std::string("source ") + src + " needs mesh." + key);
   };
@@ -276,7 +278,8 @@ KeySpec fdem_schema() {
                        fracture_schema().optional(),
                        granite_schema().optional(),
                        KeySpec::map("contact", "contact between tets with free faces (penalties and friction from fdem.fracture)",
-                                    {KeySpec::boolean("enabled", "switch contact on (needs fdem.fracture)").def("false")})
+                                    {KeySpec::boolean("enabled", "switch contact on (needs fdem.fracture)").def("false"),
+                                     KeySpec::choice("candidates", {"free_faces", "all"}, "tets in the detection: free_faces (with a free face) or all (every fracturable tet not removed; for measuring the free-face skip)").def("free_faces")})
                            .def("{}")});
 }
 
@@ -328,6 +331,7 @@ FdemSettings parse_fdem_settings(const common::ConfigView& v) {
       v.map("fracture").fail("removal_policy", "fdem.fracture needs loads.jet: the jet load is "
                                                "the water on the wetted surface");
   }
+  s.fracture.all_contact_candidates = v.map("contact").string("candidates") == "all";
   if (v.has("granite")) parse_granite_block(v, s);
   return s;
 }

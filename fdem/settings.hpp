@@ -34,6 +34,9 @@ struct MeshSettings {
   double min_quality = 0.05;   // reject tets below this shape quality [-]
   bool has_fracturable_box = false;
   Box3 fracturable;         // tets with centroid inside are fracturable, others continuum [m]
+  // fdem.mesh.surround (issue 9 point 5): false = `continuum` (tets outside the fracturable
+  // box share nodes), true = `jointed` (discrete with joints too strong to ever break).
+  bool jointed_surround = false;
 };
 
 struct MaterialSettings {

@@ -331,4 +331,12 @@ void free_face_participants(int32_t n_tets, std::span<const int32_t> face_tet,
       if (removed[t]) participant[t] = 0;
 }
 
+void add_zone_participants(std::span<const uint8_t> tet_zone, uint8_t zone,
+                           std::span<const uint8_t> removed, std::vector<uint8_t>& participant) {
+  if (participant.size() != tet_zone.size() || (!removed.empty() && removed.size() != tet_zone.size()))
+    throw common::InternalError("add_zone_participants: tet_zone, removed and participant must be T long");
+  for (size_t t = 0; t < tet_zone.size(); ++t)
+    if (tet_zone[t] == zone && (removed.empty() || !removed[t])) participant[t] = 1;
+}
+
 }  // namespace jetgroove::fdem

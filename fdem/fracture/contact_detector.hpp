@@ -114,4 +114,10 @@ void free_face_participants(int32_t n_tets, std::span<const int32_t> face_tet,
                             std::span<const uint8_t> joint_intact,
                             std::span<const uint8_t> removed, std::vector<uint8_t>& participant);
 
+// fdem.contact.candidates: all (issue 9 point 5, to measure the free-face skip). Adds to
+// participant [T] every tet whose tet_zone [T] equals zone and that is not flagged in removed
+// [T] (may be empty). Candidate pairs keep their exclusions (intact joint, shared node, group).
+void add_zone_participants(std::span<const uint8_t> tet_zone, uint8_t zone,
+                           std::span<const uint8_t> removed, std::vector<uint8_t>& participant);
+
 }  // namespace jetgroove::fdem

@@ -28,6 +28,9 @@ struct FractureSettings {
   RemovalSettings removal;                  // policy, region box [m], displacement limit [m]
   int removal_interval = 100;               // steps between fragment refreshes [-]
   int profile_bins = 40;                    // bins of the crater depth profile [-]
+  // fdem.contact.candidates (set by parse_fdem_settings): false = `free_faces` (tets with a
+  // free face take part in contact detection), true = `all` (every fracturable tet not removed).
+  bool all_contact_candidates = false;
 };
 
 common::KeySpec fracture_schema();
