@@ -84,9 +84,11 @@ double cpu_seconds() {
 // per node x, v, 4 energy books (80 B); per tet 12 force slots, viscous work, strain energy
 // (112 B) and its entry in the fused or the other tet list (4 B); per joint 18 force slots, 3
 // point states, dissipation, energy (232 B), the damaged flag (1 B) and the 6 gather codes
-// (24 B); per face 9 force slots (72 B); 4 B per node outside the fused tets (other nodes).
-double solver_state_bytes(const fdem::Topology& t, int32_t fused_tets) {
-  return 80.0 * t.n_nodes + 116.0 * t.tet_count() +
+// (24 B); per face 9 force slots (72 B); 4 B per node outside the fused tets (other nodes);
+// with the joints in the sweep 4 B per tet (joint_start_) and 1 B per joint (cross_flag_; the
+// cross-part list, a few % of the joints x 4 B, is left out).
+double solver_state_bytes(const fdem::Topology& t, int32_t fused_tets, bool sweep) {
+  return (sweep ? 4.0 * t.tet_count() + 1.0 * t.joint_count() : 0.0) + 80.0 * t.n_nodes + 116.0 * t.tet_count() +
          (18 * 8.0 + fdem::kJointPoints * sizeof(fdem::JointPointState) + 16 + 1 + 24) * t.joint_count() +
          72.0 * t.face_count() + 4.0 * (t.n_nodes - 4.0 * fused_tets);
 }
@@ -116,16 +118,17 @@ BenchRow time_steps(const fdem::Model& model, const fdem::FdemSettings& s, int t
   const auto t0 = std::chrono::steady_clock::now();
   // Fastest step and fastest kernel calls: on a shared machine the mean carries the time the
   // threads were descheduled, the minimum over the steps is close to the idle-machine figure.
-  double best[5] = {1e30, 1e30, 1e30, 1e30, 1e30};  // step, tets, joints, nodes, tets+nodes [s]
+  // step, tets, joints, nodes, tets+nodes, joints+tets+nodes [s]
+  double best[6] = {1e30, 1e30, 1e30, 1e30, 1e30, 1e30};
   for (int i = 0; i < steps; ++i) {
     const fdem::KernelTimes a = sim.kernel_times();
     const auto s0 = std::chrono::steady_clock::now();
     sim.step();
     const double d = std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
     const fdem::KernelTimes& b = sim.kernel_times();
-    const double now[5] = {d, b.tets - a.tets, b.joints - a.joints, b.nodes - a.nodes,
-                           b.tets_nodes - a.tets_nodes};
-    for (int q = 0; q < 5; ++q) best[q] = std::min(best[q], now[q]);
+    const double now[6] = {d, b.tets - a.tets, b.joints - a.joints, b.nodes - a.nodes,
+                           b.tets_nodes - a.tets_nodes, b.joints - a.joints + b.tets_nodes - a.tets_nodes};
+    for (int q = 0; q < 6; ++q) best[q] = std::min(best[q], now[q]);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double cpu = cpu_seconds() - c0;
@@ -142,21 +145,27 @@ BenchRow time_steps(const fdem::Model& model, const fdem::FdemSettings& s, int t
   r.figures["best_tet_updates_per_s"] = T / best[0];
   r.figures["load_average_1min"] = 0.5 * (load0 + load_average());
   r.figures["memory_per_tet_B"] =
-      (fdem::model_memory_bytes(model) + solver_state_bytes(topo, sim.fused_tet_count())) / T;
+      (fdem::model_memory_bytes(model) + solver_state_bytes(topo, sim.fused_tet_count(), sim.joints_in_sweep())) / T;
   const fdem::KernelTimes& k = sim.kernel_times();
   // The block is fully jointed: every tet goes through the fused tet + node kernel, unless the
   // solver has it off (then the separate tet and node kernels run).
   const int32_t fused = sim.fused_tet_count();
+  // With the joints in the sweep (joints_in_sweep) the joints and the fused tet + node kernel
+  // run as one, joints_tets_nodes: its work is counted as the sum of the two kernels' (the
+  // same upper bound of the traffic), its time is the sweep's plus the cross-part joints'.
+  const double jb = fdem::kJointIntactBytes * J, jf = fdem::kJointIntactFlops * J;
+  const double tnb = fdem::tet_node_update_bytes(topo, fused), tnf = fdem::tet_node_update_flops(topo, fused);
   const KernelWork all[] = {
       {"tets", fdem::kTetBytes * T, fdem::kTetFlops * T, k.tets - k0.tets},
-      {"joints", fdem::kJointIntactBytes * J, fdem::kJointIntactFlops * J, k.joints - k0.joints},
+      {"joints", jb, jf, k.joints - k0.joints},
       {"nodes", fdem::node_update_bytes(topo), fdem::node_update_flops(topo), k.nodes - k0.nodes},
-      {"tets_nodes", fdem::tet_node_update_bytes(topo, fused), fdem::tet_node_update_flops(topo, fused),
-       k.tets_nodes - k0.tets_nodes}};
-  const bool fully_fused = fused == topo.tet_count();
+      {"tets_nodes", tnb, tnf, k.tets_nodes - k0.tets_nodes},
+      {"joints_tets_nodes", jb + tnb, jf + tnf, k.joints - k0.joints + k.tets_nodes - k0.tets_nodes}};
+  const bool fully_fused = fused == topo.tet_count(), sweep = sim.joints_in_sweep();
   double bytes = 0.0;
-  for (int q = 0; q < 4; ++q) {
-    if (fully_fused ? (q == 0 || q == 2) : q == 3) continue;  // kernels that did not run
+  for (int q = 0; q < 5; ++q) {
+    const bool ran = sweep ? q == 4 : (fully_fused ? (q == 1 || q == 3) : (q <= 2));
+    if (!ran) continue;  // kernels that did not run
     add_kernel_figures(r, all[q], steps, lim);
     const std::string n = all[q].name;
     r.figures[n + "_best_time_per_step_s"] = best[q + 1];
@@ -170,7 +179,8 @@ BenchRow time_steps(const fdem::Model& model, const fdem::FdemSettings& s, int t
                             << r.figures["tet_updates_per_s"] << " tet updates/s, " << wall / steps * 1e3
                             << " ms/step (best " << best[0] * 1e3 << ", cpu " << cpu / steps * 1e3
                             << " ms/step; best joints " << best[2] * 1e3 << ", nodes " << best[3] * 1e3
-                            << ", tets " << best[1] * 1e3 << ", tets+nodes " << best[4] * 1e3 << " ms), load "
+                            << ", tets " << best[1] * 1e3 << ", tets+nodes " << best[4] * 1e3
+                            << (sweep ? " (joints in the sweep: joints = the cross-part ones)" : "") << " ms), load "
                             << r.figures["load_average_1min"];
   return r;
 }
@@ -248,6 +258,59 @@ BenchRow fused_kernel_ab(const fdem::Model& model, const fdem::FdemSettings& s, 
   r.figures["bitwise_equal"] = a.x() == b.x() && a.v() == b.v() ? 1.0 : 0.0;
   common::log_info("bench") << "fused tet + node kernel, " << model.topo.tet_count() << " tets, 1 thread: best step "
                             << best_a * 1e3 << " ms, separate kernels " << best_b * 1e3 << " ms, same result: "
+                            << (r.figures["bitwise_equal"] != 0.0 ? "yes" : "no");
+  return r;
+}
+
+// Joints inside the tet + node sweep (SolverSettings::fuse_joints) against the joint kernel
+// on its own before the fused tet + node kernel: two solvers on the same model stepped
+// alternately at `threads`, fastest step of each, and whether they stay bitwise equal.
+BenchRow joint_sweep_ab(const fdem::Model& model, const fdem::FdemSettings& s, int threads, int steps) {
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(threads);
+  fdem::SolverSettings off = s.solver;
+  off.fuse_joints = false;
+  fdem::Simulation a(model, s.solver), b(model, off);
+  const auto [best_a, best_b] = best_alternating(steps, 5, [&] { a.step(); }, [&] { b.step(); });
+  omp_set_num_threads(saved);
+  BenchRow r{"fdem_joint_sweep", {{"threads", cat(threads)}, {"tets", cat(model.topo.tet_count())}, {"steps", cat(steps)}}, {}};
+  r.figures["sweep_best_time_per_step_s"] = best_a;
+  r.figures["separate_joints_best_time_per_step_s"] = best_b;
+  r.figures["speedup_over_separate_joints"] = best_b / best_a;
+  r.figures["bitwise_equal"] = a.x() == b.x() && a.v() == b.v() ? 1.0 : 0.0;
+  r.figures["joints_in_sweep"] = a.joints_in_sweep() ? 1.0 : 0.0;
+  common::log_info("bench") << "joints in the tet + node sweep, " << model.topo.tet_count() << " tets, " << threads
+                            << " thread(s): best step " << best_a * 1e3 << " ms, joint kernel on its own "
+                            << best_b * 1e3 << " ms, same result: " << (r.figures["bitwise_equal"] != 0.0 ? "yes" : "no");
+  return r;
+}
+
+// One thread, the bound-based joint screen (fdem.joints.screen_interval) against none: two
+// solvers on the same model stepped alternately, fastest step of each, the share of joint
+// evaluations that skipped the strength check and whether the states stay bitwise equal.
+BenchRow joint_screen_ab(const fdem::Model& model, const fdem::FdemSettings& s, int interval, int steps,
+                         const std::string& state) {
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(1);
+  fdem::SolverSettings on = s.solver, off = s.solver;
+  on.joint_screen_interval = interval;
+  off.joint_screen_interval = 0;
+  fdem::Simulation a(model, on), b(model, off);
+  const auto [best_a, best_b] = best_alternating(steps, 5, [&] { a.step(); }, [&] { b.step(); });
+  omp_set_num_threads(saved);
+  BenchRow r{"fdem_joint_screen",
+             {{"threads", "1"}, {"tets", cat(model.topo.tet_count())}, {"steps", cat(steps)}, {"screen_interval", cat(interval)},
+              {"state", state}},
+             {}};
+  r.figures["screen_best_time_per_step_s"] = best_a;
+  r.figures["no_screen_best_time_per_step_s"] = best_b;
+  r.figures["speedup_over_no_screen"] = best_b / best_a;
+  r.figures["screened_fraction"] =
+      double(a.screened_joint_evaluations()) / (double(a.step_count()) * model.topo.joint_count());
+  r.figures["bitwise_equal"] = a.x() == b.x() && a.v() == b.v() ? 1.0 : 0.0;
+  common::log_info("bench") << "joint screen every " << interval << " steps (" << state << "), " << model.topo.tet_count()
+                            << " tets, 1 thread: best step " << best_a * 1e3 << " ms, without " << best_b * 1e3
+                            << " ms, screened " << r.figures["screened_fraction"] << " of the joint evaluations, same result: "
                             << (r.figures["bitwise_equal"] != 0.0 ? "yes" : "no");
   return r;
 }
@@ -388,6 +451,16 @@ std::vector<BenchRow> fdem_step_bench(const BenchOptions& o) {
       rows.push_back(fused_kernel_ab(model, s, tets < 5e4 ? 100 : 20));
       if (sim.fused_tet_count() == model.topo.tet_count())
         rows.push_back(joint_layout_ab(model, sim.x(), sim.dt(), tets < 5e4 ? 100 : 20));
+      // The benchmark state (sudden confinement: nodes at ~1 m/s, so the displacement bound
+      // rarely screens), and the block at rest without loads (every joint screened: the
+      // upper bound of what skipping the check saves).
+      const int ab_steps = tets < 5e4 ? 200 : 40;
+      for (int t : o.threads) rows.push_back(joint_sweep_ab(model, s, t, ab_steps));
+      rows.push_back(joint_screen_ab(model, s, 10, ab_steps, "confined"));
+      fdem::Model rest = model;
+      rest.loads.clear();
+      for (double& g : rest.gravity) g = 0.0;
+      rows.push_back(joint_screen_ab(rest, s, 100, ab_steps, "at rest"));
     }
   }
   omp_set_num_threads(saved);

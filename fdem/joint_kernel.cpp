@@ -11,6 +11,10 @@
 // check) + 9 (traction), then 3 x 9 x 2 for the shape-function scatter; 10 for the energy.
 #include "fdem/joint_kernel.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 namespace jetgroove::fdem {
 
 namespace {
@@ -23,6 +27,9 @@ struct JointBlock {
   double x[18][L];  // positions of the 6 nodes [m]
   double kn[L], kt[L], t_str[L], coh[L], tan_phi[L], fs_floor[L];  // JointLawParams
   bool take[L];     // lane on the intact path (valid, on, every point at D = 0)
+  // Every lane taken is screened (JointKernelView::screened) or not taken: the strength
+  // parameters t_str .. fs_floor are not loaded and the strength check is skipped.
+  bool screened;
 };
 
 // Outputs of the intact path of one block.
@@ -30,19 +37,26 @@ struct JointBlockOut {
   double fb[9][L];  // forces on face B [N]
   double psi[L];    // elastic energy [J]
   double elastic[L];  // 1 if every point is inside its strength surface, else 0
+  double sn[kJointPoints][L], dt2[kJointPoints][L];  // normal traction [Pa], slip^2 [m2]
 };
 
 bool all_intact(const JointPointState* st) {
   return st[0].damage == 0.0 && st[1].damage == 0.0 && st[2].damage == 0.0;
 }
 
-void load_block(const JointKernelView& k, int32_t j0, JointBlock& b) {
+// ids[l]: the joint of lane l, -1 = none.
+void load_block(const JointKernelView& k, const int32_t (&ids)[L], JointBlock& b) {
+  b.screened = k.screened != nullptr;
   for (int l = 0; l < L; ++l) {
-    const int32_t j = j0 + l;
-    bool take = j < k.n_joints && !(k.skip && k.skip[j]);
+    const int32_t j = ids[l];
+    bool take = j >= 0 && !(k.skip && k.skip[j]);
     if (take) take = k.damaged ? k.damaged[j] == 0 : all_intact(k.state + kJointPoints * j);
     b.take[l] = take;
-    if (!take) {
+    if (take && b.screened) b.screened = k.screened[j] != 0;
+  }
+  for (int l = 0; l < L; ++l) {
+    const int32_t j = ids[l];
+    if (!b.take[l]) {
       for (int i = 0; i < 18; ++i) b.x[i][l] = 0.0;
       b.kn[l] = b.kt[l] = b.tan_phi[l] = b.fs_floor[l] = 0.0;
       b.t_str[l] = b.coh[l] = 1.0;
@@ -51,9 +65,12 @@ void load_block(const JointKernelView& k, int32_t j0, JointBlock& b) {
     const int32_t* n = k.joint_nodes + 6 * j;
     for (int a = 0; a < 6; ++a)
       for (int c = 0; c < 3; ++c) b.x[3 * a + c][l] = k.x[3 * n[a] + c];
-    const JointLawParams q = joint_law_params(k.props[k.prop[j]], k.h[j]);
-    b.kn[l] = q.kn;
-    b.kt[l] = q.kt;
+    const JointProps& p = k.props[k.prop[j]];
+    const double inv_h = 1.0 / k.h[j];  // as joint_law_params
+    b.kn[l] = p.normal_penalty * inv_h;
+    b.kt[l] = p.tangential_penalty * inv_h;
+    if (b.screened) continue;
+    const JointLawParams q = joint_law_params(p, k.h[j]);
     b.t_str[l] = q.t_str;
     b.coh[l] = q.cohesion;
     b.tan_phi[l] = q.tan_phi;
@@ -101,10 +118,7 @@ void intact_block(const JointBlock& b, JointBlockOut& o) {
   }
   for (int i = 0; i < 9; ++i)
     for (int l = 0; l < L; ++l) o.fb[i][l] = 0.0;
-  for (int l = 0; l < L; ++l) {
-    o.psi[l] = 0.0;
-    o.elastic[l] = 1.0;
-  }
+  for (int l = 0; l < L; ++l) o.psi[l] = 0.0;
   for (int g = 0; g < kJointPoints; ++g) {
     const double b0 = kJointPointBary[g][0], b1 = kJointPointBary[g][1], b2 = kJointPointBary[g][2];
 #pragma omp simd
@@ -117,12 +131,8 @@ void intact_block(const JointBlock& b, JointBlockOut& o) {
       const double t0 = d0 - dn * n0, t1 = d1 - dn * n1, t2 = d2 - dn * n2;
       const double dt2 = t0 * t0 + t1 * t1 + t2 * t2;
       const double sn = b.kn[l] * dn, kt = b.kt[l];
-      // mohr_coulomb_strength with std::min / std::max spelled out (values, not references).
-      const double tc = b.t_str[l] < sn ? b.t_str[l] : sn;
-      const double fc = b.coh[l] - tc * b.tan_phi[l];
-      const double fs = fc < b.fs_floor[l] ? b.fs_floor[l] : fc;
-      const bool ok = (sn <= b.t_str[l]) & (kt * kt * dt2 <= fs * fs);
-      o.elastic[l] = ok ? o.elastic[l] : 0.0;
+      o.sn[g][l] = sn;  // for strength_check
+      o.dt2[g][l] = dt2;
       o.psi[l] += 0.5 * (b.kn[l] * dn * dn + kt * dt2);
       const double w = -wa[l];
       const double tb0 = w * (sn * n0 + kt * t0), tb1 = w * (sn * n1 + kt * t1),
@@ -141,15 +151,45 @@ void intact_block(const JointBlock& b, JointBlockOut& o) {
   for (int l = 0; l < L; ++l) o.psi[l] *= wa[l];
 }
 
+// o.elastic[l] = 1 if every point of lane l is inside its strength surface (the fast-path
+// test of joint_point_law), else 0. Skipped for a screened block (all 1).
+void strength_check(const JointBlock& b, JointBlockOut& o) {
+  for (int l = 0; l < L; ++l) o.elastic[l] = 1.0;
+  if (b.screened) return;
+  for (int g = 0; g < kJointPoints; ++g) {
+#pragma omp simd
+    for (int l = 0; l < L; ++l) {
+      const double sn = o.sn[g][l], kt = b.kt[l];
+      // mohr_coulomb_strength with std::min / std::max spelled out (values, not references).
+      const double tc = b.t_str[l] < sn ? b.t_str[l] : sn;
+      const double fc = b.coh[l] - tc * b.tan_phi[l];
+      const double fs = fc < b.fs_floor[l] ? b.fs_floor[l] : fc;
+      const bool ok = (sn <= b.t_str[l]) & (kt * kt * o.dt2[g][l] <= fs * fs);
+      o.elastic[l] = ok ? o.elastic[l] : 0.0;
+    }
+  }
+}
+
 // The positions of a later block are requested ahead: the gather through joint_nodes (face B
 // lies on a neighbour tet, anywhere along the tet order) defeats the hardware prefetcher, and
 // at 1e5 joints the misses, not the arithmetic, set the kernel's time.
 constexpr int kPrefetchBlocks = 4;
 
+// A prefetch GCC cannot delete: GCC 12 removed loops of __builtin_prefetch alone (most likely
+// as effect-free loops, -ffinite-loops): the node kernels' joint slot prefetches of sessions
+// 3-4 were not in the binary at all (objdump, session 5).
+inline void prefetch_line(const void* p) {
+#if defined(__x86_64__)
+  asm volatile("prefetcht0 %0" : : "m"(*static_cast<const char*>(p)));
+#else
+  __builtin_prefetch(p);
+#endif
+}
+
 inline void prefetch_positions(const JointKernelView& k, int32_t j0) {
   if (j0 + L > k.n_joints) return;
   const int32_t* n = k.joint_nodes + 6 * j0;
-  for (int i = 0; i < 6 * L; ++i) __builtin_prefetch(k.x + 3 * n[i]);
+  for (int i = 0; i < 6 * L; ++i) prefetch_line(k.x + 3 * n[i]);
 }
 
 inline double* face_b_slots(const JointKernelView& k, int32_t j) {
@@ -190,6 +230,35 @@ void full_joint(const JointKernelView& k, int32_t j) {
   if (k.damaged && !all_intact(st)) k.damaged[j] = 1;
 }
 
+// One block of lanes ids (-1 = none): the intact path in SIMD, the rest through full_joint.
+// Out of line: one copy of the code for every caller, so a joint's forces do not depend on
+// the function that computed them.
+// ahead >= 0: the positions of joints ahead .. ahead + L are requested first.
+[[gnu::noinline]] void joint_block(const JointKernelView& k, const int32_t (&ids)[L], int32_t ahead) {
+  if (ahead >= 0) prefetch_positions(k, ahead);
+  JointBlock b;
+  JointBlockOut o;
+  load_block(k, ids, b);
+  intact_block(b, o);
+  strength_check(b, o);
+  for (int l = 0; l < L; ++l) {
+    const int32_t j = ids[l];
+    if (j < 0) continue;
+    double fb[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+    if (k.skip && k.skip[j]) {  // joint of a removed tet, or handed over to contact
+      store_forces(k, j, fb);
+      continue;
+    }
+    if (!(b.take[l] && o.elastic[l] != 0.0)) {
+      full_joint(k, j);
+      continue;
+    }
+    for (int i = 0; i < 9; ++i) fb[i] = o.fb[i][l];
+    store_forces(k, j, fb);
+    if (k.energy) k.energy[j] = o.psi[l];
+  }
+}
+
 }  // namespace
 
 void joint_forces_all(const JointKernelView& k) {
@@ -197,27 +266,88 @@ void joint_forces_all(const JointKernelView& k) {
 #pragma omp parallel for schedule(static) if (k.n_joints >= k.parallel_min)
   for (int32_t blk = 0; blk < nb; ++blk) {
     const int32_t j0 = blk * L;
-    prefetch_positions(k, j0 + kPrefetchBlocks * L);
-    JointBlock b;
-    JointBlockOut o;
-    load_block(k, j0, b);
-    intact_block(b, o);
-    for (int l = 0; l < L && j0 + l < k.n_joints; ++l) {
-      const int32_t j = j0 + l;
-      double fb[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
-      if (k.skip && k.skip[j]) {  // joint of a removed tet, or handed over to contact
-        store_forces(k, j, fb);
-        continue;
-      }
-      if (!(b.take[l] && o.elastic[l] != 0.0)) {
-        full_joint(k, j);
-        continue;
-      }
-      for (int i = 0; i < 9; ++i) fb[i] = o.fb[i][l];
-      store_forces(k, j, fb);
-      if (k.energy) k.energy[j] = o.psi[l];
-    }
+    int32_t ids[L];
+    for (int l = 0; l < L; ++l) ids[l] = j0 + l < k.n_joints ? j0 + l : -1;
+    joint_block(k, ids, j0 + kPrefetchBlocks * L);
   }
+}
+
+void joint_forces_range(const JointKernelView& k, int32_t j0, int32_t j1, const uint8_t* exclude) {
+  for (int32_t b0 = j0; b0 < j1; b0 += L) {
+    int32_t ids[L];
+    for (int l = 0; l < L; ++l) {
+      const int32_t j = b0 + l;
+      ids[l] = j < j1 && !(exclude && exclude[j]) ? j : -1;
+    }
+    joint_block(k, ids, b0 + (kPrefetchBlocks + 1) * L <= j1 ? b0 + kPrefetchBlocks * L : -1);
+  }
+}
+
+void joint_forces_list(const JointKernelView& k, const int32_t* list, int32_t n) {
+  const int32_t nb = (n + L - 1) / L;
+#pragma omp parallel for schedule(static) if (n >= k.parallel_min)
+  for (int32_t blk = 0; blk < nb; ++blk) {
+    int32_t ids[L];
+    for (int l = 0; l < L; ++l) ids[l] = blk * L + l < n ? list[blk * L + l] : -1;
+    joint_block(k, ids, -1);
+  }
+}
+
+double joint_screen_bound(const double x[18], double h, const JointProps& p, double radius) {
+  const JointLawParams q = joint_law_params(p, h);
+  const JointFrame fr = joint_frame(x);
+  // Mid-surface edges e1, e2 (as joint_frame): each moves by at most 2 R, so the cross product
+  // |e1 x e2| = 2 area changes by at most 2 R (|e1| + |e2|) + 4 R^2, and the unit normal by
+  // eps <= 2 |d(e1 x e2)| / |e1 x e2| (and never more than 2).
+  double el[2] = {0.0, 0.0};
+  for (int e = 0; e < 2; ++e) {
+    double s2 = 0.0;
+    for (int c = 0; c < 3; ++c) {
+      const double d = 0.5 * (x[3 * (e + 1) + c] + x[9 + 3 * (e + 1) + c]) - 0.5 * (x[c] + x[9 + c]);
+      s2 += d * d;
+    }
+    el[e] = std::sqrt(s2);
+  }
+  const double r = radius, a2 = 2.0 * fr.area;
+  const double dcross = 2.0 * r * (el[0] + el[1]) + 4.0 * r * r;
+  const double eps = a2 > 0.0 ? std::min(2.0, 2.0 * dcross / a2) : 2.0;
+  double u = 0.0;
+  for (int g = 0; g < kJointPoints; ++g) {
+    double dt[3];
+    const double dn = joint_point_gap(fr, g, dt);
+    const double t_abs = std::sqrt(dt[0] * dt[0] + dt[1] * dt[1] + dt[2] * dt[2]);
+    // |d| <= |dn| + |t|; the gap d = x_B - x_A of a point changes by at most 2 R (a convex
+    // combination of node pairs, each node moving at most R). With the normal off by eps:
+    // d'.n' <= dn + |d| eps + 2 R and |(I - n'n') d'| <= |t| + 2 eps |d| + 2 R.
+    const double d_abs = std::abs(dn) + t_abs;
+    const double dn_max = dn + d_abs * eps + 2.0 * r;
+    const double t_max = t_abs + 2.0 * eps * d_abs + 2.0 * r;
+    const double sn_max = q.kn * dn_max;
+    // While sn <= T the shear strength max(c - sn tan(phi), floor) >= c - sn_max tan(phi).
+    const double fs_min = q.cohesion - sn_max * q.tan_phi;
+    const double u_shear = fs_min > 0.0 ? q.kt * t_max / fs_min : std::numeric_limits<double>::infinity();
+    u = std::max({u, sn_max / q.t_str, u_shear});
+  }
+  return u;
+}
+
+int32_t screen_joints(const JointKernelView& k, double radius, uint8_t* screened) {
+  int32_t count = 0;
+#pragma omp parallel for schedule(static) reduction(+ : count) if (k.n_joints >= k.parallel_min)
+  for (int32_t j = 0; j < k.n_joints; ++j) {
+    uint8_t s = 0;
+    const bool intact = k.damaged ? k.damaged[j] == 0 : all_intact(k.state + kJointPoints * j);
+    if (intact && !(k.skip && k.skip[j])) {
+      const int32_t* n = k.joint_nodes + 6 * j;
+      double xl[18];
+      for (int a = 0; a < 6; ++a)
+        for (int c = 0; c < 3; ++c) xl[3 * a + c] = k.x[3 * n[a] + c];
+      s = joint_screen_bound(xl, k.h[j], k.props[k.prop[j]], radius) <= kScreenLimit ? 1 : 0;
+    }
+    screened[j] = s;
+    count += s;
+  }
+  return count;
 }
 
 std::vector<int32_t> make_joint_node_order(const Topology& t) {

@@ -41,6 +41,10 @@ struct JointKernelView {
   // precedence over compact. Not used by the solver: measured against the compact layout by
   // the bench row fdem_joint_layout (the scattered writes cost more than the gathers save).
   const int32_t* node_order = nullptr;
+  // [J] optional: 1 = the joint's strength check is provably passed for now (screen_joints):
+  // a block of kJointLanes joints all screened (or off the intact path) skips the strength
+  // parameter loads and the check; forces are computed as without. Null: every joint checked.
+  const uint8_t* screened = nullptr;
 };
 
 // Joints are evaluated in fixed blocks of kJointLanes (SIMD lanes of the intact path); the
@@ -48,6 +52,24 @@ struct JointKernelView {
 constexpr int kJointLanes = 8;
 
 void joint_forces_all(const JointKernelView& k);
+// The same, serially, for joints j0 .. j1 except those with exclude[j] != 0 (null: none),
+// and, threaded over fixed blocks, for the joints list[0 .. n). Every joint is computed by
+// the same lane code whatever its block, so all three give the same forces bitwise.
+void joint_forces_range(const JointKernelView& k, int32_t j0, int32_t j1, const uint8_t* exclude);
+void joint_forces_list(const JointKernelView& k, const int32_t* list, int32_t n);
+
+// Bound-based joint screen (fdem.joints.screen_interval, docs/fdem.md Performance): an upper
+// bound of the strength utilisation of an intact joint (x[18] its node positions [m], h [m])
+// over every configuration whose nodes lie within `radius` [m] of x: the largest over its
+// points of the normal traction / T and the slip traction / the Mohr-Coulomb strength, with
+// the gap change (2 radius) and the normal's rotation bounded. Below 1 no point can leave its
+// strength surface (the intact path's check passes) while no node has moved further.
+double joint_screen_bound(const double x[18], double h, const JointProps& p, double radius);
+// A joint is screened when its bound is at most this (the margin covers rounding) [-].
+constexpr double kScreenLimit = 1.0 - 1e-6;
+// screened[j] = 1 for each joint on the intact path (not skipped, every point at D = 0, per
+// k.damaged or k.state) whose bound at k.x is <= kScreenLimit, else 0; returns their count.
+int32_t screen_joints(const JointKernelView& k, double radius, uint8_t* screened);
 
 // damaged[j] = 1 if a point of joint j has D > 0, else 0 (n_joints entries of st / 3).
 void mark_damaged_joints(const JointPointState* st, int32_t n_joints, uint8_t* damaged);

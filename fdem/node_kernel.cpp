@@ -2,6 +2,7 @@
 #include "fdem/node_kernel.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <vector>
 
@@ -79,6 +80,7 @@ struct NodeBlock {
   double m[NL];                 // lumped mass [kg]
   double held[3][NL];           // 1 = component fixed, else 0
   double wext[NL], wdamp[NL];   // this step's work of the loads, of the mass damping [J]
+  double speed2[NL];            // |v_new|^2 [m2/s2] (NodeKernelView::max_speed)
 };
 
 // Node i into lane p: its forces summed (the given forces ftet[0], ftet[kTetLanes],
@@ -128,7 +130,7 @@ inline void clear_lanes(NodeBlock& b, int p0) {
 #pragma omp simd
   for (int p = 0; p < NL; ++p) {
     const double m = b.m[p], dt_m = dt / m;
-    double wext = 0.0, wdamp = 0.0;
+    double wext = 0.0, wdamp = 0.0, s2 = 0.0;
     for (int d = 0; d < 3; ++d) {
       const double vo = b.v[d][p];
       double vn = (vo * a1 + (b.fi[d][p] + b.fl[d][p]) * dt_m) * a2;
@@ -138,9 +140,11 @@ inline void clear_lanes(NodeBlock& b, int p0) {
       wdamp += c * m * vm * vm * dt;
       b.v[d][p] = vn;
       b.x[d][p] += vn * dt;
+      s2 += vn * vn;
     }
     b.wext[p] = wext;
     b.wdamp[p] = wdamp;
+    b.speed2[p] = s2;
   }
 }
 
@@ -160,6 +164,17 @@ inline void clear_lanes(NodeBlock& b, int p0) {
   if (k.dw_damp) k.dw_damp[i] = b.wdamp[p];
 }
 
+// A prefetch GCC cannot delete: GCC 12 removed loops of __builtin_prefetch alone (most likely
+// as effect-free loops, -ffinite-loops): the node kernels' joint slot prefetches of sessions
+// 3-4 were not in the binary at all (objdump, session 5).
+inline void prefetch_line(const void* p) {
+#if defined(__x86_64__)
+  asm volatile("prefetcht0 %0" : : "m"(*static_cast<const char*>(p)));
+#else
+  __builtin_prefetch(p);
+#endif
+}
+
 // Requests the joint force slots node i will gather: a node's joints on the far side of its
 // faces were written by neighbour tets anywhere along the tet order, a pattern the hardware
 // prefetcher cannot follow (at 1e5 tets these misses set the node kernel's time).
@@ -168,11 +183,11 @@ inline void prefetch_joint_slots(const NodeKernelView& k, int32_t i) {
   const Incidence& inc = *k.joint_inc;
   if (k.joint_compact && k.joint_code) {
     for (int32_t p = inc.offset[i]; p < inc.offset[i + 1]; ++p)
-      __builtin_prefetch(k.f_joint + (k.joint_code[p] >> 1));
+      prefetch_line(k.f_joint + (k.joint_code[p] >> 1));
     return;
   }
   for (int32_t p = inc.offset[i]; p < inc.offset[i + 1]; ++p)
-    __builtin_prefetch(joint_slot_force(k.f_joint, inc.slot[p], k.joint_compact));
+    prefetch_line(joint_slot_force(k.f_joint, inc.slot[p], k.joint_compact));
 }
 
 constexpr int32_t kPrefetchTets = 2 * kTetLanes;  // fused kernel: tets ahead whose slots are requested
@@ -190,13 +205,21 @@ inline bool finite_lane(const TetLaneForces& tf, int l) {
   return bad == 0;
 }
 
+// Largest |v_new|^2 of lanes 0 .. n of a block (padding lanes excluded).
+inline double block_speed2(const NodeBlock& b, int n) {
+  double m = 0.0;
+  for (int p = 0; p < n; ++p) m = b.speed2[p] > m ? b.speed2[p] : m;
+  return m;
+}
+
 }  // namespace
 
 void node_update(const NodeKernelView& k, double dt) {
   const double c = k.mass_damping;
   const double a1 = 1.0 - 0.5 * c * dt, a2 = 1.0 / (1.0 + 0.5 * c * dt);
   const int32_t nb = (k.n_nodes + NL - 1) / NL;
-#pragma omp parallel for schedule(static) if (k.n_nodes >= k.parallel_min)
+  double vmax2 = 0.0;  // a max: the same whatever the thread count
+#pragma omp parallel for schedule(static) reduction(max : vmax2) if (k.n_nodes >= k.parallel_min)
   for (int32_t blk = 0; blk < nb; ++blk) {
     const int32_t q0 = blk * NL;
     const int n = k.n_nodes - q0 < NL ? k.n_nodes - q0 : NL;
@@ -206,9 +229,45 @@ void node_update(const NodeKernelView& k, double dt) {
     for (int p = 0; p < n; ++p) gather_node(k, k.list ? k.list[q0 + p] : q0 + p, nullptr, b, p);
     clear_lanes(b, n);
     integrate_block(b, dt, c, a1, a2);
+    if (k.max_speed) vmax2 = std::max(vmax2, block_speed2(b, n));
     for (int p = 0; p < n; ++p) store_node(k, k.list ? k.list[q0 + p] : q0 + p, b, p);
   }
+  if (k.max_speed) *k.max_speed = std::sqrt(vmax2);
 }
+
+namespace {
+
+// Block q0 .. min(q0 + kTetLanes, end) of tets[0 .. n_tets) of tet_node_update (slots
+// prefetched up to n_tets); returns the largest |v_new|^2 of its nodes [m2/s2] (0 unless
+// k.max_speed).
+[[gnu::always_inline]] inline double tet_node_block(const TetKernelView& tk, const int32_t* tets, int32_t n_tets,
+                                                    int32_t end, int32_t q0, const NodeKernelView& k, double dt,
+                                                    double c, double a1, double a2) {
+  constexpr int L = kTetLanes;
+  const int n = end - q0 < L ? end - q0 : L;
+  for (int32_t q = q0 + kPrefetchTets; q < q0 + kPrefetchTets + n && q < n_tets; ++q)
+    for (int a = 0; a < 4; ++a) prefetch_joint_slots(k, tk.tet_nodes[4 * tets[q] + a]);
+  TetLaneForces tf;  // a removed tet: zero, as its slots
+  tet_lane_forces(tk, tets + q0, n, dt, tf);
+  NodeBlock b;
+  for (int l = 0; l < n; ++l) {
+    const int32_t t = tets[q0 + l];
+    // The non-finite guard searches f_tet first: a bad force goes there to be named.
+    if (!finite_lane(tf, l))
+      for (int i = 0; i < 12; ++i) tk.f_slot[12 * static_cast<int64_t>(t) + i] = tf.f[i][l];
+    const int32_t* nd = tk.tet_nodes + 4 * static_cast<int64_t>(t);
+    for (int a = 0; a < 4; ++a) gather_node(k, nd[a], &tf.f[3 * a][l], b, 4 * l + a);
+  }
+  clear_lanes(b, 4 * n);
+  integrate_block(b, dt, c, a1, a2);
+  for (int l = 0; l < n; ++l) {
+    const int32_t* nd = tk.tet_nodes + 4 * static_cast<int64_t>(tets[q0 + l]);
+    for (int a = 0; a < 4; ++a) store_node(k, nd[a], b, 4 * l + a);
+  }
+  return k.max_speed ? block_speed2(b, 4 * n) : 0.0;
+}
+
+}  // namespace
 
 void tet_node_update(const TetKernelView& tk, const int32_t* tets, int32_t n_tets,
                      const NodeKernelView& k, double dt) {
@@ -216,30 +275,21 @@ void tet_node_update(const TetKernelView& tk, const int32_t* tets, int32_t n_tet
   const double c = k.mass_damping;
   const double a1 = 1.0 - 0.5 * c * dt, a2 = 1.0 / (1.0 + 0.5 * c * dt);
   const int32_t nb = (n_tets + L - 1) / L;
-#pragma omp parallel for schedule(static) if (n_tets >= tk.parallel_min)
-  for (int32_t blk = 0; blk < nb; ++blk) {
-    const int32_t q0 = blk * L;
-    const int n = n_tets - q0 < L ? n_tets - q0 : L;
-    for (int32_t q = q0 + kPrefetchTets; q < q0 + kPrefetchTets + n && q < n_tets; ++q)
-      for (int a = 0; a < 4; ++a) prefetch_joint_slots(k, tk.tet_nodes[4 * tets[q] + a]);
-    TetLaneForces tf;  // a removed tet: zero, as its slots
-    tet_lane_forces(tk, tets + q0, n, dt, tf);
-    NodeBlock b;
-    for (int l = 0; l < n; ++l) {
-      const int32_t t = tets[q0 + l];
-      // The non-finite guard searches f_tet first: a bad force goes there to be named.
-      if (!finite_lane(tf, l))
-        for (int i = 0; i < 12; ++i) tk.f_slot[12 * static_cast<int64_t>(t) + i] = tf.f[i][l];
-      const int32_t* nd = tk.tet_nodes + 4 * static_cast<int64_t>(t);
-      for (int a = 0; a < 4; ++a) gather_node(k, nd[a], &tf.f[3 * a][l], b, 4 * l + a);
-    }
-    clear_lanes(b, 4 * n);
-    integrate_block(b, dt, c, a1, a2);
-    for (int l = 0; l < n; ++l) {
-      const int32_t* nd = tk.tet_nodes + 4 * static_cast<int64_t>(tets[q0 + l]);
-      for (int a = 0; a < 4; ++a) store_node(k, nd[a], b, 4 * l + a);
-    }
-  }
+  double vmax2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : vmax2) if (n_tets >= tk.parallel_min)
+  for (int32_t blk = 0; blk < nb; ++blk)
+    vmax2 = std::max(vmax2, tet_node_block(tk, tets, n_tets, n_tets, blk * L, k, dt, c, a1, a2));
+  if (k.max_speed) *k.max_speed = std::sqrt(vmax2);
+}
+
+double tet_node_update_range(const TetKernelView& tk, const int32_t* tets, int32_t n_tets, int32_t t0,
+                             int32_t t1, const NodeKernelView& k, double dt) {
+  const double c = k.mass_damping;
+  const double a1 = 1.0 - 0.5 * c * dt, a2 = 1.0 / (1.0 + 0.5 * c * dt);
+  double vmax2 = 0.0;
+  for (int32_t q0 = t0; q0 < t1; q0 += kTetLanes)
+    vmax2 = std::max(vmax2, tet_node_block(tk, tets, n_tets, t1 < n_tets ? t1 : n_tets, q0, k, dt, c, a1, a2));
+  return vmax2;
 }
 
 // Per node: 3 x 2 offsets (12 B, each read once), mass, flags, x and v read and written

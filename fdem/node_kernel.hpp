@@ -46,6 +46,9 @@ struct NodeKernelView {
   double* dw_damp = nullptr;        // [N] out if non-null: this step's increment of w_damp [J]
   int32_t parallel_min = 0;         // run serially below this many nodes
   const int32_t* list = nullptr;    // [n_nodes] node ids to update; null = 0 .. n_nodes-1
+  // out if non-null: the largest |v| after the update over the nodes updated [m/s] (the joint
+  // screen's displacement book: each node moves |v| dt in the step)
+  double* max_speed = nullptr;
 };
 
 // Work uses the mid-step velocity (v_old + v_new) / 2, which makes the kinetic energy
@@ -63,6 +66,12 @@ void node_update(const NodeKernelView& k, double dt);
 // read of the corner positions.
 void tet_node_update(const TetKernelView& tk, const int32_t* tets, int32_t n_tets,
                      const NodeKernelView& k, double dt);
+
+// tet_node_update, serially, over tets[t0 .. t1) of tets[0 .. n_tets) (t0 a multiple of
+// kTetLanes): a chunk of the caller's own parallel region, the same result per tet and node.
+// Returns the largest |v_new|^2 of the chunk's nodes if k.max_speed (not written), else 0.
+double tet_node_update_range(const TetKernelView& tk, const int32_t* tets, int32_t n_tets, int32_t t0,
+                             int32_t t1, const NodeKernelView& k, double dt);
 
 // NodeKernelView::joint_code for the topology's joint incidence.
 std::vector<int32_t> make_joint_codes(const Topology& t);

@@ -51,7 +51,8 @@ KeySpec joints_schema() {
        KeySpec::number("g_ic", "N/m", "mode I fracture energy").positive(),
        KeySpec::number("g_iic", "N/m", "mode II fracture energy").positive(),
        KeySpec::number("normal_penalty_factor", "", "p_n / E: compliance ~E/p per interface vs step ~sqrt(E/p)").positive().def("10"),
-       KeySpec::number("tangential_penalty_factor", "", "p_t / E").positive().def("10")});
+       KeySpec::number("tangential_penalty_factor", "", "p_t / E").positive().def("10"),
+       KeySpec::integer("screen_interval", "steps between bound-based screens of the joints' strength check (0 = off; docs/fdem.md Performance)").min(0).def("0")});
 }
 
 KeySpec time_schema() {
@@ -294,6 +295,7 @@ FdemSettings parse_fdem_settings(const common::ConfigView& v) {
   s.joints = {j.number("tensile_strength"), j.number("cohesion"), j.number("tan_phi"),
               j.number("g_ic"), j.number("g_iic"), j.number("normal_penalty_factor"),
               j.number("tangential_penalty_factor")};
+  s.solver.joint_screen_interval = static_cast<int>(j.integer("screen_interval"));
   if (s.joints.cohesion <= s.joints.tensile_strength * s.joints.tan_phi)
     j.fail("cohesion", "expected c > T tan(phi) so that the shear strength at the tension "
                        "cut-off stays positive");

@@ -51,6 +51,13 @@ Simulation::Simulation(Model model, SolverSettings settings)
   e_joint_.assign(nj, 0.0);
   split_fused_tets();
   joint_code_ = make_joint_codes(m_.topo);
+  prepare_sweep();
+  if (s_.joint_screen_interval > 0) {
+    screened_.assign(nj, 0);
+    double extent = 0.0;  // x += v dt rounds by at most half an ulp of |x| per component
+    for (double c : m_.topo.x0) extent = std::max(extent, std::abs(c));
+    position_slack_ = 4.0 * std::sqrt(3.0) * std::numeric_limits<double>::epsilon() * (2.0 * extent + 1e-3);
+  }
   wall_start_ = last_thermo_ = omp_get_wtime();
 }
 
@@ -69,6 +76,41 @@ void Simulation::split_fused_tets() {
   }
   for (int32_t n = 0; n < t.n_nodes; ++n)
     if (!fused_node[n]) other_nodes_.push_back(n);
+}
+
+// Checks that the joints can go into the sweep and builds the parts for the current thread
+// count (again only if it changes: no allocation in the step loop otherwise).
+void Simulation::prepare_sweep() {
+  const Topology& t = m_.topo;
+  const int32_t nt = t.tet_count(), nj = t.joint_count();
+  if (joint_start_.empty()) {
+    sweep_ok_ = s_.fuse_joints && nj > 0 && other_tets_.empty() && other_nodes_.empty();
+    for (int32_t j = 0; sweep_ok_ && j < nj; ++j)
+      sweep_ok_ = t.joint_tets[2 * j] < t.joint_tets[2 * j + 1] &&
+                  (j == 0 || t.joint_tets[2 * j - 2] <= t.joint_tets[2 * j]);
+    for (int32_t e = 0; sweep_ok_ && e < nt; ++e) sweep_ok_ = fused_tets_[e] == e;
+    if (!sweep_ok_) return;
+    joint_start_.assign(nt + 1, nj);
+    for (int32_t j = nj - 1; j >= 0; --j) joint_start_[t.joint_tets[2 * j]] = j;
+    for (int32_t e = nt - 1; e >= 0; --e) joint_start_[e] = std::min(joint_start_[e], joint_start_[e + 1]);
+  }
+  if (!sweep_ok_) return;
+  const int parts = nt >= s_.parallel_min ? std::max(1, omp_get_max_threads()) : 1;
+  if (parts == sweep_parts_) return;
+  sweep_parts_ = parts;
+  sweep_bound_.assign(parts + 1, nt);
+  for (int p = 0; p < parts; ++p)
+    sweep_bound_[p] = static_cast<int32_t>(static_cast<int64_t>(nt) * p / parts / kTetLanes * kTetLanes);
+  const auto part_of = [&](int32_t e) {
+    return static_cast<int>(std::upper_bound(sweep_bound_.begin(), sweep_bound_.end(), e) - sweep_bound_.begin()) - 1;
+  };
+  cross_.clear();
+  cross_flag_.assign(nj, 0);
+  for (int32_t j = 0; j < nj; ++j)
+    if (part_of(t.joint_tets[2 * j]) != part_of(t.joint_tets[2 * j + 1])) {
+      cross_.push_back(j);
+      cross_flag_[j] = 1;
+    }
 }
 
 void Simulation::set_velocities(const std::vector<double>& v) {
@@ -106,12 +148,16 @@ void Simulation::precut_joints(const std::vector<int32_t>& joints) {
       jstate_[kJointPoints * j + g] = {1.0, 0.0, JointStatus::Broken, FailureMode::None};
   }
   jdamaged_step_ = -1;
+  screen_step_ = -1;  // screen again at the next step
+  screen_valid_ = false;
 }
 
 void Simulation::refresh_crater() {
   const double t0 = omp_get_wtime();
   crater_->refresh(m_, CraterSolverArrays{x_, v_, f_tet_, f_joint_, f_face_, e_tet_, e_joint_, jstate_});
   crater_->journal_refresh(journal_);  // what a restart replays (crater_state.cpp)
+  screen_step_ = -1;  // the refresh edits the state: screen again at the next step
+  screen_valid_ = false;
   times_.fracture += omp_get_wtime() - t0;
 }
 
@@ -136,7 +182,7 @@ TetKernelView Simulation::tet_view(bool energies) {
 
 // fused: the tets of fused_tets_ are left to update_nodes (tet_node_update); compact: the
 // joint force layout (compact_joints_).
-void Simulation::compute_forces(bool energies, bool fused, bool compact) {
+void Simulation::compute_forces(bool energies, bool fused, bool compact, bool sweep) {
   compact_joints_ = compact;
   double t0 = omp_get_wtime();
   TetKernelView tk = tet_view(energies);
@@ -164,20 +210,80 @@ void Simulation::compute_forces(bool energies, bool fused, bool compact) {
     jk.skip = crater_ ? crater_->joint_skip() : nullptr;
     if (jdamaged_step_ != step_) mark_damaged_joints(jstate_.data(), jk.n_joints, jdamaged_.data());
     jk.damaged = jdamaged_.data();
-    joint_forces_all(jk);
+    jk.screened = update_screen(jk);
+    jk_ = jk;
+    if (sweep)  // the rest go into the sweep (sweep_joints_tets_nodes)
+      joint_forces_list(jk, cross_.data(), static_cast<int32_t>(cross_.size()));
+    else
+      joint_forces_all(jk);
     jdamaged_step_ = step_ + 1;  // the step this call belongs to ends with ++step_
   }
   double t2 = omp_get_wtime();
   times_.joints += t2 - t1;
   const double t_load = frozen_time_ ? kEquilibriumClock : t_;
+  // Faces parallel from parallel_min / 4 per load (a box face set of the 1e5 block has ~1800):
+  // measured ~40 ns per face, as much as a joint, so 4 x parallel_min left them serial.
   pressure_forces(m_.topo, x_.data(), t_load, m_.loads, f_face_.data(),
-                  4 * static_cast<int64_t>(s_.parallel_min));
+                  std::max<int64_t>(1, s_.parallel_min / 4));
   if (crater_) crater_->pressure_forces(x_.data(), t_load);
   if (crater_ && crater_->contact()) crater_->contact_forces(x_, v_, dt_.dt);
   times_.loads += omp_get_wtime() - t2;
 }
 
-void Simulation::update_nodes(bool audit_step, bool fused) {
+// Screens the joints every joint_screen_interval steps (and after anything that dropped the
+// screen); returns the flags for this step's joint kernel, null when off or dropped.
+const uint8_t* Simulation::update_screen(const JointKernelView& jk) {
+  const int64_t n = s_.joint_screen_interval;
+  if (n <= 0) return nullptr;
+  if (screen_step_ < 0 || step_ >= screen_step_ + n || step_ < screen_step_) {
+    double vmax2 = 0.0;
+    for (int32_t i = 0; i < m_.topo.n_nodes; ++i) {
+      const double* vi = &v_[3 * static_cast<size_t>(i)];
+      vmax2 = std::max(vmax2, vi[0] * vi[0] + vi[1] * vi[1] + vi[2] * vi[2]);
+    }
+    // Headroom 2 for the speeds growing within the window (and for the rounding slack, so a
+    // model at rest keeps its screen); exceeding it drops the screen.
+    screen_radius_ = 2.0 * static_cast<double>(n) *
+                     (dt_.dt * std::max(std::sqrt(vmax2), last_max_speed_) + position_slack_);
+    screen_count_ = screen_joints(jk, screen_radius_, screened_.data());
+    screen_step_ = step_;
+    screen_moved_ = 0.0;
+    screen_valid_ = true;
+  }
+  if (!screen_valid_) return nullptr;
+  screened_evaluations_ += screen_count_;
+  return screened_.data();
+}
+
+// After the node update: every node moved by at most last_max_speed_ dt this step.
+void Simulation::book_screen_motion() {
+  if (s_.joint_screen_interval <= 0 || !screen_valid_) return;
+  screen_moved_ += last_max_speed_ * dt_.dt * (1.0 + 1e-12) + position_slack_;
+  if (screen_moved_ > screen_radius_) screen_valid_ = false;  // until the next screen
+}
+
+// Each part of the tets on one thread, chunk by chunk: the chunk's joints (those whose tet A
+// is in it, cross-part joints excepted), then its tets and nodes (tet_node_update_range).
+void Simulation::sweep_joints_tets_nodes(const NodeKernelView& nk, bool energies, double* max_speed) {
+  constexpr int32_t kChunk = 32 * kTetLanes;  // tets per chunk (~130 kB of data: stays in L2)
+  const TetKernelView tk = tet_view(energies);
+  const int32_t nt = static_cast<int32_t>(fused_tets_.size());
+  const int parts = sweep_parts_;
+  double vmax2 = 0.0;
+#pragma omp parallel num_threads(parts) reduction(max : vmax2) if (parts > 1)
+  {
+    const int nth = omp_get_num_threads();
+    for (int p = omp_get_thread_num(); p < parts; p += nth)
+      for (int32_t c0 = sweep_bound_[p]; c0 < sweep_bound_[p + 1]; c0 += kChunk) {
+        const int32_t c1 = std::min(c0 + kChunk, sweep_bound_[p + 1]);
+        joint_forces_range(jk_, joint_start_[c0], joint_start_[c1], cross_flag_.data());
+        vmax2 = std::max(vmax2, tet_node_update_range(tk, fused_tets_.data(), nt, c0, c1, nk, dt_.dt));
+      }
+  }
+  if (max_speed) *max_speed = std::sqrt(vmax2);
+}
+
+void Simulation::update_nodes(bool audit_step, bool fused, bool sweep) {
   const double t0 = omp_get_wtime();
   NodeKernelView nk;
   nk.n_nodes = m_.topo.n_nodes;
@@ -209,7 +315,12 @@ void Simulation::update_nodes(bool audit_step, bool fused) {
   nk.dw_ext = audit_step ? dw_ext_.data() : nullptr;
   nk.dw_damp = audit_step ? dw_damp_.data() : nullptr;
   nk.parallel_min = 4 * s_.parallel_min;
-  if (fused) {
+  double vmax[2] = {0.0, 0.0};  // largest node speed of each kernel [m/s]
+  if (s_.joint_screen_interval > 0) nk.max_speed = &vmax[0];
+  if (sweep) {
+    sweep_joints_tets_nodes(nk, audit_step, nk.max_speed);
+    times_.tets_nodes += omp_get_wtime() - t0;
+  } else if (fused) {
     // Only this kernel's nodes and tets move: the others read no node of a fused tet.
     tet_node_update(tet_view(audit_step), fused_tets_.data(),
                     static_cast<int32_t>(fused_tets_.size()), nk, dt_.dt);
@@ -217,12 +328,14 @@ void Simulation::update_nodes(bool audit_step, bool fused) {
     times_.tets_nodes += t1 - t0;
     nk.n_nodes = static_cast<int32_t>(other_nodes_.size());
     nk.list = other_nodes_.data();
+    if (nk.max_speed) nk.max_speed = &vmax[1];
     if (nk.n_nodes > 0) node_update(nk, dt_.dt);
     times_.nodes += omp_get_wtime() - t1;
-    return;
+  } else {
+    node_update(nk, dt_.dt);
+    times_.nodes += omp_get_wtime() - t0;
   }
-  node_update(nk, dt_.dt);
-  times_.nodes += omp_get_wtime() - t0;
+  last_max_speed_ = std::max(vmax[0], vmax[1]);
 }
 
 void Simulation::step() {
@@ -231,11 +344,17 @@ void Simulation::step() {
   // A refresh needs every tet's forces and energies before it edits the state, so its
   // steps run the tet kernel on its own; other steps fuse tets and nodes where they can.
   const bool fused = !refresh && !fused_tets_.empty();
-  compute_forces(audit_step || refresh, fused, !refresh);  // a removal books the stored energies
+  // The joints inside the tet + node sweep: not on refresh steps (their forces must all be
+  // there before the refresh); the parts follow the thread count.
+  if (fused && sweep_ok_) prepare_sweep();
+  const bool sweep = fused && sweep_ok_;
+  sweep_used_ = sweep;
+  compute_forces(audit_step || refresh, fused, !refresh, sweep);  // a removal books the stored energies
   if (refresh) refresh_crater();
   double ke_minus = 0.0;
   if (audit_step) ke_minus = kinetic_energy(m_.mass.data(), v_.data(), m_.topo.n_nodes, scratch_);
-  update_nodes(audit_step, fused);
+  update_nodes(audit_step, fused, sweep);
+  book_screen_motion();
   if (crater_ && crater_->contact()) crater_->book_contact_work(v_, dt_.dt);
   ++step_;
   if (!frozen_time_) t_ += dt_.dt;
@@ -321,19 +440,27 @@ void Simulation::check_audit(const EnergyAudit& a) const {
 
 namespace {
 // Branch-free and vectorisable: a double is NaN or Inf exactly when its exponent bits are all set.
-bool all_finite(const std::vector<double>& a) {
+// Threaded over the same 4 x parallel_min threshold as the nodes: at 1e5 tets the check reads
+// 19 MB, serial it was ~0.5 ms of a 8.5 ms 2-thread step (an OR, so any order gives the same).
+bool all_finite(const std::vector<double>& a, int64_t pmin) {
   constexpr uint64_t kExponent = 0x7ff0000000000000ull;
+  const int64_t n = static_cast<int64_t>(a.size());
+  const double* p = a.data();
   uint64_t bad = 0;
-  for (double e : a) {
+#pragma omp parallel for simd schedule(static) reduction(| : bad) if (n >= pmin)
+  for (int64_t i = 0; i < n; ++i) {
     uint64_t bits;
-    std::memcpy(&bits, &e, sizeof bits);
+    std::memcpy(&bits, p + i, sizeof bits);
     bad |= static_cast<uint64_t>((bits & kExponent) == kExponent);
   }
   return bad == 0;
 }
 }  // namespace
 
-bool Simulation::state_finite() const { return all_finite(x_) && all_finite(v_); }
+bool Simulation::state_finite() const {
+  const int64_t pmin = 3 * 4 * static_cast<int64_t>(s_.parallel_min);  // 3 values per node
+  return all_finite(x_, pmin) && all_finite(v_, pmin);
+}
 
 namespace {
 // Index of the first non-finite value in a[0, n), or -1.
@@ -385,7 +512,7 @@ EnergyAudit Simulation::audit_now() {
   std::vector<double> saved_diss = diss_, saved_visc = visc_;
   std::vector<uint8_t> saved_damaged = jdamaged_;
   const int64_t saved_damaged_step = jdamaged_step_;
-  compute_forces(true, false, compact_joints_);
+  compute_forces(true, false, compact_joints_, false);
   jdamaged_ = std::move(saved_damaged);
   jdamaged_step_ = saved_damaged_step;
   jstate_ = std::move(saved);

@@ -11,6 +11,8 @@
 
 #include "common/error.hpp"
 #include "fdem/crater.hpp"
+#include "fdem/joint_kernel.hpp"
+#include "fdem/node_kernel.hpp"
 #include "fdem/model.hpp"
 #include "fdem/time_step.hpp"
 
@@ -38,6 +40,16 @@ struct SolverSettings {
   // Fused tet + node kernel for tets whose nodes are theirs alone (tet_node_update): the same
   // result, less memory traffic. Off: separate tet and node kernels (the bench's A/B).
   bool fuse_tets_nodes = true;
+  // Bound-based joint screen (fdem.joints.screen_interval): every this many steps (0 = off),
+  // the intact joints whose strength utilisation is provably below 1 while no node moves
+  // further than 2 N dt x the largest node speed skip the strength check (joint_screen_bound);
+  // the screen is dropped early once the nodes have moved further. Bitwise the same results.
+  int joint_screen_interval = 0;
+  // Joints inside the fused tet + node sweep when every tet is fused (a fully fracturable
+  // model): the joints whose tet A lies in a chunk of tets are computed just before the
+  // chunk's update, while their nodes' data is in cache; the same result. Off: the joint
+  // kernel runs on its own first (the bench's A/B).
+  bool fuse_joints = true;
 };
 
 // The non-finite guard found a NaN or Inf (message: step, kernel, index).
@@ -122,6 +134,11 @@ public:
   const KernelTimes& kernel_times() const { return times_; }
   // Tets whose forces and nodes go through the fused kernel (tet_node_update) [-].
   int32_t fused_tet_count() const { return static_cast<int32_t>(fused_tets_.size()); }
+  // The last step computed its joints inside the tet + node sweep (SolverSettings::fuse_joints;
+  // their time is then booked under tets_nodes, the cross-partition joints under joints).
+  bool joints_in_sweep() const { return sweep_used_; }
+  // Joint evaluations that skipped the strength check by the screen, summed over steps [-].
+  int64_t screened_joint_evaluations() const { return screened_evaluations_; }
   std::string timing_table() const;
   std::string thermo_line() const;
   // Cauchy stress per tet, xx yy zz xy yz xz [Pa] (6T).
@@ -143,9 +160,13 @@ public:
   void add_output_time(double seconds) { times_.output += seconds; }
 
 private:
-  void compute_forces(bool energies, bool fused, bool compact);
+  void compute_forces(bool energies, bool fused, bool compact, bool sweep);
+  void prepare_sweep();
+  void sweep_joints_tets_nodes(const NodeKernelView& nk, bool energies, double* max_speed);
+  const uint8_t* update_screen(const JointKernelView& jk);
+  void book_screen_motion();
   void refresh_crater();
-  void update_nodes(bool audit_step, bool fused);
+  void update_nodes(bool audit_step, bool fused, bool sweep);
   TetKernelView tet_view(bool energies);
   void split_fused_tets();
   EnergyAudit make_audit(double ke_minus);
@@ -177,6 +198,30 @@ private:
   // except on crater refresh steps, whose removals zero slots in the Topology layout.
   bool compact_joints_ = false;
   std::vector<int32_t> joint_code_;  // NodeKernelView::joint_code [joint_inc slots]
+  // Joints in the sweep (SolverSettings::fuse_joints): possible when every tet is fused and
+  // the joints are sorted by tet A < tet B (Topology). Tets are split into sweep_parts_
+  // contiguous parts (bounds sweep_bound_, multiples of kTetLanes), one per thread; each part
+  // is swept in chunks, the joints whose tet A is in a chunk (from joint_start_ [T+1]) computed
+  // just before its tets and nodes: their nodes are then not yet updated (tet B comes later).
+  // Joints whose two tets lie in different parts (cross_, flags cross_flag_ [J]) are computed
+  // before the sweep. Joints do not depend on when they are computed: the same result.
+  bool sweep_ok_ = false, sweep_used_ = false;
+  int sweep_parts_ = 0;
+  std::vector<int32_t> joint_start_, sweep_bound_, cross_;
+  std::vector<uint8_t> cross_flag_;
+  JointKernelView jk_;  // the joint view of the step (compute_forces)
+  // Joint screen (SolverSettings::joint_screen_interval): screened_[j] = 1 while joint j
+  // provably passes its strength check, valid while no node has moved more than
+  // screen_radius_ [m] since the screen at step screen_step_ (-1: none yet, or dropped by a
+  // crater refresh, a pre-cut or a checkpoint load: the next step screens). screen_moved_ [m]
+  // bounds every node's displacement since the screen, from the kernels' largest speed
+  // last_max_speed_ [m/s] plus position_slack_ [m] (rounding of x += v dt) per step.
+  std::vector<uint8_t> screened_;
+  bool screen_valid_ = false;
+  int64_t screen_step_ = -1;
+  int32_t screen_count_ = 0;
+  double screen_radius_ = 0.0, screen_moved_ = 0.0, last_max_speed_ = 0.0, position_slack_ = 0.0;
+  int64_t screened_evaluations_ = 0;
   // energy books
   std::vector<double> w_ext_, w_damp_, dw_ext_, dw_damp_;  // [N]
   std::vector<double> visc_, e_tet_;               // [T]

@@ -16,5 +16,9 @@ target_compile_definitions(fdem_jet_block_test PRIVATE JETGROOVE_SOURCE_DIR="${P
 jetgroove_add_test(NAME fdem_contact_test SOURCES contact_test.cpp LIBS fdem LABELS fdem fracture)
 # Joint-to-contact hand-over and the block on an incline (issue 6, acceptance 1).
 jetgroove_add_test(NAME fdem_contact_handover_test SOURCES contact_handover_test.cpp LIBS fdem LABELS fdem fracture)
+# Bound-based joint screen (issue 9 point 5): the bound, bitwise equality with the screen off.
+jetgroove_add_test(NAME fdem_joint_screen_test SOURCES joint_screen_test.cpp LIBS fdem LABELS fdem)
+# Joints inside the tet + node sweep (issue 9 point 1): bitwise the separate joint kernel.
+jetgroove_add_test(NAME fdem_joint_sweep_test SOURCES joint_sweep_test.cpp LIBS fdem LABELS fdem)
 # fdem.mesh.surround: jointed (issue 9 point 5): joint compliance only, surround joints never break.
 jetgroove_add_test(NAME fdem_surround_test SOURCES surround_test.cpp LIBS fdem LABELS fdem)
