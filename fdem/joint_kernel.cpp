@@ -15,6 +15,8 @@
 #include <cmath>
 #include <limits>
 
+#include "fdem/prefetch.hpp"
+
 namespace jetgroove::fdem {
 
 namespace {
@@ -174,17 +176,6 @@ void strength_check(const JointBlock& b, JointBlockOut& o) {
 // lies on a neighbour tet, anywhere along the tet order) defeats the hardware prefetcher, and
 // at 1e5 joints the misses, not the arithmetic, set the kernel's time.
 constexpr int kPrefetchBlocks = 4;
-
-// A prefetch GCC cannot delete: GCC 12 removed loops of __builtin_prefetch alone (most likely
-// as effect-free loops, -ffinite-loops): the node kernels' joint slot prefetches of sessions
-// 3-4 were not in the binary at all (objdump, session 5).
-inline void prefetch_line(const void* p) {
-#if defined(__x86_64__)
-  asm volatile("prefetcht0 %0" : : "m"(*static_cast<const char*>(p)));
-#else
-  __builtin_prefetch(p);
-#endif
-}
 
 inline void prefetch_positions(const JointKernelView& k, int32_t j0) {
   if (j0 + L > k.n_joints) return;

@@ -6,6 +6,8 @@
 #include <cstring>
 #include <vector>
 
+#include "fdem/prefetch.hpp"
+
 namespace jetgroove::fdem {
 
 namespace {
@@ -162,17 +164,6 @@ inline void clear_lanes(NodeBlock& b, int p0) {
   if (b.wdamp[p] != 0.0) k.w_damp[i] += b.wdamp[p];
   if (k.dw_ext) k.dw_ext[i] = b.wext[p];
   if (k.dw_damp) k.dw_damp[i] = b.wdamp[p];
-}
-
-// A prefetch GCC cannot delete: GCC 12 removed loops of __builtin_prefetch alone (most likely
-// as effect-free loops, -ffinite-loops): the node kernels' joint slot prefetches of sessions
-// 3-4 were not in the binary at all (objdump, session 5).
-inline void prefetch_line(const void* p) {
-#if defined(__x86_64__)
-  asm volatile("prefetcht0 %0" : : "m"(*static_cast<const char*>(p)));
-#else
-  __builtin_prefetch(p);
-#endif
 }
 
 // Requests the joint force slots node i will gather: a node's joints on the far side of its
