@@ -268,9 +268,10 @@ BenchRow fused_kernel_ab(const fdem::Model& model, const fdem::FdemSettings& s, 
 BenchRow joint_sweep_ab(const fdem::Model& model, const fdem::FdemSettings& s, int threads, int steps) {
   const int saved = omp_get_max_threads();
   omp_set_num_threads(threads);
-  fdem::SolverSettings off = s.solver;
+  fdem::SolverSettings on = s.solver, off = s.solver;
+  on.fuse_joints = true;
   off.fuse_joints = false;
-  fdem::Simulation a(model, s.solver), b(model, off);
+  fdem::Simulation a(model, on), b(model, off);
   const auto [best_a, best_b] = best_alternating(steps, 5, [&] { a.step(); }, [&] { b.step(); });
   omp_set_num_threads(saved);
   BenchRow r{"fdem_joint_sweep", {{"threads", cat(threads)}, {"tets", cat(model.topo.tet_count())}, {"steps", cat(steps)}}, {}};

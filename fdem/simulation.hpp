@@ -48,8 +48,9 @@ struct SolverSettings {
   // Joints inside the fused tet + node sweep when every tet is fused (a fully fracturable
   // model): the joints whose tet A lies in a chunk of tets are computed just before the
   // chunk's update, while their nodes' data is in cache; the same result. Off: the joint
-  // kernel runs on its own first (the bench's A/B).
-  bool fuse_joints = true;
+  // kernel runs on its own first. Off by default: idle A/B (bench row fdem_joint_sweep, 1e5
+  // tets, session 5) 1.00-1.01x at 1 thread and 0.90-0.97x at 2 threads.
+  bool fuse_joints = false;
 };
 
 // The non-finite guard found a NaN or Inf (message: step, kernel, index).
