@@ -1,4 +1,5 @@
-// Helpers shared by the fdem tests: a structured (Kuhn) tet mesh of a box, and small builders.
+// Helpers shared by the fdem tests: a structured (Kuhn) tet mesh of a box, and small builders
+// (the benchmark-like jet block, a quiet solver, a cracking bar).
 #pragma once
 #include <array>
 #include <cmath>
@@ -6,8 +7,13 @@
 
 #include <cstdlib>
 
+#include "fdem/loads.hpp"
 #include "fdem/mesh.hpp"
+#include "fdem/model.hpp"
+#include "fdem/node_kernel.hpp"
 #include "fdem/settings.hpp"
+#include "fdem/tet_kernel.hpp"
+#include "fdem/topology.hpp"
 
 namespace jetgroove::fdem::testing {
 
@@ -79,6 +85,29 @@ inline SolverSettings quiet_solver() {
   ss.audit_interval = 10;
   ss.thermo_interval = 1e9;
   return ss;
+}
+
+// Jointed bar (12 x 2 x 2 cells, 0.12 x 0.02 x 0.02 m, E 50 GPa, weak joints T 2 MPa) fixed
+// at x = 0 and pulled at x = L by a suction ramped past the tensile strength and back, viscous
+// damping 0.05: joints soften and break (the joint screen and sweep tests).
+inline Model cracking_bar() {
+  constexpr double kE = 50e9, kRho = 2500.0;
+  TetMesh mesh = structured_box(12, 2, 2, 0.12, 0.02, 0.02);
+  Model m;
+  m.topo = build_topology(mesh, std::vector<uint8_t>(mesh.tet_count(), 0));
+  m.laws = {make_tet_law(kRho, kE, 0.0)};
+  m.joint_props = {{2e6, 4e6, 0.6, 20.0, 60.0, 10.0 * kE, 10.0 * kE}};
+  m.damping_ratio = {0.05};
+  finish_model(m);
+  for (int32_t n : nodes_of_faces(m.topo, faces_on_plane(m.topo, 0, 0.0, 1e-9))) m.fixed[n] = kFixAll;
+  PressureLoad l;
+  l.name = "end";
+  l.faces = faces_on_plane(m.topo, 0, 0.12, 1e-9);
+  l.pressure = -3e6;
+  l.scale = TimeFunction{{0, 2e-4, 4e-4}, {0, 1, 0}};
+  m.loads.push_back(std::move(l));
+  m.loads.back().prepare();
+  return m;
 }
 
 }  // namespace jetgroove::fdem::testing

@@ -95,27 +95,6 @@ TEST(JointScreen, BoundFlagsEveryRandomDriveThatFailsWithinTheWindow) {
 
 constexpr double kE = 50e9, kRho = 2500.0;
 
-// Jointed bar fixed at x = 0 and pulled at x = L by a suction ramped past the tensile
-// strength (as the cracking bar of simulation_test.cpp): joints soften and break.
-Model cracking_bar() {
-  TetMesh mesh = testing::structured_box(12, 2, 2, 0.12, 0.02, 0.02);
-  Model m;
-  m.topo = build_topology(mesh, std::vector<uint8_t>(mesh.tet_count(), 0));
-  m.laws = {make_tet_law(kRho, kE, 0.0)};
-  m.joint_props = {{2e6, 4e6, 0.6, 20.0, 60.0, 10.0 * kE, 10.0 * kE}};
-  m.damping_ratio = {0.05};
-  finish_model(m);
-  for (int32_t n : nodes_of_faces(m.topo, faces_on_plane(m.topo, 0, 0.0, 1e-9))) m.fixed[n] = kFixAll;
-  PressureLoad l;
-  l.name = "end";
-  l.faces = faces_on_plane(m.topo, 0, 0.12, 1e-9);
-  l.pressure = -3e6;
-  l.scale = TimeFunction{{0, 2e-4, 4e-4}, {0, 1, 0}};
-  m.loads.push_back(std::move(l));
-  m.loads.back().prepare();
-  return m;
-}
-
 // A jointed cube (strong joints) on a fixed base under a slowly rising top pressure.
 Model loaded_block() {
   TetMesh mesh = testing::structured_box(3, 3, 3, 0.03, 0.03, 0.03);
@@ -173,10 +152,10 @@ void expect_bitwise_equal(const RunState& a, const RunState& b, const char* what
 // screen_interval 0, 10, 100: bitwise the same state, damage and audits, and the screen did
 // skip checks (else the comparison would prove nothing).
 TEST(JointScreen, CrackingBarIsBitwiseIdenticalWithTheScreen) {
-  const RunState off = run(cracking_bar(), 0, 2e-4);
+  const RunState off = run(testing::cracking_bar(), 0, 2e-4);
   EXPECT_GT(off.damaged, 0) << "the load must crack the bar";
   for (int n : {10, 100}) {
-    const RunState on = run(cracking_bar(), n, 2e-4);
+    const RunState on = run(testing::cracking_bar(), n, 2e-4);
     std::printf("cracking bar, screen_interval %d: %lld screened joint evaluations, %d damaged joints\n", n,
                 static_cast<long long>(on.screened), on.damaged);
     EXPECT_GT(on.screened, 0);
@@ -203,7 +182,7 @@ TEST(JointScreen, CheckpointResumeIsBitwiseIdentical) {
   ss.audit_tolerance = 1.0;
   ss.thermo_interval = 1e9;
   ss.joint_screen_interval = 50;
-  Simulation full(cracking_bar(), ss), first(cracking_bar(), ss), resumed(cracking_bar(), ss);
+  Simulation full(testing::cracking_bar(), ss), first(testing::cracking_bar(), ss), resumed(testing::cracking_bar(), ss);
   for (int i = 0; i < 1230; ++i) full.step();
   for (int i = 0; i < 615; ++i) first.step();  // mid-window
   const std::string file = (std::filesystem::temp_directory_path() / "jetgroove_joint_screen_ckpt.h5").string();

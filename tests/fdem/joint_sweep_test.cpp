@@ -1,6 +1,7 @@
 // Joints inside the tet + node sweep (SolverSettings::fuse_joints, issue 9 point 1): the same
-// state bitwise as the separate joint kernel on a bar that cracks (1 against 2 threads with
-// the sweep: Simulation.BitwiseIdenticalForOneAndTwoThreads, where the sweep is on by default).
+// state bitwise as the separate joint kernel on a bar that cracks, with the sweep at 1 and at 2
+// threads (the sweep is off by default, so Simulation.BitwiseIdenticalForOneAndTwoThreads does
+// not cover it).
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -11,29 +12,6 @@
 
 namespace jetgroove::fdem {
 namespace {
-
-constexpr double kE = 50e9, kRho = 2500.0;
-
-// Jointed bar fixed at x = 0, pulled at x = L past the tensile strength (joints soften and
-// break, so the law's fallback path runs inside the sweep too), viscous damping on.
-Model cracking_bar() {
-  TetMesh mesh = testing::structured_box(12, 2, 2, 0.12, 0.02, 0.02);
-  Model m;
-  m.topo = build_topology(mesh, std::vector<uint8_t>(mesh.tet_count(), 0));
-  m.laws = {make_tet_law(kRho, kE, 0.0)};
-  m.joint_props = {{2e6, 4e6, 0.6, 20.0, 60.0, 10.0 * kE, 10.0 * kE}};
-  m.damping_ratio = {0.05};
-  finish_model(m);
-  for (int32_t n : nodes_of_faces(m.topo, faces_on_plane(m.topo, 0, 0.0, 1e-9))) m.fixed[n] = kFixAll;
-  PressureLoad l;
-  l.name = "end";
-  l.faces = faces_on_plane(m.topo, 0, 0.12, 1e-9);
-  l.pressure = -3e6;
-  l.scale = TimeFunction{{0, 2e-4, 4e-4}, {0, 1, 0}};
-  m.loads.push_back(std::move(l));
-  m.loads.back().prepare();
-  return m;
-}
 
 struct RunState {
   std::vector<double> x, v, damage, residuals;
@@ -49,7 +27,7 @@ RunState run(bool fuse_joints, int threads) {
   ss.thermo_interval = 1e9;
   ss.parallel_min = 0;  // really split the small model between the threads
   ss.fuse_joints = fuse_joints;
-  Simulation sim(cracking_bar(), ss);
+  Simulation sim(testing::cracking_bar(), ss);
   sim.run(2e-4);
   RunState r{sim.x(), sim.v(), sim.joint_damage(), {}, 0, sim.joints_in_sweep()};
   for (const auto& a : sim.audits()) r.residuals.push_back(a.residual);
@@ -65,7 +43,7 @@ TEST(JointSweep, BitwiseEqualsTheSeparateJointKernel) {
   const RunState ref = run(false, 1);
   EXPECT_FALSE(ref.in_sweep);
   EXPECT_GT(ref.damaged, 0) << "the load must crack the bar";
-  for (int threads : {1}) {
+  for (int threads : {1, 2}) {
     const RunState s = run(true, threads);
     EXPECT_TRUE(s.in_sweep) << "every tet of the bar owns its nodes: the joints must go into the sweep";
     EXPECT_TRUE(same(ref.x, s.x)) << threads << " threads";
