@@ -67,12 +67,11 @@ void load_block(const JointKernelView& k, const int32_t (&ids)[L], JointBlock& b
     const int32_t* n = k.joint_nodes + 6 * j;
     for (int a = 0; a < 6; ++a)
       for (int c = 0; c < 3; ++c) b.x[3 * a + c][l] = k.x[3 * n[a] + c];
-    const JointProps& p = k.props[k.prop[j]];
-    const double inv_h = 1.0 / k.h[j];  // as joint_law_params
-    b.kn[l] = p.normal_penalty * inv_h;
-    b.kt[l] = p.tangential_penalty * inv_h;
+    // Inline: a screened block loads only the penalties of the props row.
+    const JointLawParams q = joint_law_params(k.props[k.prop[j]], k.h[j]);
+    b.kn[l] = q.kn;
+    b.kt[l] = q.kt;
     if (b.screened) continue;
-    const JointLawParams q = joint_law_params(p, k.h[j]);
     b.t_str[l] = q.t_str;
     b.coh[l] = q.cohesion;
     b.tan_phi[l] = q.tan_phi;
