@@ -76,6 +76,13 @@ Crater::Crater(Model& m, const FractureSettings& fs, const CraterSettings& cs,
   tet_mass_.resize(nt);
   for (int32_t t = 0; t < nt; ++t) tet_mass_[t] = m.laws[m.tet_material[t]].rho * m.geom.volume[t];
   if (fs_.aperture_threshold > 0.0) aperture_.assign(nj, 0.0);
+  if (fs_.fill_aperture > 0.0) {
+    w_.enable_filling();
+    fill_open_.assign(nj, 0.0);
+    fill_x_.reserve(3 * static_cast<size_t>(nj));
+    fill_p_.reserve(nj);
+    fill_d_.reserve(nj);
+  }
   if (fs_.removal.policy == RemovalPolicy::Mobile) {
     face_area_ = surface_face_areas(w_.faces(), m.topo.x0);
     opening_.assign(nj, 0.0);
@@ -200,6 +207,7 @@ void Crater::rebuild_active() {
 }
 
 void Crater::pressure_forces(const double* x, double t) {
+  t_now_ = t;
   const size_t n = active_.size();
   if (n == 0) return;
   const std::span<const double> xs(x, inc_.offset.size() * 3 - 3);
@@ -232,6 +240,41 @@ void Crater::scale_crack_pressures(double scale) {
   }
 }
 
+// Adds to every filling crack the fraction it filled since the last refresh: dt w^2 dp /
+// (12 mu L^2) (Poiseuille flow through a slot of aperture w over the joint's size L under the
+// jet's increment dp above Pb at its face-A centroid; w at least fs_.fill_aperture).
+bool Crater::advance_filling(const Model& m, const CraterSolverArrays& a) {
+  if (!w_.filling_enabled()) return false;
+  // From the first call on; never negative (the equilibrium's load clock is not the jet's).
+  const double dt = t_fill_ < 0.0 ? 0.0 : std::max(0.0, t_now_ - t_fill_);
+  t_fill_ = t_now_;
+  const std::vector<int32_t>& list = w_.filling();
+  const size_t n = list.size();
+  if (n == 0) return false;
+  joint_apertures(m.topo.joint_nodes, a.x, fill_open_);
+  fill_x_.resize(3 * n);
+  fill_p_.resize(n);
+  fill_d_.resize(n);
+  for (size_t k = 0; k < n; ++k) {
+    const int32_t* nd = &m.topo.joint_nodes[6 * static_cast<size_t>(list[k])];
+    for (int c = 0; c < 3; ++c)
+      fill_x_[3 * k + c] = (a.x[3 * nd[0] + c] + a.x[3 * nd[1] + c] + a.x[3 * nd[2] + c]) / 3.0;
+  }
+  const double scale = water_.scale(t_now_) * load_factor_;
+  if (water_.field)
+    water_.field(fill_x_.data(), n, t_now_, fill_p_.data());
+  else
+    std::fill(fill_p_.begin(), fill_p_.end(), water_.pressure);
+  const double pb = fs_.still_pressure * scale;
+  for (size_t k = 0; k < n; ++k) {
+    const int32_t j = list[k];
+    const double w = std::max(fs_.fill_aperture, fill_open_[j]), h = m.joint_h[j];
+    const double dp = std::max(0.0, fill_p_[k] * scale - pb);
+    fill_d_[k] = dt * w * w * dp / (12.0 * fs_.fill_viscosity * h * h);
+  }
+  return w_.advance_filling(fill_d_, aperture_) > 0;
+}
+
 bool Crater::scan_breaks(const std::vector<JointPointState>& js) {
   newly_broken_.clear();
   const int32_t nj = static_cast<int32_t>(broken_.size());
@@ -255,10 +298,11 @@ double Crater::refresh(Model& m, const CraterSolverArrays& a) {
     if (!aperture_.empty()) joint_apertures(m.topo.joint_nodes, a.x, aperture_);
     w_.update(newly_broken_, {}, aperture_);
   }
+  const bool filled = advance_filling(m, a);
   const int32_t before = events_;
   double e = 0.0;
   if (stale_) e = apply_removal(m, a);
-  if (broke || events_ != before) {
+  if (broke || filled || events_ != before) {
     rebuild_active();
     if (cf_) refresh_participants(m);
   }

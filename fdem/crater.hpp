@@ -120,6 +120,7 @@ private:
   void rebuild_active();
   void scale_crack_pressures(double scale);  // pq_ of crack faces: Pb + factor x increment
   double apply_removal(Model& m, const CraterSolverArrays& a);
+  bool advance_filling(const Model& m, const CraterSolverArrays& a);  // true if faces were wetted
 
   void refresh_participants(const Model& m);
   bool update_pairing(const Model& m, const CraterSolverArrays& a);
@@ -153,6 +154,11 @@ private:
   RemovedBooks books_;
   double removed_energy_ = 0.0;
   double load_factor_ = 1.0;  // multiplies the water pressure [-]
+  // Crack filling (fs_.fill_aperture > 0): openings [J] [m]; per filling joint a face-A
+  // centroid [3] [m], the water pressure there [Pa] and the fill increment [-] (scratch,
+  // reserved for every joint); the load time of this step and of the last filling advance [s].
+  std::vector<double> fill_open_, fill_x_, fill_p_, fill_d_;
+  double t_now_ = 0.0, t_fill_ = -1.0;
   int32_t events_ = 0, n_broken_ = 0;
   bool stale_ = true;  // fragments need a refresh before the next removal pass
 };

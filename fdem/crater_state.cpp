@@ -49,6 +49,19 @@ void Crater::save_state(H5::Group& g) const {
   ckpt::write_u8(g, "removed", removed_);
   ckpt::write_f64(g, "f_wet", f_wet_);
   ckpt::write_f64(g, "aperture", aperture_);
+  if (w_.filling_enabled()) {  // not a replay of the breaks: the filled fractions too
+    const WettedSurface::State ws = w_.state();
+    H5::Group wg = g.createGroup("wetted");
+    common::h5::set_attr(wg, "fill_time", t_fill_);
+    ckpt::write_u8(wg, "wet", ws.wet);
+    ckpt::write_u8(wg, "broken", ws.broken);
+    ckpt::write_u8(wg, "removed", ws.removed);
+    ckpt::write_u8(wg, "flooded", ws.flooded);
+    ckpt::write_u8(wg, "reached", ws.reached);
+    ckpt::write_i32(wg, "pending", ws.pending);
+    ckpt::write_i32(wg, "filling", ws.filling);
+    ckpt::write_f64(wg, "fill", ws.fill);
+  }
   const RemovedBooks& b = books_;
   ckpt::write_f64(g, "books", {static_cast<double>(b.fragments), static_cast<double>(b.tets), b.volume,
                                b.mass, b.momentum[0], b.momentum[1], b.momentum[2], b.kinetic_energy});
@@ -194,6 +207,20 @@ void Crater::load_state(const H5::Group& g, const CraterJournal& j) {
     const std::span<const int32_t> rm(j.removed_ids.data() + j.removed_off[e], j.removed_ids.data() + j.removed_off[e + 1]);
     if (!br.empty()) w_.update(br, {}, open);
     if (!rm.empty()) w_.update({}, rm, open);
+  }
+  if (w_.filling_enabled() != g.nameExists("wetted"))
+    throw common::ConfigError(common::cat(common::h5::where(g), ": fdem.fracture.fill_aperture is ",
+                                          w_.filling_enabled() ? "on" : "off", " but the checkpoint was made with it ",
+                                          w_.filling_enabled() ? "off" : "on"));
+  if (w_.filling_enabled()) {
+    const H5::Group wg = g.openGroup("wetted");
+    const WettedSurface::State now = w_.state();
+    t_fill_ = common::h5::attr_double(wg, "fill_time");
+    w_.set_state({ckpt::read_u8(wg, "wet", now.wet.size()), ckpt::read_u8(wg, "broken", now.broken.size()),
+                  ckpt::read_u8(wg, "removed", now.removed.size()), ckpt::read_u8(wg, "flooded", now.flooded.size()),
+                  ckpt::read_u8(wg, "reached", now.reached.size()), ckpt::read_i32(wg, "pending", ckpt::kAnySize),
+                  ckpt::read_i32(wg, "filling", ckpt::kAnySize), ckpt::read_f64(wg, "fill", now.fill.size())},
+                 common::h5::where(wg));
   }
   w_.active_wetted_faces(active_);
   if (cf_ && !g.nameExists("contact"))

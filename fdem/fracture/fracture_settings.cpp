@@ -20,6 +20,8 @@ common::KeySpec fracture_schema() {
        KeySpec::number("buffer_factor", "", "Verlet buffer of contact detection / mean tet edge").positive().def("0.1"),
        KeySpec::number("aperture_threshold", "m", "crack opening above which broken joints are wettable (0: any)").non_negative().def("0"),
        KeySpec::number("crack_pressure_factor", "", "share of the jet's increment above Pb on wetted crack faces (1: the full jet enters connected cracks; 0: cracks hold still fluid at Pb, only crater faces see the jet)").fraction().def("1"),
+       KeySpec::number("fill_aperture", "m", "hydraulic aperture of a closed broken joint for finite crack filling: a crack the water reaches is wetted once filled at the rate w^2 dp / (12 mu L^2) (0: at once)").non_negative().def("0"),
+       KeySpec::number("fill_viscosity", "Pa.s", "water viscosity mu of the crack filling rate").positive().def("1.0e-3"),
        KeySpec::choice("removal_policy", policies, "fragment removal policy"),
        KeySpec::integer("removal_interval", "steps between fragment refreshes").min(1).def("100"),
        KeySpec::number_list("crater_region", "m", "box [xmin, ymin, zmin, xmax, ymax, zmax] (policy free)").length(6).optional(),
@@ -38,6 +40,8 @@ FractureSettings parse_fracture_settings(const common::ConfigView& v) {
   s.buffer_factor = v.number("buffer_factor");
   s.aperture_threshold = v.number("aperture_threshold");
   s.crack_pressure_factor = v.number("crack_pressure_factor");
+  s.fill_aperture = v.number("fill_aperture");
+  s.fill_viscosity = v.number("fill_viscosity");
   s.removal.policy = removal_policy(v.string("removal_policy"));
   s.removal_interval = static_cast<int>(v.integer("removal_interval"));
   s.profile_bins = static_cast<int>(v.integer("profile_bins"));

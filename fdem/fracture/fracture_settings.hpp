@@ -24,6 +24,11 @@ struct FractureSettings {
   // of broken joints whose partner tet is present); crater faces (the top, void walls) carry
   // the full jet. 1 = the jet pressure enters connected cracks undiminished. [-]
   double crack_pressure_factor = 1.0;
+  // Finite crack filling (docs/fdem.md, wetted surface): a broken joint the water reaches
+  // fills at the Poiseuille rate w^2 dp / (12 mu L^2) per second (w the larger of fill_aperture
+  // and its opening, dp the jet's increment at it, L its tets' size) and is wetted when full.
+  double fill_aperture = 0.0;    // hydraulic aperture of a closed crack [m] (0 = cracks fill at once)
+  double fill_viscosity = 1.0e-3;  // mu of the water [Pa s]
   double still_pressure = 0.0;  // Pb [Pa]: set by the fdem stage from the boundary table, not a key
   RemovalSettings removal;                  // policy, region box [m], displacement limit [m]
   int removal_interval = 100;               // steps between fragment refreshes [-]

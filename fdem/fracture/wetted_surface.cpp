@@ -135,6 +135,76 @@ void WettedSurface::wet(int32_t face) {
   queue_.push_back(face);
 }
 
+void WettedSurface::admit(int32_t face) {
+  const int32_t j = f_.joint[face];
+  // At once: filling off, a void wall, or a crack already filled (a face blocked since).
+  if (!filling_ || removed_[f_.tet[partner_face(f_, face)]] || fill_[j] >= 1.0) {
+    wet(face);
+    return;
+  }
+  if (reached_[j]) return;
+  reached_[j] = 1;
+  filling_list_.push_back(j);
+}
+
+void WettedSurface::enable_filling() {
+  filling_ = true;
+  reached_.assign(broken_.size(), 0);
+  fill_.assign(broken_.size(), 0.0);
+}
+
+int32_t WettedSurface::advance_filling(std::span<const double> dfill, std::span<const double> aperture) {
+  if (dfill.size() != filling_list_.size())
+    throw common::InternalError("WettedSurface::advance_filling: one increment per filling joint expected");
+  wetted_now_ = 0;
+  size_t keep = 0;
+  for (size_t k = 0; k < filling_list_.size(); ++k) {
+    const int32_t j = filling_list_[k];
+    fill_[j] += dfill[k];
+    if (fill_[j] < 1.0) {
+      filling_list_[keep++] = j;
+      continue;
+    }
+    for (int s = 0; s < 2; ++s) {
+      const int32_t g = f_.joint_face(j, s);
+      if (wet_[g]) continue;
+      if (eligible(g, aperture))
+        wet(g);
+      else if (blocked(g))
+        pending_.push_back(g);
+    }
+  }
+  filling_list_.resize(keep);
+  drain(aperture);
+  return wetted_now_;
+}
+
+WettedSurface::State WettedSurface::state() const {
+  return {wet_, broken_, removed_, flooded_, reached_, pending_, filling_list_, fill_};
+}
+
+void WettedSurface::set_state(State s, const std::string& where) {
+  const bool fits = s.wet.size() == wet_.size() && s.broken.size() == broken_.size() &&
+                    s.removed.size() == removed_.size() && s.flooded.size() == flooded_.size() &&
+                    s.reached.size() == reached_.size() && s.fill.size() == fill_.size();
+  if (!fits)
+    throw common::IoError(where + ": wetted-surface state does not fit the model (array sizes)");
+  for (int32_t j : s.filling)
+    if (j < 0 || static_cast<size_t>(j) >= broken_.size())
+      throw common::IoError(where + ": filling joint " + std::to_string(j) + " outside the model");
+  for (int32_t g : s.pending)
+    if (g < 0 || g >= f_.count())
+      throw common::IoError(where + ": pending face " + std::to_string(g) + " outside the model");
+  wet_ = std::move(s.wet);
+  broken_ = std::move(s.broken);
+  removed_ = std::move(s.removed);
+  flooded_ = std::move(s.flooded);
+  reached_ = std::move(s.reached);
+  pending_ = std::move(s.pending);
+  filling_list_ = std::move(s.filling);
+  fill_ = std::move(s.fill);
+}
+
 void WettedSurface::flood(int32_t tet) {
   if (flooded_[tet]) return;
   flooded_[tet] = 1;
@@ -166,7 +236,7 @@ void WettedSurface::drain(std::span<const double> aperture) {
       const int32_t g = f_.adj[k];
       if (wet_[g]) continue;
       if (eligible(g, aperture))
-        wet(g);
+        admit(g);
       else if (blocked(g))
         pending_.push_back(g);
     }
@@ -197,7 +267,7 @@ int32_t WettedSurface::update(std::span<const int32_t> newly_broken,
   const auto try_face = [&](int32_t g) {
     if (wet_[g] || !near_wet(g)) return;
     if (eligible(g, aperture))
-      wet(g);
+      admit(g);
     else if (blocked(g))
       pending_.push_back(g);
   };
@@ -212,7 +282,7 @@ int32_t WettedSurface::update(std::span<const int32_t> newly_broken,
     const int32_t g = pending_[i];
     if (wet_[g]) continue;
     if (eligible(g, aperture))
-      wet(g);
+      admit(g);
     else if (blocked(g) && std::find(pending_.begin(), pending_.begin() + keep, g) ==
                                pending_.begin() + keep)
       pending_[keep++] = g;

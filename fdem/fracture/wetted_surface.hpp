@@ -4,6 +4,7 @@
 #pragma once
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace jetgroove::fdem {
@@ -46,6 +47,27 @@ public:
   int32_t update(std::span<const int32_t> newly_broken, std::span<const int32_t> newly_removed,
                  std::span<const double> aperture);
 
+  // Finite crack filling (fdem.fracture.fill_aperture > 0): a broken joint the water reaches
+  // is not wetted at once but joins the filling list; advance_filling adds to each listed
+  // joint's filled fraction, and at 1 both its faces are wetted (and the water goes on from
+  // them). Faces uncovered by a removal (void walls) are wetted at once as before.
+  void enable_filling();
+  bool filling_enabled() const { return filling_; }
+  // Joints being filled, in the order the water reached them.
+  const std::vector<int32_t>& filling() const { return filling_list_; }
+  // dfill[k] [-] is added to the filled fraction of filling()[k]; returns the faces wetted.
+  int32_t advance_filling(std::span<const double> dfill, std::span<const double> aperture);
+
+  // The whole dynamic state (checkpoints with filling on: it is not a replay of the breaks).
+  struct State {
+    std::vector<uint8_t> wet, broken, removed, flooded, reached;  // [NF], [J], [T], [T], [J]
+    std::vector<int32_t> pending, filling;                        // faces, joints
+    std::vector<double> fill;                                     // [J] filled fraction [-]
+  };
+  State state() const;
+  // Throws common::IoError naming `where` if the sizes do not fit this surface.
+  void set_state(State s, const std::string& where);
+
   const SurfaceFaces& faces() const { return f_; }
   const std::vector<uint8_t>& wetted() const { return wet_; }  // [NF] (ever wetted)
   bool active(int32_t face) const { return !removed_[f_.tet[face]]; }
@@ -59,6 +81,7 @@ private:
   bool blocked(int32_t face) const;
   bool near_wet(int32_t face) const;
   void wet(int32_t face);
+  void admit(int32_t face);  // an eligible face: wetted, or (a crack, filling on) its joint listed
   void flood(int32_t tet);
   void drain(std::span<const double> aperture);
 
@@ -68,6 +91,10 @@ private:
   std::vector<int32_t> tet_face_off_, tet_face_;           // tet -> its faces in the table
   std::vector<int32_t> queue_, void_queue_, pending_;      // BFS frontiers, blocked faces
   int32_t wetted_now_ = 0;
+  bool filling_ = false;
+  std::vector<uint8_t> reached_;       // [J] 1 = listed for filling once (filling on)
+  std::vector<int32_t> filling_list_;  // joints being filled
+  std::vector<double> fill_;           // [J] filled fraction [-]
 };
 
 // Opening of every joint: mean over its node pairs of the gap along face A's normal [m].

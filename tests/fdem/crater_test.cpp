@@ -2,12 +2,15 @@
 // surface (closed cavity, disconnected and connected cracks), removal of a pre-cut cube by each
 // policy with crater metrics equal to its geometry, removed energy in the audit, and bitwise
 // identical results for 1 and 2 threads. Small structured blocks, so each test runs in < 1 s.
+#include <H5Cpp.h>
 #include <gtest/gtest.h>
 #include <omp.h>
 
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <memory>
 
 #include "fdem/crater.hpp"
 #include "fdem/node_kernel.hpp"
@@ -227,6 +230,117 @@ TEST(CraterPressure, CrackFacesCarryTheFactorOfTheJetIncrement) {
     ASSERT_GT(crack1[i], 0.0);
     EXPECT_NEAR(crack_k[i] / crack1[i], ratio, 1e-12) << i;
   }
+}
+
+// fracture.fill_aperture w: a crack the water reaches fills at the Poiseuille rate w^2 dp /
+// (12 mu L^2) (L the joint's tet size) and is wetted when full; the cracks behind it start
+// then. A vertical crack two cells deep from the top under Pb + 100 MPa: a joint k hops from
+// the wetted top (k - 1 crack triangles between, across shared edges) is wetted k filling
+// times tau after the precut. w = 10 um dominates the crack's own opening (~1 um here), so
+// tau is the same for every joint. Tolerance: the break is seen, and the water arrives, at the
+// first refresh (within `interval` steps of the precut), and the filling advances at the
+// refreshes, so each hop can end up to one interval late: k tau - interval <= step <= k tau +
+// (k + 1) interval (the lower bound allows an advance crediting the interval before arrival).
+constexpr double kFillDp = 100e6, kFillW = 1e-5, kFillMu = 1e-3;  // [Pa], [m], [Pa s]
+constexpr int kFillInterval = 10;
+
+// The 4^3 block under Pb + kFillDp with crack filling on; crack: the vertical crack two cells
+// deep from the top on x = 2h (8 joints), precut if asked.
+std::unique_ptr<Simulation> filling_block(std::vector<int32_t>& crack, bool precut) {
+  const PressureField jet = [](const double*, std::size_t n, double, double* out) {
+    std::fill_n(out, n, kPb + kFillDp);
+  };
+  auto sim = std::make_unique<Simulation>(block(4, false, jet), solver());
+  double lo[2] = {kH * 1.01, 2 * kH}, hi[2] = {3 * kH * 0.99, 4 * kH};  // (y, z) on x = 2h
+  crack = joints_on_plane(sim->model().topo, 0, 2 * kH, lo, hi);
+  FractureSettings fs = settings(RemovalPolicy::Exposed, kFillInterval);
+  fs.still_pressure = kPb;
+  fs.fill_aperture = kFillW;
+  fs.fill_viscosity = kFillMu;
+  sim->enable_fracture(fs, CraterSettings{}, "water");
+  if (precut) sim->precut_joints(crack);
+  return sim;
+}
+
+TEST(CraterFilling, ReachedCrackIsWettedAfterThePoiseuilleFillingTimePerHop) {
+  const int interval = kFillInterval;
+  std::vector<int32_t> crack;
+  const std::unique_ptr<Simulation> owner = filling_block(crack, false);
+  Simulation& sim = *owner;
+  ASSERT_EQ(crack.size(), 8u);
+  const Crater& c = *sim.crater();
+  const SurfaceFaces& sf = c.wetted().faces();
+  // Hops from the wetted top across shared edges, through the crack's faces only.
+  std::vector<int> hop(sf.count(), -1);
+  std::vector<int32_t> frontier = c.active_faces();
+  for (int32_t f : frontier) hop[f] = 0;
+  std::vector<uint8_t> in_crack(sim.model().topo.joint_count(), 0);
+  for (int32_t j : crack) in_crack[j] = 1;
+  for (int k = 1; !frontier.empty(); ++k) {
+    std::vector<int32_t> next;
+    for (int32_t f : frontier)
+      for (int32_t q = sf.adj_off[f]; q < sf.adj_off[f + 1]; ++q) {
+        const int32_t g = sf.adj[q];
+        if (hop[g] >= 0 || sf.joint[g] < 0 || !in_crack[sf.joint[g]]) continue;
+        for (int side = 0; side < 2; ++side) {  // both faces of the joint fill together
+          const int32_t h = sf.joint_face(sf.joint[g], side);
+          if (hop[h] < 0) {
+            hop[h] = k;
+            next.push_back(h);
+          }
+        }
+      }
+    frontier = next;
+  }
+  sim.precut_joints(crack);
+  const double L = sim.model().joint_h[crack[0]];
+  for (int32_t j : crack) ASSERT_DOUBLE_EQ(sim.model().joint_h[j], L);
+  const double steps = 12.0 * kFillMu * L * L / (kFillW * kFillW * kFillDp) / sim.dt();  // tau [steps]
+  ASSERT_GT(steps, 10.0 * interval);  // resolved by the refreshes
+  std::vector<int> wet_step(crack.size(), -1);
+  int max_hop = 0;
+  for (int32_t j : crack) max_hop = std::max(max_hop, hop[sf.joint_face(j, 0)]);
+  ASSERT_GE(max_hop, 3);  // a chain, not one row
+  for (int s = 1; s <= static_cast<int>((max_hop + 1) * steps); ++s) {
+    sim.step();
+    for (size_t i = 0; i < crack.size(); ++i)
+      if (wet_step[i] < 0 && c.wetted().wetted()[sf.joint_face(crack[i], 0)] &&
+          c.wetted().wetted()[sf.joint_face(crack[i], 1)])
+        wet_step[i] = s;
+  }
+  for (size_t i = 0; i < crack.size(); ++i) {
+    const int k = hop[sf.joint_face(crack[i], 0)];
+    ASSERT_GT(k, 0) << "joint " << crack[i] << " not reachable from the top";
+    EXPECT_GE(wet_step[i], k * steps - interval) << "joint " << crack[i] << ", hop " << k;
+    EXPECT_LE(wet_step[i], k * steps + (k + 1) * interval) << "joint " << crack[i] << ", hop " << k;
+  }
+}
+
+// A run saved while cracks are filling (hop 2 of 4 under way) and resumed ends bitwise where the
+// uninterrupted run does: the filled fractions and the wetted state are in the checkpoint.
+TEST(CraterFilling, CheckpointResumeIsBitwiseIdentical) {
+  std::vector<int32_t> crack;
+  const std::unique_ptr<Simulation> full = filling_block(crack, true), first = filling_block(crack, true),
+                                    resumed = filling_block(crack, false);
+  for (int i = 0; i < 1200; ++i) full->step();
+  for (int i = 0; i < 405; ++i) first->step();
+  ASSERT_FALSE(first->crater()->wetted().filling().empty());
+  const std::string file = (std::filesystem::temp_directory_path() / "jetgroove_crater_filling_ckpt.h5").string();
+  {
+    H5::H5File f(file, H5F_ACC_TRUNC);
+    H5::Group g = f.createGroup("simulation");
+    first->save_state(g);
+  }
+  {
+    H5::H5File f(file, H5F_ACC_RDONLY);
+    resumed->load_state(f.openGroup("simulation"));
+  }
+  std::filesystem::remove(file);
+  while (resumed->step_count() < full->step_count()) resumed->step();
+  EXPECT_TRUE(full->crater()->wetted().filling().empty());  // every hop done
+  EXPECT_EQ(resumed->crater()->wetted().wetted(), full->crater()->wetted().wetted());
+  EXPECT_EQ(std::memcmp(resumed->x().data(), full->x().data(), 8 * full->x().size()), 0);
+  EXPECT_EQ(std::memcmp(resumed->v().data(), full->v().data(), 8 * full->v().size()), 0);
 }
 
 struct RemovalRun {

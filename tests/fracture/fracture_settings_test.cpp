@@ -24,6 +24,15 @@ TEST(FractureSettings, ParsesDefaultsAndUnits) {
   EXPECT_DOUBLE_EQ(s.normal_penalty_factor, 1.0);
   EXPECT_FALSE(s.friction.has_value());
   EXPECT_EQ(s.removal_interval, 100);
+  EXPECT_EQ(s.fill_aperture, 0.0);  // cracks fill at once unless asked
+  EXPECT_DOUBLE_EQ(s.fill_viscosity, 1.0e-3);
+  const auto fill = common::Config::parse(
+      "fracture:\n  removal_policy: mobile\n  fill_aperture: 2 um\n  fill_viscosity: 0.9e-3 Pa.s\n", "case.yaml", root());
+  const FractureSettings f = parse_fracture_settings(fill.root().map("fracture"));
+  EXPECT_DOUBLE_EQ(f.fill_aperture, 2e-6);
+  EXPECT_DOUBLE_EQ(f.fill_viscosity, 0.9e-3);
+  EXPECT_THROW(common::Config::parse("fracture:\n  removal_policy: mobile\n  fill_viscosity: 0 Pa.s\n", "case.yaml", root()),
+               common::ConfigError);
 }
 
 TEST(FractureSettings, RejectsUnknownPolicyAndFreeWithoutRegion) {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "block_mesh.hpp"
+#include "common/error.hpp"
 
 namespace jetgroove::fdem {
 namespace {
@@ -103,6 +104,39 @@ TEST(WettedSurface, RemovalFloodsOnlyWettedVoids) {
   // J2 breaks: the water reaches it, then the uncovered J1-A, then floods tet 3's void.
   EXPECT_EQ(w.update(std::vector<int32_t>{2}, {}, {}), 3);
   EXPECT_EQ(flags(w), (std::vector<int>{1, 0, 1, 1, 0, 1, 1, 0, 0}));
+}
+
+TEST(WettedSurface, FillingCrackIsWettedWhenFullThenTheWaterGoesOn) {
+  WettedSurface w(Graph().faces(), 6, 0.0);
+  w.enable_filling();
+  w.seed(std::vector<int32_t>{0});
+  // J0 (at the surface) and J2 (behind it) break: only J0 is reached, and it only starts to fill.
+  EXPECT_EQ(w.update(std::vector<int32_t>{0, 2}, {}, {}), 0);
+  EXPECT_EQ(w.filling(), (std::vector<int32_t>{0}));
+  EXPECT_EQ(w.advance_filling(std::vector<double>{0.6}, {}), 0);
+  EXPECT_EQ(flags(w), (std::vector<int>{1, 0, 0, 0, 0, 0, 0, 0, 0}));
+  // Full: both faces of J0 are wetted, and J2, now next to wetted faces, starts to fill.
+  EXPECT_EQ(w.advance_filling(std::vector<double>{0.4}, {}), 2);
+  EXPECT_EQ(flags(w), (std::vector<int>{1, 1, 1, 0, 0, 0, 0, 0, 0}));
+  EXPECT_EQ(w.filling(), (std::vector<int32_t>{2}));
+  // The state carries over exactly (checkpoints): the copy fills J2 like the original.
+  WettedSurface copy(Graph().faces(), 6, 0.0);
+  copy.enable_filling();
+  copy.set_state(w.state(), "test");
+  EXPECT_EQ(w.advance_filling(std::vector<double>{0.99}, {}), 0);
+  EXPECT_EQ(copy.advance_filling(std::vector<double>{0.99}, {}), 0);
+  EXPECT_EQ(w.advance_filling(std::vector<double>{0.01}, {}), 2);
+  EXPECT_EQ(copy.advance_filling(std::vector<double>{0.01}, {}), 2);
+  EXPECT_EQ(flags(w), (std::vector<int>{1, 1, 1, 0, 0, 1, 1, 0, 0}));
+  EXPECT_EQ(flags(copy), flags(w));
+  EXPECT_TRUE(w.filling().empty());
+  // A void wall is wetted at once: tet 2 (wetted J2-B) removed uncovers tet 3's J1-B (J1 intact).
+  EXPECT_EQ(w.update({}, std::vector<int32_t>{2}, {}), 1);
+  EXPECT_EQ(flags(w), (std::vector<int>{1, 1, 1, 0, 1, 1, 1, 0, 0}));
+  // A state of another model is refused.
+  WettedSurface other(Graph().faces(), 7, 0.0);
+  other.enable_filling();
+  EXPECT_THROW(other.set_state(w.state(), "test"), common::IoError);
 }
 
 // Reference: faces reachable from the seeds through broken-joint faces, by a plain BFS over an
