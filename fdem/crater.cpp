@@ -250,6 +250,7 @@ bool Crater::advance_filling(const Model& m, const CraterSolverArrays& a) {
   t_fill_ = t_now_;
   const std::vector<int32_t>& list = w_.filling();
   const size_t n = list.size();
+  next_wet_in_ = std::numeric_limits<double>::infinity();
   if (n == 0) return false;
   joint_apertures(m.topo.joint_nodes, a.x, fill_open_);
   fill_x_.resize(3 * n);
@@ -270,7 +271,10 @@ bool Crater::advance_filling(const Model& m, const CraterSolverArrays& a) {
     const int32_t j = list[k];
     const double w = std::max(fs_.fill_aperture, fill_open_[j]), h = m.joint_h[j];
     const double dp = std::max(0.0, fill_p_[k] * scale - pb);
-    fill_d_[k] = dt * w * w * dp / (12.0 * fs_.fill_viscosity * h * h);
+    const double rate = w * w * dp / (12.0 * fs_.fill_viscosity * h * h);  // [1/s]
+    fill_d_[k] = dt * rate;
+    const double left = 1.0 - w_.filled(j) - fill_d_[k];
+    if (left > 0.0 && rate > 0.0) next_wet_in_ = std::min(next_wet_in_, left / rate);
   }
   return w_.advance_filling(fill_d_, aperture_) > 0;
 }

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include <limits>
 #include <optional>
 
 #include "fdem/fracture/contact_detector.hpp"
@@ -96,6 +97,9 @@ public:
   double removed_energy() const { return removed_energy_; }  // cumulative [J]
   int32_t removal_events() const { return events_; }
   int32_t broken_joints() const { return n_broken_; }
+  // Crack filling: simulated time until the next crack is full at the rates of the last
+  // refresh [s] (infinity when none is filling or filling is off).
+  double next_wetting_in() const { return next_wet_in_; }
   const FractureSettings& settings() const { return fs_; }
 
   // --- Checkpoint state: definitions in fdem/crater_state.cpp (reliability helper) ---
@@ -159,6 +163,7 @@ private:
   // reserved for every joint); the load time of this step and of the last filling advance [s].
   std::vector<double> fill_open_, fill_x_, fill_p_, fill_d_;
   double t_now_ = 0.0, t_fill_ = -1.0;
+  double next_wet_in_ = std::numeric_limits<double>::infinity();
   int32_t events_ = 0, n_broken_ = 0;
   bool stale_ = true;  // fragments need a refresh before the next removal pass
 };

@@ -5,6 +5,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -211,28 +212,33 @@ public:
 
 private:
   // Broken joints (the chain's count, else the last audit's) and removal events so far.
-  std::pair<int32_t, int32_t> progress() const {
-    if (const Crater* c = sim_.crater()) return {c->broken_joints(), c->removal_events()};
-    return {sim_.audits().empty() ? 0 : sim_.audits().back().broken_joints, 0};
+  // Broken joints, removals and wetted faces now.
+  std::array<int64_t, 3> progress() const {
+    if (const Crater* c = sim_.crater())
+      return {c->broken_joints(), c->removal_events(), static_cast<int64_t>(c->active_faces().size())};
+    return {sim_.audits().empty() ? 0 : sim_.audits().back().broken_joints, 0, 0};
   }
   // fdem.time.early_stop: the loading phase in chunks of window / 20 of simulated time (the
-  // same steps as one run() call); a new broken joint or removal restarts the quiet clock, and
-  // a quiet window ending after min_time ends the run. A resumed run restarts the clock.
+  // same steps as one run() call); a new broken joint, removal or wetted face restarts the
+  // quiet clock, and a quiet window ending after min_time ends the run, unless a filling crack
+  // is due to be wetted before end_time at its current rate (fdem.fracture.fill_aperture: the
+  // run would still change). A resumed run restarts the clock.
   void run_until_converged() {
     const EarlyStopSettings& es = s_.early_stop;
     const double chunk = std::max(sim_.dt(), es.window / 20.0);
-    std::pair<int32_t, int32_t> last = progress();
+    std::array<int64_t, 3> last = progress();
     double quiet_since = sim_.time();
     while (sim_.time() < s_.end_time - 1e-12 * sim_.dt()) {
       sim_.run(std::min(s_.end_time, sim_.time() + chunk), [this](const Simulation&) { after_step(); }, 1);
-      const std::pair<int32_t, int32_t> now = progress();
-      if (now != last) {
+      const std::array<int64_t, 3> now = progress();
+      const bool due = sim_.crater() && sim_.crater()->next_wetting_in() < s_.end_time - sim_.time();
+      if (now != last || due) {
         last = now;
         quiet_since = sim_.time();
       } else if (sim_.time() >= es.min_time && sim_.time() - quiet_since >= es.window) {
         early_stop_time_ = sim_.time();
         common::log_info("fdem") << "early stop at t = " << sim_.time() << " s (end_time " << s_.end_time
-                                 << " s): no new broken joint and no removed fragment for "
+                                 << " s): no new broken joint, removed fragment or wetted face for "
                                  << sim_.time() - quiet_since << " s (window " << es.window << " s)";
         return;
       }

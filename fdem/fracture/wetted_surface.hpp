@@ -55,6 +55,7 @@ public:
   bool filling_enabled() const { return filling_; }
   // Joints being filled, in the order the water reached them.
   const std::vector<int32_t>& filling() const { return filling_list_; }
+  double filled(int32_t joint) const { return fill_[joint]; }  // filled fraction [-]
   // dfill[k] [-] is added to the filled fraction of filling()[k]; returns the faces wetted.
   int32_t advance_filling(std::span<const double> dfill, std::span<const double> aperture);
 

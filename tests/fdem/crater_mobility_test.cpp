@@ -183,6 +183,7 @@ struct StopRun {
   RunResult result;
   int32_t removed_tets = 0, broken = 0;
   double volume = 0.0, time = 0.0;  // removed volume [m3], end time [s]
+  size_t wetted = 0;                // active wetted faces at the end
 };
 
 // The one-cell cube on the jet axis held by weak joints (T 0.01 MPa, c 0.05 MPa, tan phi 0;
@@ -190,7 +191,7 @@ struct StopRun {
 // the jet and confinement applied at t = 0 (no equilibrium phase; mass damping, pi c / L, so
 // the block settles): most weak joints break within ~0.5 us (8; the rest stay softening under
 // the jet's compression, so the cube stays attached), then nothing changes. end_time 30 us.
-StopRun run_weak_cube(bool early_stop, double window) {
+StopRun run_weak_cube(bool early_stop, double window, double fill_aperture = 0.0) {
   const PressureField jet = [](const double* xyz, std::size_t n, double, double* out) {
     for (std::size_t i = 0; i < n; ++i) {
       const double dx = xyz[3 * i] - 1.5 * kH, dy = xyz[3 * i + 1] - 1.5 * kH;
@@ -211,12 +212,15 @@ StopRun run_weak_cube(bool early_stop, double window) {
   s.fracture.removal.policy = RemovalPolicy::Mobile;
   s.fracture.removal_interval = 10;
   s.early_stop = {early_stop, window, 0.0};
+  s.fracture.still_pressure = kPb;
+  s.fracture.fill_aperture = fill_aperture;
   StopRun r;
   r.result = run_model(s, std::move(m), {}, [&](const Simulation& sim) {
     r.removed_tets = sim.crater()->removed_books().tets;
     r.broken = sim.crater()->broken_joints();
     r.time = sim.time();
     r.volume = sim.crater()->removed_books().volume;
+    r.wetted = sim.crater()->active_faces().size();
   });
   return r;
 }
@@ -243,6 +247,23 @@ TEST(EarlyStop, EndsOneWindowAfterTheLastChangeWithTheFullRunsCrater) {
   EXPECT_EQ(early.volume, full.volume);
   EXPECT_EQ(never.result.early_stop_time, -1.0);
   EXPECT_NEAR(never.time, 30e-6, never.result.time_step.dt);
+}
+
+// With crack filling (fdem.fracture.fill_aperture), a crack due to be wetted before end_time
+// holds the early stop: the filling time of the cube's cracks (~12 mu L^2 / (w^2 dp), a few us
+// per joint at w 4 um) is longer than the window, so a stop on breaks, removals and wetted
+// faces alone ends the run before the water enters them; the run instead stops with the full
+// run's state.
+TEST(EarlyStop, WaitsForWaterStillFillingACrack) {
+  const StopRun full = run_weak_cube(false, 1e-6, 4e-6);
+  const StopRun early = run_weak_cube(true, 2e-6, 4e-6);
+  std::printf("filling, full: %d removed, %d broken, %zu wetted; early: stop %.3e s, %d removed, %d broken, %zu wetted\n",
+              full.removed_tets, full.broken, full.wetted, early.result.early_stop_time, early.removed_tets, early.broken,
+              early.wetted);
+  EXPECT_GT(early.result.early_stop_time, 0.0);
+  EXPECT_EQ(early.removed_tets, full.removed_tets);
+  EXPECT_EQ(early.broken, full.broken);
+  EXPECT_EQ(early.wetted, full.wetted);
 }
 
 }  // namespace
