@@ -283,7 +283,9 @@ void run_solver(const fs::path& case_dir, const common::NozzleSetting& n, const 
                 const CaseProgressFn& progress, CaseResult& out) {
   SolverWatch watch(case_dir, n, s, progress);
   const ProcessSpec spec = program(case_dir, s, "simpleFoam");
-  const ProcessResult r = run_process(spec, [&](int pid) { watch.poll(pid); }, 0.5);
+  // 0.1 s: the solver runs on past the converged iteration until a poll sees it (0.5 s was
+  // ~40 coarse-mesh iterations, 8 % of the solve); a poll reads only the new log lines.
+  const ProcessResult r = run_process(spec, [&](int pid) { watch.poll(pid); }, 0.1);
   watch.finish();
   out.program_wall_s["simpleFoam"] = r.wall_s;
   out.program_cpu_s["simpleFoam"] = r.cpu_s;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <exception>
 #include <fstream>
 #include <mutex>
@@ -124,6 +125,8 @@ std::vector<Slot> run_series(const common::NozzleSetting& n, const CfdSettings& 
   const std::size_t count = s.standoffs.size();
   std::vector<Slot> slots(count);
   std::mutex mu;
+  std::condition_variable finished;  // a case ended: the stage need not sleep out its tick
+  std::size_t ended = 0, seen = 0;   // cases ended (under mu) / as the progress loop last saw
   std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};
   auto worker = [&] {
@@ -135,8 +138,12 @@ std::vector<Slot> run_series(const common::NozzleSetting& n, const CfdSettings& 
         slots[i].error = std::current_exception();
         failed = true;  // no new cases; running ones finish
       }
-      std::lock_guard<std::mutex> lock(mu);
-      slots[i].done = true;
+      {
+        std::lock_guard<std::mutex> lock(mu);
+        slots[i].done = true;
+        ++ended;
+      }
+      finished.notify_one();
     }
   };
   const int workers = std::max(1, std::min<int>(jobs, static_cast<int>(count)));
@@ -146,11 +153,12 @@ std::vector<Slot> run_series(const common::NozzleSetting& n, const CfdSettings& 
   for (int w = 0; w < workers; ++w) pool.emplace_back(worker);
   common::Progress bar("cfd", "cfd", static_cast<double>(count) * s.iterations, "it", 15.0);
   for (bool all = false; !all;) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));
     double done = 0;
     std::string extra;
     {
-      std::lock_guard<std::mutex> lock(mu);
+      std::unique_lock<std::mutex> lock(mu);
+      finished.wait_for(lock, std::chrono::milliseconds(500), [&] { return ended != seen; });
+      seen = ended;
       all = true;
       for (std::size_t i = 0; i < count; ++i) {
         all = all && (slots[i].done || (failed && slots[i].progress.phase.empty()));

@@ -2,14 +2,18 @@
 #include "cfd/subprocess.hpp"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <spawn.h>
 #include <sys/resource.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <csignal>
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cmath>
+#include <csignal>
 #include <cstring>
 #include <map>
 #include <thread>
@@ -70,12 +74,39 @@ pid_t spawn(const ProcessSpec& spec) {
   return pid;
 }
 
+// Waits until the child exits or `interval` has passed, whichever is first. A pidfd becomes
+// readable when the child exits, so a short program is not held for a whole poll interval
+// (a fixed sleep did: blockMesh 0.5 s wall for 0.14 s CPU). Without pidfds (kernel < 5.3),
+// a plain sleep.
+class ChildWait {
+public:
+  explicit ChildWait(pid_t pid) : fd_(static_cast<int>(::syscall(SYS_pidfd_open, pid, 0))) {}
+  ~ChildWait() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  ChildWait(const ChildWait&) = delete;
+  ChildWait& operator=(const ChildWait&) = delete;
+  void wait(std::chrono::duration<double> interval) const {
+    if (fd_ < 0) {
+      std::this_thread::sleep_for(interval);
+      return;
+    }
+    struct pollfd p {fd_, POLLIN, 0};
+    const double ms = std::ceil(interval.count() * 1e3);
+    ::poll(&p, 1, static_cast<int>(std::min(ms, 3.6e6)));  // EINTR: the caller checks the flag
+  }
+
+private:
+  int fd_;
+};
+
 }  // namespace
 
 ProcessResult run_process(const ProcessSpec& spec, const PollFn& poll, double poll_interval_s) {
   const auto start = std::chrono::steady_clock::now();
   const common::InterruptScope scope;  // SIGTERM/SIGINT stop the child here, not orphan it
   const pid_t pid = spawn(spec);
+  const ChildWait child(pid);
   const auto interval = std::chrono::duration<double>(poll_interval_s);
   int status = 0;
   struct rusage usage {};
@@ -91,7 +122,7 @@ ProcessResult run_process(const ProcessSpec& spec, const PollFn& poll, double po
       ::waitpid(pid, &status, 0);
       throw;
     }
-    std::this_thread::sleep_for(interval);
+    child.wait(interval);
   }
   ProcessResult res;
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -20,12 +20,13 @@ struct ProcessResult {
   int exit_code = -1;  // exit status, -1 if killed by a signal
   int signal = 0;      // terminating signal, 0 if it exited
   double wall_s = 0;   // [s] wall time
-  double cpu_s = 0;    // [s] user + system CPU time of the child
+  double cpu_s = 0;    // [s] user + system CPU time of the child, its threads and the descendants it waited for
   bool ok() const { return signal == 0 && exit_code == 0; }
   std::string describe() const;  // "exit code 1" / "killed by signal 8 (Floating point exception)"
 };
 
-// Called about every poll_interval seconds with the child's pid while it runs.
+// Called once after the start and then about every poll_interval seconds with the child's
+// pid while it runs. The child's exit ends the wait at once, not at the next interval.
 using PollFn = std::function<void(int pid)>;
 
 // Starts the child and waits for it. Throws ExternalToolError if it cannot be started

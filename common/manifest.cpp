@@ -68,16 +68,25 @@ std::optional<Manifest> Manifest::read(const std::filesystem::path& stage_dir) {
 }
 
 namespace {
-std::string git_revision() {
-  const std::string cmd = cat("git -C '", JETGROOVE_SOURCE_DIR, "' rev-parse --short HEAD 2>/dev/null");
+// Output of `git -C <source dir> <args>` without trailing blanks ("" if git fails).
+std::string git_output(const std::string& args) {
+  const std::string cmd = cat("git -C '", JETGROOVE_SOURCE_DIR, "' ", args, " 2>/dev/null");
   std::FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return "unknown";
+  if (!p) return "";
   std::array<char, 64> buf{};
   std::string out;
   while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
   ::pclose(p);
   while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
-  return out.empty() ? "unknown" : out;
+  return out;
+}
+
+// The source tree's revision at run time, "-dirty" with uncommitted changes to tracked files
+// (as cmake/build_info.cmake at build time): the fallback of programs without build info.
+std::string git_revision() {
+  const std::string rev = git_output("rev-parse --short HEAD");
+  if (rev.empty()) return "unknown";
+  return git_output("status --porcelain --untracked-files=no").empty() ? rev : rev + "-dirty";
 }
 
 struct BuildInfo {

@@ -45,14 +45,15 @@ TetMesh make_mesh(const MeshSettings& s) {
 
 namespace {
 
-// [T] 1 = the tet's centroid lies outside fdem.mesh.fracturable (the surround), 0 inside.
-std::vector<uint8_t> surround_tets(const FdemSettings& s, const TetMesh& mesh) {
-  std::vector<uint8_t> out(mesh.tet_count(), 0);
+// [T] 1 = the tet's centroid lies outside fdem.mesh.fracturable (the surround), 0 inside;
+// x [3N] node coordinates [m], tets [4T] node ids (of the mesh or of the FDEM topology).
+std::vector<uint8_t> surround_tets(const FdemSettings& s, const std::vector<double>& x, const std::vector<int32_t>& tets) {
+  std::vector<uint8_t> out(tets.size() / 4, 0);
   if (!s.mesh.has_fracturable_box) return out;
-  for (int32_t t = 0; t < mesh.tet_count(); ++t) {
+  for (size_t t = 0; t < out.size(); ++t) {
     double c[3] = {0, 0, 0};
     for (int a = 0; a < 4; ++a)
-      for (int k = 0; k < 3; ++k) c[k] += 0.25 * mesh.x[3 * mesh.tets[4 * t + a] + k];
+      for (int k = 0; k < 3; ++k) c[k] += 0.25 * x[3 * static_cast<size_t>(tets[4 * t + a]) + k];
     out[t] = s.mesh.fracturable.contains(c) ? 0 : 1;
   }
   return out;
@@ -91,14 +92,13 @@ int32_t add_surround_joints(const FdemSettings& s, const std::vector<uint8_t>& s
   if (s.granite_enabled) m.joint_props.push_back(row);
   const auto& jt = m.topo.joint_tets;
   m.joint_prop.resize(jt.size() / 2, 0);
-  int32_t n = 0, tets = 0;
   for (size_t j = 0; j < jt.size() / 2; ++j)
-    if (surround[jt[2 * j]] && surround[jt[2 * j + 1]]) m.joint_prop[j] = r, ++n;
-  for (uint8_t o : surround) tets += o;
-  common::log_info("fdem") << "surround: jointed, " << tets << " of " << surround.size()
-                           << " tets outside fdem.mesh.fracturable are discrete with " << n << " unbreakable joints ("
-                           << jt.size() / 2 - n << " zone and interface joints; "
-                           << m.topo.n_nodes << " nodes, " << jt.size() / 2 << " joints in all)";
+    if (surround[jt[2 * j]] && surround[jt[2 * j + 1]]) m.joint_prop[j] = r;
+  const SurroundCounts c = count_surround(s, m);
+  common::log_info("fdem") << "surround: jointed, " << c.tets << " of " << c.model_tets
+                           << " tets outside fdem.mesh.fracturable are discrete with " << c.joints
+                           << " unbreakable joints (" << c.model_joints - c.joints << " zone and interface joints; "
+                           << c.model_nodes << " nodes, " << c.model_joints << " joints in all)";
   return r;
 }
 
@@ -253,7 +253,7 @@ void apply_granite(const FdemSettings& s, Model& m, GraniteBuild& b) {
 
 Model build_model(const FdemSettings& s, const TetMesh& mesh, const PressureField& jet, GraniteBuild* granite) {
   Model m;
-  const std::vector<uint8_t> surround = surround_tets(s, mesh);
+  const std::vector<uint8_t> surround = surround_tets(s, mesh.x, mesh.tets);
   m.topo = build_topology(mesh, zones(s, surround));
   const MaterialSettings& ms = s.material;
   m.laws = {make_tet_law(ms.density, ms.youngs_modulus, ms.poisson_ratio)};
@@ -282,6 +282,34 @@ Model build_model(const FdemSettings& s, const TetMesh& mesh, const PressureFiel
     for (int32_t n : nodes_of_faces(m.topo, named_face_set(m.topo, c.faces))) m.fixed[n] |= mask;
   }
   return m;
+}
+
+SurroundCounts count_surround(const FdemSettings& s, const Model& m) {
+  const Topology& topo = m.topo;
+  SurroundCounts c;
+  c.model_tets = topo.tet_count();
+  c.model_nodes = topo.n_nodes;
+  c.model_joints = topo.joint_count();
+  if (!s.mesh.has_fracturable_box || !s.jointed) {
+    c.kind = "none";  // no joints: every tet is continuum, there is no zone to surround
+    return c;
+  }
+  c.kind = s.mesh.jointed_surround ? "jointed" : "continuum";
+  const std::vector<uint8_t> surround = surround_tets(s, topo.x0, topo.tet_nodes);
+  std::vector<uint8_t> node_in(static_cast<size_t>(topo.n_nodes), 0);
+  for (size_t t = 0; t < surround.size(); ++t) {
+    if (!surround[t]) continue;
+    ++c.tets;
+    for (int a = 0; a < 4; ++a) node_in[static_cast<size_t>(topo.tet_nodes[4 * t + a])] = 1;
+  }
+  for (uint8_t o : node_in) c.nodes += o;
+  for (size_t j = 0; j < topo.joint_tets.size() / 2; ++j) {
+    const auto* jt = &topo.joint_tets[2 * j];
+    const int in = surround[static_cast<size_t>(jt[0])] + surround[static_cast<size_t>(jt[1])];
+    c.joints += in == 2;
+    c.interface_joints += in == 1;
+  }
+  return c;
 }
 
 std::vector<int32_t> tet_zone_labels(const Model& m) {

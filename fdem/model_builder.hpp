@@ -1,6 +1,7 @@
 // Builds a Model from FdemSettings (mesh generation or reading, zones, homogeneous material or
 // the granite microstructure, constraints, confinement, pressures, the jet); run_model.hpp runs it.
 #pragma once
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -24,6 +25,18 @@ struct GraniteBuild {
   double jet_offset[2] = {0, 0};  // [m] shift applied to the jet field: jet_axis - table axis
   std::string summary;            // YAML: fractions, grain sizes, DI by role, jet, legends
 };
+
+// The surround (tets whose centroid lies outside fdem.mesh.fracturable) and the whole model,
+// for the fdem stage's manifest: what `fdem.mesh.surround` made of the mesh.
+struct SurroundCounts {
+  std::string kind;                // "jointed", "continuum", or "none" (no fracturable box or no joints)
+  int64_t tets = 0;                // surround tets [-]
+  int64_t nodes = 0;               // distinct FDEM nodes of the surround tets [-]
+  int64_t joints = 0;              // joints with both tets in the surround (unbreakable) [-]
+  int64_t interface_joints = 0;    // joints with one tet in the surround [-]
+  int64_t model_tets = 0, model_nodes = 0, model_joints = 0;  // the whole model [-]
+};
+SurroundCounts count_surround(const FdemSettings& s, const Model& m);
 
 // jet: absolute pressure field for zmax when s.loads.jet (e.g. JetLoad::pressure_batch), in
 // the boundary table's frame whose axis at t = 0 is s.crater.path_origin (set by the stage).

@@ -280,7 +280,7 @@ KeySpec fdem_schema() {
                        granite_schema().optional(),
                        KeySpec::map("contact", "contact between tets with free faces (penalties and friction from fdem.fracture)",
                                     {KeySpec::boolean("enabled", "switch contact on (needs fdem.fracture)").def("false"),
-                                     KeySpec::choice("candidates", {"free_faces", "all"}, "tets in the detection: free_faces (with a free face) or all (every fracturable tet not removed; for measuring the free-face skip)").def("free_faces")})
+                                     KeySpec::choice("candidates", {"free_faces", "all"}, "tets in the detection: free_faces (with a free face) or all (every fracturable tet not removed; for measuring the free-face skip); only with enabled: true").def("free_faces")})
                            .def("{}")});
 }
 
@@ -333,7 +333,12 @@ FdemSettings parse_fdem_settings(const common::ConfigView& v) {
       v.map("fracture").fail("removal_policy", "fdem.fracture needs loads.jet: the jet load is "
                                                "the water on the wetted surface");
   }
-  s.fracture.all_contact_candidates = v.map("contact").string("candidates") == "all";
+  // A key that cannot act is refused, as granite's jet_target x, y without location: explicit.
+  const auto contact = v.map("contact");
+  if (!s.contact && !contact.value("candidates").defaulted)
+    contact.fail("candidates", "has no effect with contact off (fdem.contact.enabled is false): "
+                               "remove it or set enabled: true");
+  s.fracture.all_contact_candidates = contact.string("candidates") == "all";
   if (v.has("granite")) parse_granite_block(v, s);
   return s;
 }

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <memory>
+#include <string>
 
 #include "common/error.hpp"
 #include "common/files.hpp"
@@ -34,6 +35,20 @@ common::Manifest make_manifest(const common::StageContext& ctx, const FdemSettin
   man.versions["vtk"] = vtkVersion::GetVTKVersion();
   man.versions["gmsh"] = GMSH_API_VERSION;
   return man;
+}
+
+// What fdem.mesh.surround made of the mesh (the counts the build log prints), so that a run
+// directory tells the surround's size without its log.
+void add_model_counts(common::Manifest& man, const SurroundCounts& c) {
+  man.notes["model_tets"] = std::to_string(c.model_tets);
+  man.notes["model_nodes"] = std::to_string(c.model_nodes);
+  man.notes["model_joints"] = std::to_string(c.model_joints);
+  man.notes["surround"] = c.kind;
+  if (c.kind == "none") return;
+  man.notes["surround_tets"] = std::to_string(c.tets);
+  man.notes["surround_nodes"] = std::to_string(c.nodes);
+  man.notes["surround_joints"] = std::to_string(c.joints);
+  man.notes["surround_interface_joints"] = std::to_string(c.interface_joints);
 }
 
 }  // namespace
@@ -71,6 +86,7 @@ void run_stage(const common::StageContext& ctx) {
   // fdem.granite: the jet field is shifted onto the targeted axis; the crater path follows.
   GraniteBuild granite;
   Model model = build_model(s, mesh, field, &granite);
+  add_model_counts(man, count_surround(s, model));
   shift_crater_path(s, granite);
   const std::string granite_yaml = write_granite_yaml(out, granite);
   RunResult r = run_model(s, std::move(model), out, {}, ck);

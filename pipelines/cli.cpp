@@ -13,6 +13,7 @@
 #include "coupling/regression.hpp"
 #include "fdem/brazilian.hpp"
 #include "common/log.hpp"
+#include "common/manifest.hpp"
 #include "pipelines/calibrate.hpp"
 #include "pipelines/case_file.hpp"
 #include "pipelines/runner.hpp"
@@ -234,7 +235,8 @@ namespace {
 
 void print_overview() {
   std::printf("jetgroove %s: water-jet grooving of granite, OpenFOAM jet -> boundary table -> FDEM rock\n\n"
-              "usage: jetgroove [--verbose|--quiet] <command> [arguments]\n\ncommands:\n",
+              "usage: jetgroove [--verbose|--quiet] <command> [arguments]\n"
+              "       jetgroove --version    (version and the git revision it was built from)\n\ncommands:\n",
               JETGROOVE_VERSION);
   for (const auto& c : commands()) std::printf("  %-10s %s\n", c.name.c_str(), c.summary.c_str());
   std::printf("\n'jetgroove <command> --help' describes a command.\n"
@@ -258,6 +260,10 @@ int dispatch(std::vector<std::string> argv) {
   if (argv.empty() || argv[0] == "--help" || argv[0] == "-h" || argv[0] == "help") {
     print_overview();
     return argv.empty() ? 1 : 0;
+  }
+  if (argv[0] == "--version") {  // the revision every manifest records ("-dirty": uncommitted changes)
+    std::printf("jetgroove %s (git %s)\n", JETGROOVE_VERSION, common::base_versions().at("git_revision").c_str());
+    return 0;
   }
   for (const auto& c : commands()) {
     if (c.name != argv[0]) continue;

@@ -22,3 +22,7 @@ jetgroove_add_test(NAME fdem_joint_screen_test SOURCES joint_screen_test.cpp LIB
 jetgroove_add_test(NAME fdem_joint_sweep_test SOURCES joint_sweep_test.cpp LIBS fdem LABELS fdem)
 # fdem.mesh.surround: jointed (issue 9 point 5): joint compliance only, surround joints never break.
 jetgroove_add_test(NAME fdem_surround_test SOURCES surround_test.cpp LIBS fdem LABELS fdem)
+# The surround's counts against hand counts, and in the fdem stage's manifest.
+jetgroove_add_test(NAME fdem_surround_counts_test SOURCES surround_counts_test.cpp LIBS fdem LABELS fdem)
+# fdem.contact.candidates is refused with contact off (a key that cannot act).
+jetgroove_add_test(NAME fdem_contact_settings_test SOURCES contact_settings_test.cpp LIBS fdem LABELS fdem)

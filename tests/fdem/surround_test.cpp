@@ -172,7 +172,8 @@ TEST(SkipSwitches, ParseFromTheFdemBlock) {
   joints: {tensile_strength: 8.9 MPa, cohesion: 22.9 MPa, tan_phi: 1.08, g_ic: 0.1, g_iic: 1}
   time: {end_time: 2e-7}
   loads: {constraints: [{faces: zmin}], jet: true}
-  contact: {enabled: falseCANDIDATES}
+  fracture: {removal_policy: isolated}
+  contact: {enabled: trueCANDIDATES}
 )";
   const auto parse = [&](const std::string& surround, const std::string& candidates) {
     std::string text = base;

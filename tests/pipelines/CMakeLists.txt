@@ -15,3 +15,9 @@ add_dependencies(pipelines_calibrate_test jetgroove)
 jetgroove_add_test(NAME pipelines_threshold_model_test SOURCES threshold_model_test.cpp LIBS pipelines LABELS "pipelines;pipeline")
 jetgroove_add_test(NAME pipelines_sweep_summary_test SOURCES sweep_summary_test.cpp LIBS pipelines LABELS "pipelines;pipeline")
 target_compile_definitions(pipelines_sweep_summary_test PRIVATE JETGROOVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# cmake/build_info.cmake on a throwaway git repository, and `jetgroove --version`.
+jetgroove_add_test(NAME pipelines_build_info_test SOURCES build_info_test.cpp LIBS common LABELS "pipelines")
+target_compile_definitions(pipelines_build_info_test PRIVATE JETGROOVE_BINARY="$<TARGET_FILE:jetgroove>"
+                           JETGROOVE_CMAKE="${CMAKE_COMMAND}")
+target_include_directories(pipelines_build_info_test PRIVATE ${PROJECT_BINARY_DIR}/generated)
+add_dependencies(pipelines_build_info_test jetgroove)

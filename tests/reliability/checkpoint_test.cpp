@@ -12,12 +12,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <limits>
-#include <thread>
 
 #include "common/error.hpp"
 #include "common/files.hpp"
@@ -28,6 +26,7 @@
 #include "fdem/checkpoint.hpp"
 #include "fdem/model_builder.hpp"
 #include "fdem/run_model.hpp"
+#include "tests/reliability/child_watch.hpp"
 #include "tests/reliability/jet_block.hpp"
 
 namespace jetgroove::fdem {
@@ -111,26 +110,27 @@ int64_t run_and_kill(const FdemSettings& s, const fs::path& out, int64_t after, 
     }
     _exit(0);  // finished before the kill: the parent reports it
   }
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   int status = 0;
-  bool killed = false;
   int64_t first = -1;
-  while (std::chrono::steady_clock::now() < deadline) {
+  // No wall-clock deadline: the child is stopped on its own progress (checkpoint files), so a
+  // slow or loaded machine only makes this wait longer; the safety limit catches a hang.
+  const auto due = [&] {
     const auto files = list_checkpoints(out / "checkpoints");
     if (!files.empty() && first < 0) first = step_of(files.back());
     // SIGTERM: once the loading phase has written its second frame (t = vtu_interval), a
     // third of the way through, so the signal lands mid-run whatever the machine's speed.
-    const bool due = sig == SIGKILL ? !files.empty() && step_of(files.front()) >= first + after
-                                    : first >= 0 && fs::exists(out / (s.output.prefix + "_00001.vtu"));
-    if (due) {
-      kill(pid, sig);
-      killed = true;
-      break;
-    }
-    if (waitpid(pid, &status, WNOHANG) == pid) return -1;
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    return sig == SIGKILL ? !files.empty() && step_of(files.front()) >= first + after
+                          : first >= 0 && fs::exists(out / (s.output.prefix + "_00001.vtu"));
+  };
+  const test_support::ChildWatch w = test_support::watch_child(pid, due, status);
+  if (w == test_support::ChildWatch::Hung) {
+    const std::string awaited = sig == SIGKILL ? "a checkpoint " + std::to_string(after) + " steps past the first"
+                                               : "its second frame";
+    ADD_FAILURE() << test_support::hung_message(awaited);
+    return -1;
   }
-  if (!killed) kill(pid, SIGKILL);
+  if (w == test_support::ChildWatch::Exited) return -1;  // finished before the signal
+  kill(pid, sig);
   waitpid(pid, &status, 0);
   if (sig == SIGKILL ? !WIFSIGNALED(status) : !(WIFEXITED(status) && WEXITSTATUS(status) == 128 + sig)) return -1;
   const auto files = list_checkpoints(out / "checkpoints");

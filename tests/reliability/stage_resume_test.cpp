@@ -8,9 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <filesystem>
-#include <thread>
 
 #include "common/files.hpp"
 #include "common/manifest.hpp"
@@ -18,6 +16,7 @@
 #include "fdem/checkpoint.hpp"
 #include "fdem/settings.hpp"
 #include "fdem/stage.hpp"
+#include "tests/reliability/child_watch.hpp"
 
 namespace jetgroove::fdem {
 namespace {
@@ -88,20 +87,21 @@ TEST(FdemStageResume, InterruptedStageContinuesFromItsCheckpoint) {
   }
   int64_t first = -1;
   int status = 0;
-  bool killed = false;
-  for (auto end = std::chrono::steady_clock::now() + std::chrono::seconds(120); std::chrono::steady_clock::now() < end;) {
-    const auto files = list_checkpoints(ck);
-    if (!files.empty() && first < 0) first = step_of(files.back());
-    if (!files.empty() && step_of(files.front()) >= first + 200) {
-      kill(pid, SIGKILL);
-      killed = true;
-      break;
-    }
-    if (waitpid(pid, &status, WNOHANG) == pid) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  if (killed) waitpid(pid, &status, 0);
-  ASSERT_TRUE(killed && WIFSIGNALED(status)) << "the child must be killed mid-way";
+  // Stopped on its own progress (a checkpoint 200 steps past the first), not on a wall-clock
+  // deadline: a loaded machine only makes the wait longer; the safety limit catches a hang.
+  const test_support::ChildWatch w = test_support::watch_child(
+      pid,
+      [&] {
+        const auto files = list_checkpoints(ck);
+        if (!files.empty() && first < 0) first = step_of(files.back());
+        return !files.empty() && step_of(files.front()) >= first + 200;
+      },
+      status);
+  ASSERT_NE(w, test_support::ChildWatch::Hung) << test_support::hung_message("a checkpoint 200 steps past the first");
+  ASSERT_EQ(w, test_support::ChildWatch::Due) << "the child finished before a checkpoint 200 steps past the first";
+  kill(pid, SIGKILL);
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the child must be killed mid-way";
   ASSERT_FALSE(fs::exists(b / "fdem" / "manifest.yaml")) << "an interrupted stage claims no success";
   const int64_t at = step_of(list_checkpoints(ck).front());
   run(a, cfg, false);
