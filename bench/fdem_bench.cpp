@@ -84,11 +84,12 @@ double cpu_seconds() {
 // per node x, v, 4 energy books (80 B); per tet 12 force slots, viscous work, strain energy
 // (112 B) and its entry in the fused or the other tet list (4 B); per joint 18 force slots, 3
 // point states, dissipation, energy (232 B), the damaged flag (1 B) and the 6 gather codes
-// (24 B); per face 9 force slots (72 B); 4 B per node outside the fused tets (other nodes);
+// (24 B); per tet 4 joint offsets of the fused kernel's prefetch list (16 B, tet_prefetch_,
+// session 6); per face 9 force slots (72 B); 4 B per node outside the fused tets (other nodes);
 // with the joints in the sweep 4 B per tet (joint_start_) and 1 B per joint (cross_flag_; the
 // cross-part list, a few % of the joints x 4 B, is left out).
 double solver_state_bytes(const fdem::Topology& t, int32_t fused_tets, bool sweep) {
-  return (sweep ? 4.0 * t.tet_count() + 1.0 * t.joint_count() : 0.0) + 80.0 * t.n_nodes + 116.0 * t.tet_count() +
+  return (sweep ? 4.0 * t.tet_count() + 1.0 * t.joint_count() : 0.0) + 80.0 * t.n_nodes + 132.0 * t.tet_count() +
          (18 * 8.0 + fdem::kJointPoints * sizeof(fdem::JointPointState) + 16 + 1 + 24) * t.joint_count() +
          72.0 * t.face_count() + 4.0 * (t.n_nodes - 4.0 * fused_tets);
 }
@@ -316,87 +317,6 @@ BenchRow joint_screen_ab(const fdem::Model& model, const fdem::FdemSettings& s, 
   return r;
 }
 
-// State of one kernel-level run of the intact step: positions, velocities, force slots, books.
-struct KernelState {
-  std::vector<double> x, v, f_tet, f_joint, f_face, visc, w_ext, w_damp, diss;
-  std::vector<fdem::JointPointState> st;
-  std::vector<uint8_t> damaged;
-  KernelState(const fdem::Model& m, const std::vector<double>& x0)
-      : x(x0), v(x0.size(), 0.0), f_tet(12 * size_t(m.topo.tet_count()), 0.0),
-        f_joint(18 * size_t(m.topo.joint_count()), 0.0), f_face(9 * size_t(m.topo.face_count()), 0.0),
-        visc(m.topo.tet_count(), 0.0), w_ext(m.topo.n_nodes, 0.0), w_damp(m.topo.n_nodes, 0.0),
-        diss(m.topo.joint_count(), 0.0), st(fdem::kJointPoints * size_t(m.topo.joint_count()), fdem::kIntactJointPoint),
-        damaged(m.topo.joint_count(), 0) {}
-};
-
-// The joint kernel then the fused tet + node kernel over every tet (the block is fully
-// jointed), the joint forces in the node layout (order) or the compact one (codes).
-void kernel_step(const fdem::Model& m, KernelState& s, const std::vector<int32_t>& tets,
-                 const std::vector<int32_t>* order, const std::vector<int32_t>& codes, double dt) {
-  fdem::JointKernelView jk;
-  jk.n_joints = m.topo.joint_count();
-  jk.joint_nodes = m.topo.joint_nodes.data();
-  jk.h = m.joint_h.data();
-  jk.prop = m.joint_prop.data();
-  jk.props = m.joint_props.data();
-  jk.x = s.x.data();
-  jk.state = s.st.data();
-  jk.f_slot = s.f_joint.data();
-  jk.dissipated = s.diss.data();
-  jk.damaged = s.damaged.data();
-  jk.compact = true;
-  jk.node_order = order ? order->data() : nullptr;
-  fdem::joint_forces_all(jk);
-  fdem::TetKernelView tk = fdem::model_tet_view(m);
-  tk.x = s.x.data();
-  tk.v = s.v.data();
-  tk.f_slot = s.f_tet.data();
-  tk.visc_work = s.visc.data();
-  fdem::NodeKernelView nk;
-  nk.tet_inc = &m.topo.tet_inc;
-  nk.joint_inc = &m.topo.joint_inc;
-  nk.face_inc = &m.topo.face_inc;
-  nk.f_tet = s.f_tet.data();
-  nk.f_joint = s.f_joint.data();
-  nk.joint_compact = true;
-  nk.joint_code = codes.data();
-  nk.joint_by_node = order != nullptr;
-  nk.f_face = s.f_face.data();
-  nk.mass = m.mass.data();
-  nk.fixed = m.fixed.data();
-  nk.x = s.x.data();
-  nk.v = s.v.data();
-  nk.w_ext = s.w_ext.data();
-  nk.w_damp = s.w_damp.data();
-  fdem::tet_node_update(tk, tets.data(), tk.n_tets, nk, dt);
-}
-
-// One thread, the joint + fused tet/node kernels with the joint forces in the node layout
-// (JointKernelView::node_order) against the solver's compact layout read through gather
-// codes, on two copies of the confined first-step state stepped alternately (a change of the
-// machine's load hits both): fastest step of each, and whether the two runs stay bitwise equal.
-BenchRow joint_layout_ab(const fdem::Model& model, const std::vector<double>& x, double dt, int steps) {
-  const int saved = omp_get_max_threads();
-  omp_set_num_threads(1);
-  std::vector<int32_t> tets(model.topo.tet_count());
-  for (int32_t t = 0; t < model.topo.tet_count(); ++t) tets[t] = t;
-  const std::vector<int32_t> order = fdem::make_joint_node_order(model.topo);
-  const std::vector<int32_t> codes = fdem::make_joint_codes(model.topo);
-  KernelState a(model, x), b(model, x);
-  const auto [best_a, best_b] = best_alternating(steps, 3, [&] { kernel_step(model, a, tets, &order, codes, dt); },
-                                                 [&] { kernel_step(model, b, tets, nullptr, codes, dt); });
-  omp_set_num_threads(saved);
-  BenchRow r{"fdem_joint_layout", {{"threads", "1"}, {"tets", cat(model.topo.tet_count())}, {"steps", cat(steps)}}, {}};
-  r.figures["node_layout_best_time_per_step_s"] = best_a;
-  r.figures["compact_layout_best_time_per_step_s"] = best_b;
-  r.figures["speedup_over_compact"] = best_b / best_a;
-  r.figures["bitwise_equal"] = a.x == b.x && a.v == b.v ? 1.0 : 0.0;
-  common::log_info("bench") << "joint + tet/node kernels, " << model.topo.tet_count() << " tets, 1 thread: node layout "
-                            << best_a * 1e3 << " ms, compact layout " << best_b * 1e3 << " ms, same result: "
-                            << (r.figures["bitwise_equal"] != 0.0 ? "yes" : "no");
-  return r;
-}
-
 // Least-squares slope of log(y) against log(x).
 double log_log_slope(const std::vector<double>& x, const std::vector<double>& y) {
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
@@ -450,8 +370,6 @@ std::vector<BenchRow> fdem_step_bench(const BenchOptions& o) {
       sim.step();
       rows.push_back(joint_kernel_ab(model, sim.x(), 20));
       rows.push_back(fused_kernel_ab(model, s, tets < 5e4 ? 100 : 20));
-      if (sim.fused_tet_count() == model.topo.tet_count())
-        rows.push_back(joint_layout_ab(model, sim.x(), sim.dt(), tets < 5e4 ? 100 : 20));
       // The benchmark state (sudden confinement: nodes at ~1 m/s, so the displacement bound
       // rarely screens), and the block at rest without loads (every joint screened: the
       // upper bound of what skipping the check saves).

@@ -13,3 +13,6 @@ target_include_directories(fdem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fdem PUBLIC common coupling_table fdem_joints fdem_fracture fdem_granite Eigen3::Eigen OpenMP::OpenMP_CXX
                       PRIVATE Gmsh::Gmsh VTK::IOXML VTK::CommonCore VTK::CommonDataModel)
 jetgroove_target_defaults(fdem)
+# The joint kernel's lane sqrt as one vector instruction: without errno semantics std::sqrt
+# needs no branch to the library (correctly rounded either way, so bitwise the same).
+set_source_files_properties(joint_kernel.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)

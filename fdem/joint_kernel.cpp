@@ -105,7 +105,10 @@ void intact_block(const JointBlock& b, JointBlockOut& o) {
       cr[2][l] = e1[0][l] * e2[1][l] - e1[1][l] * e2[0][l];
       a2[l] = cr[0][l] * cr[0][l] + cr[1][l] * cr[1][l] + cr[2][l] * cr[2][l];
     }
-    // Its own loop: std::sqrt keeps errno semantics (a branch), which stops the SIMD loops.
+    // Vectorised with -fno-math-errno for this file (fdem/CMakeLists.txt): with errno,
+    // std::sqrt branches to the library and stays scalar (session 6, in-process A/B at 1e5
+    // tets, 1 thread: joint kernel 4.79 against 5.26 ms per step).
+#pragma omp simd
     for (int l = 0; l < L; ++l) a2[l] = std::sqrt(a2[l]);
 #pragma omp simd
     for (int l = 0; l < L; ++l) {
@@ -173,13 +176,16 @@ void strength_check(const JointBlock& b, JointBlockOut& o) {
 
 // The positions of a later block are requested ahead: the gather through joint_nodes (face B
 // lies on a neighbour tet, anywhere along the tet order) defeats the hardware prefetcher, and
-// at 1e5 joints the misses, not the arithmetic, set the kernel's time.
+// at 1e5 joints the misses, not the arithmetic, set the kernel's time. Face B only: face A is
+// on tet A, and the joints follow their tet A (Topology), whose nodes follow the tets, so
+// those positions stream (session 6, in-process A/B at 1e5, 1 thread: 4.79 against 4.99 ms).
 constexpr int kPrefetchBlocks = 4;
 
 inline void prefetch_positions(const JointKernelView& k, int32_t j0) {
   if (j0 + L > k.n_joints) return;
   const int32_t* n = k.joint_nodes + 6 * j0;
-  for (int i = 0; i < 6 * L; ++i) prefetch_line(k.x + 3 * n[i]);
+  for (int l = 0; l < L; ++l)
+    for (int a = 3; a < 6; ++a) prefetch_line(k.x + 3 * n[6 * l + a]);
 }
 
 inline double* face_b_slots(const JointKernelView& k, int32_t j) {
@@ -188,18 +194,6 @@ inline double* face_b_slots(const JointKernelView& k, int32_t j) {
 
 // Joint j's face-B forces fb[9] (face A: their negatives) in the layout of the call.
 inline void store_forces(const JointKernelView& k, int32_t j, const double* fb) {
-  if (k.node_order) {
-    const int32_t* pos = k.node_order + 6 * static_cast<int64_t>(j);
-    for (int c = 0; c < 3; ++c) {
-      double* fa = k.f_slot + 3 * static_cast<int64_t>(pos[c]);
-      double* fbn = k.f_slot + 3 * static_cast<int64_t>(pos[3 + c]);
-      for (int d = 0; d < 3; ++d) {
-        fa[d] = -fb[3 * c + d];
-        fbn[d] = fb[3 * c + d];
-      }
-    }
-    return;
-  }
   double* out = face_b_slots(k, j);
   for (int i = 0; i < 9; ++i) out[i] = fb[i];
 }
@@ -338,12 +332,6 @@ int32_t screen_joints(const JointKernelView& k, double radius, uint8_t* screened
     count += s;
   }
   return count;
-}
-
-std::vector<int32_t> make_joint_node_order(const Topology& t) {
-  std::vector<int32_t> pos(t.joint_inc.slot.size());
-  for (size_t p = 0; p < pos.size(); ++p) pos[t.joint_inc.slot[p]] = static_cast<int32_t>(p);
-  return pos;
 }
 
 void mark_damaged_joints(const JointPointState* st, int32_t n_joints, uint8_t* damaged) {

@@ -35,12 +35,6 @@ struct JointKernelView {
   // (mark_damaged_joints). Null: the kernel reads the states.
   uint8_t* damaged = nullptr;
   bool compact = false;  // layout of f_slot (above)
-  // [6J] optional, node layout: slot 6j + c at f_slot[3 node_order[6j + c]], i.e. in the order
-  // of Topology::joint_inc (make_joint_node_order), both faces written (face A as the negated
-  // face B), so the node kernel reads each node's joint forces as one contiguous run. Takes
-  // precedence over compact. Not used by the solver: measured against the compact layout by
-  // the bench row fdem_joint_layout (the scattered writes cost more than the gathers save).
-  const int32_t* node_order = nullptr;
   // [J] optional: 1 = the joint's strength check is provably passed for now (screen_joints):
   // a block of kJointLanes joints all screened (or off the intact path) skips the strength
   // parameter loads and the check; forces are computed as without. Null: every joint checked.
@@ -73,9 +67,6 @@ int32_t screen_joints(const JointKernelView& k, double radius, uint8_t* screened
 
 // damaged[j] = 1 if a point of joint j has D > 0, else 0 (n_joints entries of st / 3).
 void mark_damaged_joints(const JointPointState* st, int32_t n_joints, uint8_t* damaged);
-
-// JointKernelView::node_order for the topology: the position of each joint slot in joint_inc.
-std::vector<int32_t> make_joint_node_order(const Topology& t);
 
 // Work of the kernel per joint and call on the intact path in the compact layout, for the
 // bench's roofline (formulas in joint_kernel.cpp): bytes moved to and from memory,

@@ -37,15 +37,6 @@ inline void gather_joint(const NodeKernelView& k, int32_t i, double s[3]) {
   const double* f = k.f_joint;
   const bool compact = k.joint_compact;
   const int32_t* code = k.joint_code;
-  if (k.joint_by_node) {  // both faces stored, in this node's slot order: one contiguous run
-    for (int32_t p = inc.offset[i]; p < inc.offset[i + 1]; ++p) {
-      const double* fs = f + 3 * static_cast<int64_t>(p);
-      s[0] += fs[0];
-      s[1] += fs[1];
-      s[2] += fs[2];
-    }
-    return;
-  }
   if (compact && code) {
     for (int32_t p = inc.offset[i]; p < inc.offset[i + 1]; ++p) {
       const double* fs = f + (code[p] >> 1);
@@ -83,7 +74,12 @@ struct NodeBlock {
   double held[3][NL];           // 1 = component fixed, else 0
   double wext[NL], wdamp[NL];   // this step's work of the loads, of the mass damping [J]
   double speed2[NL];            // |v_new|^2 [m2/s2] (NodeKernelView::max_speed)
+  // sum of (a - a) over x_new, v_new: 0 if all finite, NaN if one is NaN or Inf
+  // (NodeKernelView::nonfinite; floating point, so the update loop stays one SIMD loop)
+  double bad[NL];
 };
+
+constexpr uint64_t kExponent = 0x7ff0000000000000ull;  // NaN or Inf: every exponent bit set
 
 // Node i into lane p: its forces summed (the given forces ftet[0], ftet[kTetLanes],
 // ftet[2 kTetLanes] of its only tet, lane-major as TetLaneForces, or its tet slots), joints, loads, wetted surface, contact, in this fixed order.
@@ -133,6 +129,7 @@ inline void clear_lanes(NodeBlock& b, int p0) {
   for (int p = 0; p < NL; ++p) {
     const double m = b.m[p], dt_m = dt / m;
     double wext = 0.0, wdamp = 0.0, s2 = 0.0;
+    double bad = 0.0;
     for (int d = 0; d < 3; ++d) {
       const double vo = b.v[d][p];
       double vn = (vo * a1 + (b.fi[d][p] + b.fl[d][p]) * dt_m) * a2;
@@ -143,10 +140,12 @@ inline void clear_lanes(NodeBlock& b, int p0) {
       b.v[d][p] = vn;
       b.x[d][p] += vn * dt;
       s2 += vn * vn;
+      bad += (vn - vn) + (b.x[d][p] - b.x[d][p]);  // exact 0 unless NaN or Inf (no -ffast-math)
     }
     b.wext[p] = wext;
     b.wdamp[p] = wdamp;
     b.speed2[p] = s2;
+    b.bad[p] = bad;
   }
 }
 
@@ -170,7 +169,7 @@ inline void clear_lanes(NodeBlock& b, int p0) {
 // faces were written by neighbour tets anywhere along the tet order, a pattern the hardware
 // prefetcher cannot follow (at 1e5 tets these misses set the node kernel's time).
 inline void prefetch_joint_slots(const NodeKernelView& k, int32_t i) {
-  if (!k.f_joint || k.joint_by_node) return;  // the node layout streams: no prefetch needed
+  if (!k.f_joint) return;
   const Incidence& inc = *k.joint_inc;
   if (k.joint_compact && k.joint_code) {
     for (int32_t p = inc.offset[i]; p < inc.offset[i + 1]; ++p)
@@ -184,9 +183,21 @@ inline void prefetch_joint_slots(const NodeKernelView& k, int32_t i) {
 constexpr int32_t kPrefetchTets = 2 * kTetLanes;  // fused kernel: tets ahead whose slots are requested
 constexpr int32_t kPrefetchNodes = NL;        // node kernel: nodes ahead
 
+// The joint forces tet t's nodes will gather (NodeKernelView::tet_prefetch): 72 B per joint,
+// at most two cache lines, so its first and last value. Session 6, in-process A/B at 1e5 tets,
+// 1 thread, fused kernel: 9.7 ms against 10.6 with the per-slot prefetch (10.3 with the joints
+// whose face B is on the tet only, 11.2 with no prefetch).
+inline void prefetch_tet_joints(const NodeKernelView& k, const int32_t* pf, int32_t t) {
+  for (int a = 0; a < 4; ++a) {
+    const int32_t off = pf[4 * static_cast<int64_t>(t) + a];
+    if (off < 0) continue;
+    prefetch_line(k.f_joint + off);
+    prefetch_line(k.f_joint + off + 8);
+  }
+}
+
 // True unless a force of lane l is NaN or Inf (exponent bits all set): no branch per value.
 inline bool finite_lane(const TetLaneForces& tf, int l) {
-  constexpr uint64_t kExponent = 0x7ff0000000000000ull;
   uint64_t bad = 0;
   for (int i = 0; i < 12; ++i) {
     uint64_t bits;
@@ -203,6 +214,13 @@ inline double block_speed2(const NodeBlock& b, int n) {
   return m;
 }
 
+// True if a lane of the block wrote a non-finite x or v (padding lanes are finite).
+inline bool block_bad(const NodeBlock& b) {
+  double bad = 0.0;
+  for (int p = 0; p < NL; ++p) bad += b.bad[p];
+  return bad != 0.0;  // NaN != 0
+}
+
 }  // namespace
 
 void node_update(const NodeKernelView& k, double dt) {
@@ -210,7 +228,8 @@ void node_update(const NodeKernelView& k, double dt) {
   const double a1 = 1.0 - 0.5 * c * dt, a2 = 1.0 / (1.0 + 0.5 * c * dt);
   const int32_t nb = (k.n_nodes + NL - 1) / NL;
   double vmax2 = 0.0;  // a max: the same whatever the thread count
-#pragma omp parallel for schedule(static) reduction(max : vmax2) if (k.n_nodes >= k.parallel_min)
+  uint64_t bad = 0;
+#pragma omp parallel for schedule(static) reduction(max : vmax2) reduction(| : bad) if (k.n_nodes >= k.parallel_min)
   for (int32_t blk = 0; blk < nb; ++blk) {
     const int32_t q0 = blk * NL;
     const int n = k.n_nodes - q0 < NL ? k.n_nodes - q0 : NL;
@@ -221,23 +240,30 @@ void node_update(const NodeKernelView& k, double dt) {
     clear_lanes(b, n);
     integrate_block(b, dt, c, a1, a2);
     if (k.max_speed) vmax2 = std::max(vmax2, block_speed2(b, n));
+    bad |= block_bad(b) ? 1 : 0;
     for (int p = 0; p < n; ++p) store_node(k, k.list ? k.list[q0 + p] : q0 + p, b, p);
   }
   if (k.max_speed) *k.max_speed = std::sqrt(vmax2);
+  if (k.nonfinite && bad) *k.nonfinite = 1;
 }
 
 namespace {
 
 // Block q0 .. min(q0 + kTetLanes, end) of tets[0 .. n_tets) of tet_node_update (slots
 // prefetched up to n_tets); returns the largest |v_new|^2 of its nodes [m2/s2] (0 unless
-// k.max_speed).
-[[gnu::always_inline]] inline double tet_node_block(const TetKernelView& tk, const int32_t* tets, int32_t n_tets,
+// k.max_speed) and whether one of them got a non-finite x or v.
+[[gnu::always_inline]] inline NodeRangeResult tet_node_block(const TetKernelView& tk, const int32_t* tets, int32_t n_tets,
                                                     int32_t end, int32_t q0, const NodeKernelView& k, double dt,
                                                     double c, double a1, double a2) {
   constexpr int L = kTetLanes;
   const int n = end - q0 < L ? end - q0 : L;
-  for (int32_t q = q0 + kPrefetchTets; q < q0 + kPrefetchTets + n && q < n_tets; ++q)
-    for (int a = 0; a < 4; ++a) prefetch_joint_slots(k, tk.tet_nodes[4 * tets[q] + a]);
+  const int32_t ahead = q0 + kPrefetchTets, ahead_end = std::min(ahead + n, n_tets);
+  if (k.tet_prefetch && k.f_joint) {
+    for (int32_t q = ahead; q < ahead_end; ++q) prefetch_tet_joints(k, k.tet_prefetch, tets[q]);
+  } else {
+    for (int32_t q = ahead; q < ahead_end; ++q)
+      for (int a = 0; a < 4; ++a) prefetch_joint_slots(k, tk.tet_nodes[4 * tets[q] + a]);
+  }
   TetLaneForces tf;  // a removed tet: zero, as its slots
   tet_lane_forces(tk, tets + q0, n, dt, tf);
   NodeBlock b;
@@ -255,7 +281,7 @@ namespace {
     const int32_t* nd = tk.tet_nodes + 4 * static_cast<int64_t>(tets[q0 + l]);
     for (int a = 0; a < 4; ++a) store_node(k, nd[a], b, 4 * l + a);
   }
-  return k.max_speed ? block_speed2(b, 4 * n) : 0.0;
+  return {k.max_speed ? block_speed2(b, 4 * n) : 0.0, block_bad(b)};
 }
 
 }  // namespace
@@ -267,20 +293,28 @@ void tet_node_update(const TetKernelView& tk, const int32_t* tets, int32_t n_tet
   const double a1 = 1.0 - 0.5 * c * dt, a2 = 1.0 / (1.0 + 0.5 * c * dt);
   const int32_t nb = (n_tets + L - 1) / L;
   double vmax2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : vmax2) if (n_tets >= tk.parallel_min)
-  for (int32_t blk = 0; blk < nb; ++blk)
-    vmax2 = std::max(vmax2, tet_node_block(tk, tets, n_tets, n_tets, blk * L, k, dt, c, a1, a2));
+  bool bad = false;
+#pragma omp parallel for schedule(static) reduction(max : vmax2) reduction(|| : bad) if (n_tets >= tk.parallel_min)
+  for (int32_t blk = 0; blk < nb; ++blk) {
+    const NodeRangeResult r = tet_node_block(tk, tets, n_tets, n_tets, blk * L, k, dt, c, a1, a2);
+    vmax2 = std::max(vmax2, r.max_speed2);
+    bad = bad || r.nonfinite;
+  }
   if (k.max_speed) *k.max_speed = std::sqrt(vmax2);
+  if (k.nonfinite && bad) *k.nonfinite = 1;
 }
 
-double tet_node_update_range(const TetKernelView& tk, const int32_t* tets, int32_t n_tets, int32_t t0,
-                             int32_t t1, const NodeKernelView& k, double dt) {
+NodeRangeResult tet_node_update_range(const TetKernelView& tk, const int32_t* tets, int32_t n_tets, int32_t t0,
+                                      int32_t t1, const NodeKernelView& k, double dt) {
   const double c = k.mass_damping;
   const double a1 = 1.0 - 0.5 * c * dt, a2 = 1.0 / (1.0 + 0.5 * c * dt);
-  double vmax2 = 0.0;
-  for (int32_t q0 = t0; q0 < t1; q0 += kTetLanes)
-    vmax2 = std::max(vmax2, tet_node_block(tk, tets, n_tets, t1 < n_tets ? t1 : n_tets, q0, k, dt, c, a1, a2));
-  return vmax2;
+  NodeRangeResult out;
+  for (int32_t q0 = t0; q0 < t1; q0 += kTetLanes) {
+    const NodeRangeResult r = tet_node_block(tk, tets, n_tets, t1 < n_tets ? t1 : n_tets, q0, k, dt, c, a1, a2);
+    out.max_speed2 = std::max(out.max_speed2, r.max_speed2);
+    out.nonfinite = out.nonfinite || r.nonfinite;
+  }
+  return out;
 }
 
 // Per node: 3 x 2 offsets (12 B, each read once), mass, flags, x and v read and written
@@ -308,12 +342,25 @@ std::vector<int32_t> make_joint_codes(const Topology& t) {
   return code;
 }
 
+std::vector<int32_t> make_tet_joint_prefetch(const Topology& t) {
+  std::vector<int32_t> pf(4 * static_cast<size_t>(t.tet_count()), -1);  // a tet has 4 faces
+  for (int32_t j = 0; j < t.joint_count(); ++j)
+    for (int s = 0; s < 2; ++s) {
+      int32_t* row = pf.data() + 4 * static_cast<int64_t>(t.joint_tets[2 * j + s]);
+      int a = 0;
+      while (a < 4 && row[a] >= 0) ++a;
+      if (a < 4) row[a] = 9 * j;
+    }
+  return pf;
+}
+
 // Fused kernel over n_fused tets whose 4 nodes are theirs alone: the tet kernel's reads
 // (kTetBytes without its 2 x 96 B of slot writes) plus the node update's, without each fused
 // node's tet offset (4 B), position read (24 B, already read by the tet part) and tet slot
-// (28 B). Flops: both kernels' (the tet force enters the sum with the same 3 adds).
+// (28 B), plus the tet's prefetch list (16 B, NodeKernelView::tet_prefetch, session 6).
+// Flops: both kernels' (the tet force enters the sum with the same 3 adds).
 double tet_node_update_bytes(const Topology& t, int32_t n_fused) {
-  return n_fused * (kTetBytes - 2 * 96.0) + node_update_bytes(t) - 4.0 * n_fused * (4 + 24 + 28);
+  return n_fused * (kTetBytes - 2 * 96.0 + 16.0) + node_update_bytes(t) - 4.0 * n_fused * (4 + 24 + 28);
 }
 
 double tet_node_update_flops(const Topology& t, int32_t n_fused) {

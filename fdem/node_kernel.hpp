@@ -21,9 +21,6 @@ struct NodeKernelView {
   const double* f_tet = nullptr;    // [12T] tet corner forces [N]
   const double* f_joint = nullptr;  // [18J] joint forces [N]; face-B half (JointKernelView)
   bool joint_compact = false;       // f_joint in the compact layout (JointKernelView::compact)
-  // f_joint in the node layout (JointKernelView::node_order): node i's joint forces at
-  // f_joint[3 p], p = joint_inc.offset[i] .. offset[i+1], contiguous. Takes precedence.
-  bool joint_by_node = false;
   // [joint_inc slots] optional, compact layout only: slot p's force offset in f_joint times 2,
   // plus 1 for a face-A slot (make_joint_codes): saves decoding 6 j + c at every gather.
   const int32_t* joint_code = nullptr;
@@ -49,6 +46,15 @@ struct NodeKernelView {
   // out if non-null: the largest |v| after the update over the nodes updated [m/s] (the joint
   // screen's displacement book: each node moves |v| dt in the step)
   double* max_speed = nullptr;
+  // out if non-null: set to 1 (never cleared) if a position or velocity the kernel wrote is
+  // NaN or Inf. The non-finite guard: every node is written every step, so this is the check
+  // of all of x and v without a pass of its own (a - a summed in the update: 0 unless NaN or Inf).
+  uint8_t* nonfinite = nullptr;
+  // [4T] optional, compact layout (fused kernel): per tet, the f_joint offsets (9 j) of the
+  // joints on its faces, -1 = none (make_tet_joint_prefetch). The fused kernel requests their
+  // forces ahead from this list, two lines per joint, instead of one line per joint slot of
+  // each node read through the incidence offsets and gather codes (the loop cost more than it saved).
+  const int32_t* tet_prefetch = nullptr;
 };
 
 // Work uses the mid-step velocity (v_old + v_new) / 2, which makes the kinetic energy
@@ -67,14 +73,20 @@ void node_update(const NodeKernelView& k, double dt);
 void tet_node_update(const TetKernelView& tk, const int32_t* tets, int32_t n_tets,
                      const NodeKernelView& k, double dt);
 
+// What tet_node_update_range found over its chunk (k.max_speed and k.nonfinite are not written).
+struct NodeRangeResult {
+  double max_speed2 = 0.0;  // largest |v_new|^2 of the chunk's nodes if k.max_speed, else 0 [m2/s2]
+  bool nonfinite = false;   // a position or velocity written is NaN or Inf
+};
 // tet_node_update, serially, over tets[t0 .. t1) of tets[0 .. n_tets) (t0 a multiple of
 // kTetLanes): a chunk of the caller's own parallel region, the same result per tet and node.
-// Returns the largest |v_new|^2 of the chunk's nodes if k.max_speed (not written), else 0.
-double tet_node_update_range(const TetKernelView& tk, const int32_t* tets, int32_t n_tets, int32_t t0,
-                             int32_t t1, const NodeKernelView& k, double dt);
+NodeRangeResult tet_node_update_range(const TetKernelView& tk, const int32_t* tets, int32_t n_tets, int32_t t0,
+                                      int32_t t1, const NodeKernelView& k, double dt);
 
 // NodeKernelView::joint_code for the topology's joint incidence.
 std::vector<int32_t> make_joint_codes(const Topology& t);
+// NodeKernelView::tet_prefetch for the topology [4T].
+std::vector<int32_t> make_tet_joint_prefetch(const Topology& t);
 
 // Work of one node_update over the topology's incidence lists without contact, for the
 // bench's roofline (formulas in node_kernel.cpp).

@@ -51,6 +51,7 @@ Simulation::Simulation(Model model, SolverSettings settings)
   e_joint_.assign(nj, 0.0);
   split_fused_tets();
   joint_code_ = make_joint_codes(m_.topo);
+  tet_prefetch_ = make_tet_joint_prefetch(m_.topo);
   prepare_sweep();
   if (s_.joint_screen_interval > 0) {
     screened_.assign(nj, 0);
@@ -270,17 +271,21 @@ void Simulation::sweep_joints_tets_nodes(const NodeKernelView& nk, bool energies
   const int32_t nt = static_cast<int32_t>(fused_tets_.size());
   const int parts = sweep_parts_;
   double vmax2 = 0.0;
-#pragma omp parallel num_threads(parts) reduction(max : vmax2) if (parts > 1)
+  bool bad = false;
+#pragma omp parallel num_threads(parts) reduction(max : vmax2) reduction(|| : bad) if (parts > 1)
   {
     const int nth = omp_get_num_threads();
     for (int p = omp_get_thread_num(); p < parts; p += nth)
       for (int32_t c0 = sweep_bound_[p]; c0 < sweep_bound_[p + 1]; c0 += kChunk) {
         const int32_t c1 = std::min(c0 + kChunk, sweep_bound_[p + 1]);
         joint_forces_range(jk_, joint_start_[c0], joint_start_[c1], cross_flag_.data());
-        vmax2 = std::max(vmax2, tet_node_update_range(tk, fused_tets_.data(), nt, c0, c1, nk, dt_.dt));
+        const NodeRangeResult r = tet_node_update_range(tk, fused_tets_.data(), nt, c0, c1, nk, dt_.dt);
+        vmax2 = std::max(vmax2, r.max_speed2);
+        bad = bad || r.nonfinite;
       }
   }
   if (max_speed) *max_speed = std::sqrt(vmax2);
+  if (bad && nk.nonfinite) *nk.nonfinite = 1;
 }
 
 void Simulation::update_nodes(bool audit_step, bool fused, bool sweep) {
@@ -294,6 +299,7 @@ void Simulation::update_nodes(bool audit_step, bool fused, bool sweep) {
   nk.f_joint = m_.topo.joint_count() > 0 ? f_joint_.data() : nullptr;
   nk.joint_compact = compact_joints_;
   nk.joint_code = joint_code_.data();
+  nk.tet_prefetch = compact_joints_ ? tet_prefetch_.data() : nullptr;
   nk.f_face = f_face_.data();
   if (crater_) {
     nk.wet_inc = &crater_->incidence();
@@ -315,6 +321,8 @@ void Simulation::update_nodes(bool audit_step, bool fused, bool sweep) {
   nk.dw_ext = audit_step ? dw_ext_.data() : nullptr;
   nk.dw_damp = audit_step ? dw_damp_.data() : nullptr;
   nk.parallel_min = 4 * s_.parallel_min;
+  nodes_nonfinite_ = 0;  // every node is written below: the kernels test what they write
+  nk.nonfinite = &nodes_nonfinite_;
   double vmax[2] = {0.0, 0.0};  // largest node speed of each kernel [m/s]
   if (s_.joint_screen_interval > 0) nk.max_speed = &vmax[0];
   if (sweep) {
@@ -359,7 +367,9 @@ void Simulation::step() {
   ++step_;
   if (!frozen_time_) t_ += dt_.dt;
   if (s_.finite_check_interval > 0 && step_ % s_.finite_check_interval == 0) {
-    if (!state_finite()) throw_nonfinite();
+    // The node kernels tested every x and v they wrote, i.e. all of them (update_nodes): the
+    // same answer as state_finite() without its pass over 6N doubles.
+    if (nodes_nonfinite_) throw_nonfinite();
     last_finite_check_ = step_;
   }
   if (audit_step) {

@@ -32,8 +32,8 @@ struct SolverSettings {
   // a loaded machine far more. The result is the same either way (gather assembly). Tets and
   // joints count 1 each; nodes and faces, ~5x cheaper, count 1/4.
   int32_t parallel_min = 4096;
-  // Non-finite guard: x and v are checked every this many steps (0 = off). A check is one
-  // vectorised pass over 6N doubles, ~0.5 % of a step (docs/reliability.md); 1 names the kernel
+  // Non-finite guard: x and v are checked every this many steps (0 = off). The node kernels
+  // test every x and v they write (inside the update, no pass of its own); 1 names the kernel
   // that produced the first non-finite value exactly, a longer interval names the first kernel
   // with a non-finite output at the step of detection (the value may have spread).
   int finite_check_interval = 1;
@@ -199,6 +199,7 @@ private:
   // except on crater refresh steps, whose removals zero slots in the Topology layout.
   bool compact_joints_ = false;
   std::vector<int32_t> joint_code_;  // NodeKernelView::joint_code [joint_inc slots]
+  std::vector<int32_t> tet_prefetch_;  // NodeKernelView::tet_prefetch [4T]
   // Joints in the sweep (SolverSettings::fuse_joints): possible when every tet is fused and
   // the joints are sorted by tet A < tet B (Topology). Tets are split into sweep_parts_
   // contiguous parts (bounds sweep_bound_, multiples of kTetLanes), one per thread; each part
@@ -235,6 +236,8 @@ private:
   std::unique_ptr<Crater> crater_;
   CraterJournal journal_;
   int64_t last_finite_check_ = 0;  // step of the last passing non-finite check
+  // 1 if the node kernels of the last step wrote a non-finite x or v (NodeKernelView::nonfinite).
+  uint8_t nodes_nonfinite_ = 0;
   double wall_start_ = 0.0, last_thermo_ = 0.0;
 };
 

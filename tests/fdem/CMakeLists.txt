@@ -24,5 +24,7 @@ jetgroove_add_test(NAME fdem_joint_sweep_test SOURCES joint_sweep_test.cpp LIBS 
 jetgroove_add_test(NAME fdem_surround_test SOURCES surround_test.cpp LIBS fdem LABELS fdem)
 # The surround's counts against hand counts, and in the fdem stage's manifest.
 jetgroove_add_test(NAME fdem_surround_counts_test SOURCES surround_counts_test.cpp LIBS fdem LABELS fdem)
+# Node kernels: the non-finite flag of the guard, the per-tet joint prefetch list (issue 9 point 1).
+jetgroove_add_test(NAME fdem_node_kernel_test SOURCES node_kernel_test.cpp LIBS fdem LABELS fdem)
 # fdem.contact.candidates is refused with contact off (a key that cannot act).
 jetgroove_add_test(NAME fdem_contact_settings_test SOURCES contact_settings_test.cpp LIBS fdem LABELS fdem)

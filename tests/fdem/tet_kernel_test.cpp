@@ -199,21 +199,19 @@ TEST(JointKernel, IntactPathAndFallbackEqualTheElementFunction) {
   }
 }
 
-// The three force layouts of the joint kernel (Topology, JointKernelView::compact, node_order)
-// hold the same face-B forces bitwise (the node layout also face A, as their negatives), and
-// the damaged flags the kernel maintains agree with the point states (mark_damaged_joints)
-// after the law has raised D on some joints (amplitude as above).
+// The two force layouts of the joint kernel (Topology, JointKernelView::compact) hold the
+// same face-B forces bitwise, and the damaged flags the kernel maintains agree with the point
+// states (mark_damaged_joints) after the law has raised D on some joints (amplitude as above).
 TEST(JointKernel, CompactLayoutAndDamagedFlagsAgreeWithTheStates) {
   Fixture fx(true);
   const double A[9] = {1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0}, b[3] = {0, 0, 0};
   fx.map(A, b);
   for (size_t i = 0; i < fx.x.size(); ++i) fx.x[i] += 3e-6 * std::sin(1.7 * double(i) + 0.3);
   const int32_t nj = fx.m.topo.joint_count();
-  std::vector<double> f[3], diss[3];
-  std::vector<JointPointState> st[3];
-  std::vector<uint8_t> damaged[3];
-  const std::vector<int32_t> order = make_joint_node_order(fx.m.topo);
-  for (int k = 0; k < 3; ++k) {
+  std::vector<double> f[2], diss[2];
+  std::vector<JointPointState> st[2];
+  std::vector<uint8_t> damaged[2];
+  for (int k = 0; k < 2; ++k) {
     f[k].assign(18 * size_t(nj), 0.0);
     diss[k].assign(nj, 0.0);
     st[k].assign(kJointPoints * size_t(nj), kIntactJointPoint);
@@ -223,7 +221,6 @@ TEST(JointKernel, CompactLayoutAndDamagedFlagsAgreeWithTheStates) {
                        f[k].data(), diss[k].data()};
     jk.damaged = damaged[k].data();
     jk.compact = k == 1;
-    jk.node_order = k == 2 ? order.data() : nullptr;
     joint_forces_all(jk);
   }
   std::vector<uint8_t> expected(nj, 0);
@@ -231,13 +228,7 @@ TEST(JointKernel, CompactLayoutAndDamagedFlagsAgreeWithTheStates) {
   int n_damaged = 0;
   for (int32_t j = 0; j < nj; ++j) {
     for (int i = 0; i < 9; ++i) ASSERT_EQ(f[0][18 * j + 9 + i], f[1][9 * j + i]) << "joint " << j;
-    for (int c = 0; c < 3; ++c)
-      for (int d = 0; d < 3; ++d) {
-        const double fb = f[0][18 * j + 9 + 3 * c + d];
-        ASSERT_EQ(f[2][3 * size_t(order[6 * j + 3 + c]) + d], fb) << "joint " << j;
-        ASSERT_EQ(f[2][3 * size_t(order[6 * j + c]) + d], -fb) << "joint " << j;
-      }
-    for (int k = 0; k < 3; ++k) ASSERT_EQ(damaged[k][j], expected[j]) << "joint " << j;
+    for (int k = 0; k < 2; ++k) ASSERT_EQ(damaged[k][j], expected[j]) << "joint " << j;
     n_damaged += expected[j];
   }
   EXPECT_GT(n_damaged, 0) << "the perturbation must raise D on some joints";
