@@ -77,8 +77,8 @@ std::optional<double> parse_quantity(const std::string& text, const std::string&
     const auto ok = accepted_units(si_unit);
     error = it == unit_table().end() ? cat("unknown unit \"", unit, "\"")
                                      : cat("unit \"", unit, "\" is not a unit of [", si_unit, "]");
-    error += ok.empty() ? " (this key is dimensionless: give a bare number)"
-                        : cat(" (expected one of: ", join(ok), ")");
+    // A dimension without named units (e.g. Pa s/m): the number in SI, without a unit.
+    error += ok.empty() ? cat(" (give a bare number in ", si_unit, ")") : cat(" (expected one of: ", join(ok), ")");
     return std::nullopt;
   }
   return v * it->second.factor;

@@ -102,6 +102,9 @@ TEST(Units, ConvertsToSiAndRejectsWrongDimensions) {
   EXPECT_FALSE(parse_quantity("3 mm", "Pa", err));
   EXPECT_NE(err.find("not a unit of [Pa]"), std::string::npos);
   EXPECT_FALSE(parse_quantity("abc", "Pa", err));
+  // A dimension without named units: the bare SI number is asked for (it said "dimensionless").
+  EXPECT_FALSE(parse_quantity("5 MPa", "Pa s/m", err));
+  EXPECT_NE(err.find("give a bare number in Pa s/m"), std::string::npos) << err;
 }
 
 TEST(ClosestMatch, SuggestsOnlyNearWords) {
