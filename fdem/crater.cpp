@@ -78,7 +78,6 @@ Crater::Crater(Model& m, const FractureSettings& fs, const CraterSettings& cs,
   if (fs_.aperture_threshold > 0.0) aperture_.assign(nj, 0.0);
   if (fs_.fill_aperture > 0.0) {
     w_.enable_filling();
-    fill_open_.assign(nj, 0.0);
     fill_x_.reserve(3 * static_cast<size_t>(nj));
     fill_p_.reserve(nj);
     fill_d_.reserve(nj);
@@ -252,7 +251,6 @@ bool Crater::advance_filling(const Model& m, const CraterSolverArrays& a) {
   const size_t n = list.size();
   next_wet_in_ = std::numeric_limits<double>::infinity();
   if (n == 0) return false;
-  joint_apertures(m.topo.joint_nodes, a.x, fill_open_);
   fill_x_.resize(3 * n);
   fill_p_.resize(n);
   fill_d_.resize(n);
@@ -269,7 +267,8 @@ bool Crater::advance_filling(const Model& m, const CraterSolverArrays& a) {
   const double pb = fs_.still_pressure * scale;
   for (size_t k = 0; k < n; ++k) {
     const int32_t j = list[k];
-    const double w = std::max(fs_.fill_aperture, fill_open_[j]), h = m.joint_h[j];
+    const double open = joint_aperture(&m.topo.joint_nodes[6 * static_cast<size_t>(j)], a.x.data());
+    const double w = std::max(fs_.fill_aperture, open), h = m.joint_h[j];
     const double dp = std::max(0.0, fill_p_[k] * scale - pb);
     const double rate = w * w * dp / (12.0 * fs_.fill_viscosity * h * h);  // [1/s]
     fill_d_[k] = dt * rate;

@@ -158,10 +158,10 @@ private:
   RemovedBooks books_;
   double removed_energy_ = 0.0;
   double load_factor_ = 1.0;  // multiplies the water pressure [-]
-  // Crack filling (fs_.fill_aperture > 0): openings [J] [m]; per filling joint a face-A
-  // centroid [3] [m], the water pressure there [Pa] and the fill increment [-] (scratch,
-  // reserved for every joint); the load time of this step and of the last filling advance [s].
-  std::vector<double> fill_open_, fill_x_, fill_p_, fill_d_;
+  // Crack filling (fs_.fill_aperture > 0): per filling joint a face-A centroid [3] [m], the
+  // water pressure there [Pa] and the fill increment [-] (scratch, reserved for every joint);
+  // the load time of this step and of the last filling advance [s].
+  std::vector<double> fill_x_, fill_p_, fill_d_;
   double t_now_ = 0.0, t_fill_ = -1.0;
   double next_wet_in_ = std::numeric_limits<double>::infinity();
   int32_t events_ = 0, n_broken_ = 0;

@@ -304,27 +304,28 @@ void WettedSurface::wetted_tets(std::vector<uint8_t>& out) const {
     if (wet_[f] && active(f)) out[f_.tet[f]] = 1;
 }
 
+double joint_aperture(const int32_t* n, const double* x) {
+  const double* a = &x[3 * n[0]];
+  const double* b = &x[3 * n[1]];
+  const double* c = &x[3 * n[2]];
+  const double e1[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+  const double e2[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  const double nrm[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                         e1[0] * e2[1] - e1[1] * e2[0]};
+  const double len = std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
+  double gap = 0.0;
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k) gap += (x[3 * n[3 + i] + k] - x[3 * n[i] + k]) * nrm[k];
+  return len > 0.0 ? gap / (3.0 * len) : 0.0;
+}
+
 void joint_apertures(std::span<const int32_t> joint_nodes, std::span<const double> x,
                      std::span<double> aperture) {
   const int32_t nj = static_cast<int32_t>(joint_nodes.size() / 6);
   if (aperture.size() != static_cast<size_t>(nj))
     throw common::InternalError("joint_apertures: aperture must hold J values");
 #pragma omp parallel for schedule(static) if(nj >= kParallelMinCheap)
-  for (int32_t j = 0; j < nj; ++j) {
-    const int32_t* n = &joint_nodes[6 * j];
-    const double* a = &x[3 * n[0]];
-    const double* b = &x[3 * n[1]];
-    const double* c = &x[3 * n[2]];
-    const double e1[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-    const double e2[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-    double nrm[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
-                     e1[0] * e2[1] - e1[1] * e2[0]};
-    const double len = std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
-    double gap = 0.0;
-    for (int i = 0; i < 3; ++i)
-      for (int k = 0; k < 3; ++k) gap += (x[3 * n[3 + i] + k] - x[3 * n[i] + k]) * nrm[k];
-    aperture[j] = len > 0.0 ? gap / (3.0 * len) : 0.0;
-  }
+  for (int32_t j = 0; j < nj; ++j) aperture[j] = joint_aperture(&joint_nodes[6 * j], x.data());
 }
 
 namespace {

@@ -98,8 +98,10 @@ private:
   std::vector<double> fill_;           // [J] filled fraction [-]
 };
 
-// Opening of every joint: mean over its node pairs of the gap along face A's normal [m].
-// joint_nodes [6J], x [3N] [m], aperture [J] out.
+// Opening of a joint: mean over its node pairs of the gap along face A's normal [m]; n its 6
+// node ids, x [3N] [m].
+double joint_aperture(const int32_t* n, const double* x);
+// The same for every joint: joint_nodes [6J], x [3N] [m], aperture [J] out.
 void joint_apertures(std::span<const int32_t> joint_nodes, std::span<const double> x,
                      std::span<double> aperture);
 
