@@ -71,6 +71,18 @@ TetKernelView model_tet_view(const Model& m) {
   return k;
 }
 
+NodeKernelView model_node_view(const Model& m) {
+  NodeKernelView k;
+  k.n_nodes = m.topo.n_nodes;
+  k.tet_inc = &m.topo.tet_inc;
+  k.joint_inc = &m.topo.joint_inc;
+  k.face_inc = &m.topo.face_inc;
+  k.mass = m.mass.data();
+  k.fixed = m.fixed.data();
+  for (int d = 0; d < 3; ++d) k.gravity[d] = m.gravity[d];
+  return k;
+}
+
 std::vector<double> viscous_coefficients(const Model& m) {
   bool any = false;
   for (double xi : m.damping_ratio) any = any || xi > 0.0;

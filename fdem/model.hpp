@@ -7,6 +7,7 @@
 
 #include "fdem/joints/joint_element.hpp"
 #include "fdem/loads.hpp"
+#include "fdem/node_kernel.hpp"
 #include "fdem/tet_kernel.hpp"
 #include "fdem/topology.hpp"
 
@@ -42,5 +43,8 @@ std::vector<double> viscous_coefficients(const Model& m);
 // A tet kernel view of the model's own arrays (every tet, connectivity, Dm^-1, volumes,
 // materials, laws); the caller adds the state (x, v, f_slot, ...) and the options.
 TetKernelView model_tet_view(const Model& m);
+// A node kernel view of the model's own arrays (every node, the tet / joint / boundary-face
+// incidence, masses, constraints, gravity); the caller adds the state and the force slots.
+NodeKernelView model_node_view(const Model& m);
 
 }  // namespace jetgroove::fdem

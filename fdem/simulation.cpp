@@ -290,11 +290,7 @@ void Simulation::sweep_joints_tets_nodes(const NodeKernelView& nk, bool energies
 
 void Simulation::update_nodes(bool audit_step, bool fused, bool sweep) {
   const double t0 = omp_get_wtime();
-  NodeKernelView nk;
-  nk.n_nodes = m_.topo.n_nodes;
-  nk.tet_inc = &m_.topo.tet_inc;
-  nk.joint_inc = &m_.topo.joint_inc;
-  nk.face_inc = &m_.topo.face_inc;
+  NodeKernelView nk = model_node_view(m_);
   nk.f_tet = f_tet_.data();
   nk.f_joint = m_.topo.joint_count() > 0 ? f_joint_.data() : nullptr;
   nk.joint_compact = compact_joints_;
@@ -310,9 +306,6 @@ void Simulation::update_nodes(bool audit_step, bool fused, bool sweep) {
       nk.f_contact = cf->slots().data();
     }
   }
-  nk.mass = m_.mass.data();
-  nk.fixed = m_.fixed.data();
-  for (int d = 0; d < 3; ++d) nk.gravity[d] = m_.gravity[d];
   nk.mass_damping = mass_damping_;
   nk.x = x_.data();
   nk.v = v_.data();

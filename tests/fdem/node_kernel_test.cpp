@@ -45,18 +45,12 @@ struct Block {
     return k;
   }
   NodeKernelView nk(uint8_t* flag) {
-    NodeKernelView k;
-    k.n_nodes = m.topo.n_nodes;
-    k.tet_inc = &m.topo.tet_inc;
-    k.joint_inc = &m.topo.joint_inc;
-    k.face_inc = &m.topo.face_inc;
+    NodeKernelView k = model_node_view(m);
     k.f_tet = f_tet.data();
     k.f_joint = f_joint.data();
     k.joint_compact = true;
     k.joint_code = codes.data();
     k.f_face = f_face.data();
-    k.mass = m.mass.data();
-    k.fixed = m.fixed.data();
     k.x = x.data();
     k.v = v.data();
     k.w_ext = w_ext.data();
