@@ -8,6 +8,7 @@
 
 #include "bench/bench.hpp"
 #include "common/error.hpp"
+#include "pipelines/build_info.hpp"
 
 // "1,2" -> {1, 2}; false unless every entry is a positive integer.
 bool parse_threads(const std::string& list, std::vector<int>& out) {
@@ -24,6 +25,7 @@ bool parse_threads(const std::string& list, std::vector<int>& out) {
 }
 
 int main(int argc, char** argv) {
+  jetgroove::pipelines::register_build_info();  // the revision the binary was built from
   jetgroove::bench::BenchOptions o;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];

@@ -21,6 +21,12 @@ target_include_directories(jetgroove PRIVATE ${PROJECT_BINARY_DIR}/generated)
 add_dependencies(jetgroove build_info)
 target_link_libraries(jetgroove PRIVATE pipelines)
 jetgroove_target_defaults(jetgroove)
+# jetgroove-bench (bench/) records the same build-time revision in its results.
+if(TARGET jetgroove-bench)
+  target_sources(jetgroove-bench PRIVATE build_info.cpp ${JETGROOVE_BUILD_INFO})
+  target_include_directories(jetgroove-bench PRIVATE ${PROJECT_BINARY_DIR}/generated)
+  add_dependencies(jetgroove-bench build_info)
+endif()
 
 # `ninja bench_run` runs the benchmarks (never part of ctest).
 add_custom_target(bench_run COMMAND jetgroove bench WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} USES_TERMINAL)
