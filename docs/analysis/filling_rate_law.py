@@ -1,0 +1,156 @@
+#!/usr/bin/python3
+"""Filling-limited drilling law fitted to FDEM runs with finite crack filling (docs/validation.md,
+"Finite crack filling"), and its extrapolation to the experiments' jetting time.
+
+With fdem.fracture.fill_aperture w0 a crack hop of length L fills in 12 mu L^2 / (w0^2 dp), so
+if the filling, not the rock's mechanics, sets the pace, the crater floor advances at
+    dh/dt = K p(h),   K = g w0^2 / (12 mu L)   (g: hops per unit depth, geometry only)
+with p(h) = p_core min(1, (x_c / (S + h))^n) the coupling stage's standoff law. Integrating,
+t = t0 + F(h) / K with F(h) = int_0^h dh' / p(h'): a straight line in F(h) per run. The test of
+the law: K / w0^2 is the same for every w0 (runs otherwise alike), and so is t0 scaled as
+a + b / w0^2 (the onset is filling-limited too). The extrapolation: the w0 for which the law gives
+a depth in [h_lo, h_hi] after t_exp of jetting.
+
+Usage: docs/analysis/filling_rate_law.py RUN_DIR... [--min-depth 1e-3] [--max-depth M]
+       [--t-exp 0.2] [--depth-range 2e-3 6e-3] [--plot PNG]
+Rows are fitted from min-depth (the first removals are single tets) to max-depth (default: the
+fracturable zone's floor less two elements, where the zone, not the rock, sets the depth).
+Each RUN_DIR is a `jetgroove run` directory (fdem/manifest.yaml, fdem/crater.csv and
+coupling/manifest.yaml are read). Reads SI units; prints mm, us, um.
+"""
+import argparse
+import csv
+import math
+import pathlib
+import re
+
+import numpy as np
+import yaml
+
+
+def read_run(run_dir, min_depth, max_depth):
+    run = pathlib.Path(run_dir)
+    manifest = yaml.safe_load((run / "fdem" / "manifest.yaml").read_text())
+    cfg = yaml.safe_load(manifest["config"])  # the resolved case, as a YAML text
+    w0 = float(cfg["fdem"]["fracture"]["fill_aperture"])
+    mu = float(cfg["fdem"]["fracture"]["fill_viscosity"])
+    standoff = float(cfg["coupling"]["standoff"])
+    zone = cfg["fdem"]["mesh"]["fracturable"]  # [xmin, ymin, zmin, xmax, ymax, zmax], surface z = 0
+    if max_depth is None:  # within two elements of the zone floor the depth is the zone's
+        max_depth = -float(zone[2]) - 2.0 * float(cfg["fdem"]["mesh"]["h_fine"])
+    if w0 <= 0:
+        raise SystemExit(f"{run}/fdem/manifest.yaml: fdem.fracture.fill_aperture is 0 (instant wetting): "
+                         "the law needs finite filling")
+    coupling = (run / "coupling" / "manifest.yaml").read_text()
+    m = re.search(r"p_core = ([0-9.eE+-]+) Pa, x_c = ([0-9.eE+-]+) m, n = ([0-9.eE+-]+)", coupling)
+    if not m:
+        raise SystemExit(f"{run}/coupling/manifest.yaml: no decay_law line (expected 'p_core = .. Pa, x_c = .. m, n = ..')")
+    p_core, x_c, n = map(float, m.groups())
+    t, h = [], []
+    with open(run / "fdem" / "crater.csv") as f:
+        for row in csv.DictReader(f):
+            if min_depth <= float(row["max_depth_m"]) <= max_depth:
+                t.append(float(row["time_s"]))
+                h.append(float(row["max_depth_m"]))
+    if len(t) < 3:
+        raise SystemExit(f"{run}/fdem/crater.csv: fewer than 3 rows with depth in [{min_depth}, {max_depth}] m")
+    return dict(name=run.name, w0=w0, mu=mu, S=standoff, p_core=p_core, x_c=x_c, n=n,
+                t=np.array(t), h=np.array(h))
+
+
+def F(h, r):
+    """int_0^h dh' / p(h') [m / Pa], p the standoff law (flat p_core until S + h = x_c)."""
+    S, xc, n, p = r["S"], r["x_c"], r["n"], r["p_core"]
+    h1 = np.clip(xc - S, 0.0, None)  # depth where the decay starts
+    flat = np.minimum(h, h1) / p
+    s = np.maximum(S + h, S + h1)
+    decay = (s ** (n + 1) - (S + h1) ** (n + 1)) / ((n + 1) * p * xc ** n)
+    return flat + decay
+
+
+def depth_at(t, K, t0, r):
+    """Inverse of t = t0 + F(h)/K by bisection [m]."""
+    if t <= t0:
+        return 0.0
+    lo, hi = 0.0, 1.0
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if t0 + F(mid, r) / K < t else (lo, mid)
+    return lo
+
+
+def fit(runs):
+    """Per run: K and t0 of t = t0 + F(h)/K (least squares), and its rms depth misfit."""
+    print("run | w0 [um] | rows | K [m/(Pa s)] | K / w0^2 [1/(Pa s m)] | t0 [us] | rms depth misfit [mm]")
+    for r in runs:
+        x = F(r["h"], r)
+        slope, t0 = np.polyfit(x, r["t"], 1)
+        r["K"], r["t0"] = 1.0 / slope, t0
+        misfit = [depth_at(ti, r["K"], t0, r) - hi for ti, hi in zip(r["t"], r["h"])]
+        print(f"{r['name']} | {r['w0'] * 1e6:.3g} | {len(x)} | {r['K']:.4g} | {r['K'] / r['w0'] ** 2:.4g} | "
+              f"{t0 * 1e6:.1f} | {1e3 * math.sqrt(np.mean(np.square(misfit))):.3f}")
+    g = np.array([r["K"] / r["w0"] ** 2 for r in runs])
+    print(f"K / w0^2: mean {g.mean():.4g}, max/min {g.max() / g.min():.3f}")
+
+
+def onset_law(runs):
+    """t0 = a + b_run / w0^2: a common (least squares over the w0 of the runs; 0 with a single
+    w0), b per run from its own t0, so each run extrapolates with its own onset [s, m^2 s]."""
+    inv = np.array([1.0 / r["w0"] ** 2 for r in runs])
+    t0s = np.array([r["t0"] for r in runs])
+    b, a = np.polyfit(inv, t0s, 1) if np.ptp(inv) > 0 else (float(np.mean(t0s / inv)), 0.0)
+    for r in runs:
+        r["b"] = (r["t0"] - a) * r["w0"] ** 2
+    print(f"onset: t0 = {a * 1e6:.1f} us + {b:.4g} m^2 s / w0^2 (fit over the runs' w0)")
+    return a
+
+
+def extrapolate(runs, a, t_exp, depth_range):
+    """Depth after t_exp per run for a grid of w0: K and the onset scaled with w0^2 [m]."""
+    print(f"extrapolation to {t_exp:g} s, each run with its own K / w0^2 and onset: depth [mm] mean (min-max)")
+    for w0 in np.geomspace(0.01e-6, 0.2e-6, 27):
+        d = np.array([depth_at(t_exp, r["K"] / r["w0"] ** 2 * w0 ** 2, a + r["b"] / w0 ** 2, r) for r in runs])
+        mark = " <- all in range" if d.min() >= depth_range[0] and d.max() <= depth_range[1] else ""
+        print(f"  w0 {w0 * 1e6:.4f} um: {d.mean() * 1e3:.2f} ({d.min() * 1e3:.2f}-{d.max() * 1e3:.2f}){mark}")
+
+
+def plot(runs, a, path):
+    """Depth vs time with the fitted law (left) and vs the filling-scaled time (right)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 4))
+    for r in runs:
+        label = f"{r['name']} (w0 {r['w0'] * 1e6:.3g} um)"
+        line, = ax1.plot(r["t"] * 1e6, r["h"] * 1e3, ".", ms=3, label=label)
+        tt = np.linspace(r["t0"], r["t"].max(), 100)
+        ax1.plot(tt * 1e6, [depth_at(t, r["K"], r["t0"], r) * 1e3 for t in tt], "-", color=line.get_color(), lw=1)
+        ax2.plot((r["t"] - a) * r["w0"] ** 2 * 1e18, r["h"] * 1e3, ".", ms=3, color=line.get_color(), label=label)
+    ax1.set(xlabel="jet time t [us]", ylabel="max crater depth [mm]", title="FDEM (dots) and fitted law (lines)")
+    ax2.set(xlabel="(t - a) w0^2 [um^2 us]", ylabel="max crater depth [mm]", title="filling-scaled time")
+    ax1.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    print(f"plot written to {path}")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("runs", nargs="+")
+    ap.add_argument("--min-depth", type=float, default=1e-3, help="fit rows deeper than this [m]")
+    ap.add_argument("--max-depth", type=float, default=None,
+                    help="fit rows up to this depth [m] (default: the zone floor less 2 h_fine)")
+    ap.add_argument("--t-exp", type=float, default=0.2, help="the experiments' jetting time [s]")
+    ap.add_argument("--depth-range", type=float, nargs=2, default=[2e-3, 6e-3], help="target depths [m]")
+    ap.add_argument("--plot", help="write the depth-time figure to this PNG")
+    args = ap.parse_args()
+    runs = [read_run(d, args.min_depth, args.max_depth) for d in args.runs]
+    fit(runs)
+    a = onset_law(runs)
+    extrapolate(runs, a, args.t_exp, args.depth_range)
+    if args.plot:
+        plot(runs, a, args.plot)
+
+
+if __name__ == "__main__":
+    main()

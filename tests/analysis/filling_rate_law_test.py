@@ -1,0 +1,91 @@
+#!/usr/bin/python3
+"""docs/analysis/filling_rate_law.py on synthetic run directories whose depth histories come
+from the law itself, integrated here by RK4 (independent of the script's closed-form F): the
+fit must give back K / w0^2 and the onset law t0 = a + b / w0^2. Tolerance 1e-6 relative: the
+RK4 error at 4000 steps over the history is ~1e-12 relative, the linear least squares exact on
+exact data, so 1e-6 leaves room only for rounding; a wrong F (checked: the decay exponent off
+by 0.1) moves K by 2 %."""
+import importlib.util
+import pathlib
+import sys
+import tempfile
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+spec = importlib.util.spec_from_file_location("law", ROOT / "docs" / "analysis" / "filling_rate_law.py")
+law = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(law)
+
+P_CORE, X_C, N, S = 218.2e6, 6.88e-3, 2.2, 3e-3
+G, A, B = 5.8e4, 18e-6, 1.5e-16  # K / w0^2 [1/(Pa s m)], onset a [s] and b [m^2 s]
+
+
+def pressure(h):
+    return P_CORE * min(1.0, (X_C / (S + h)) ** N)
+
+
+def history(w0, t_end, samples=200, steps=4000):
+    """(t, h) rows of dh/dt = K p(h) from h = 0 at t0, by RK4."""
+    K, t0 = G * w0 ** 2, A + B / w0 ** 2
+    dt = (t_end - t0) / steps
+    rows, h, every = [], 0.0, steps // samples
+    for i in range(steps + 1):
+        if i % every == 0:
+            rows.append((t0 + i * dt, h))
+        k1 = K * pressure(h)
+        k2 = K * pressure(h + 0.5 * dt * k1)
+        k3 = K * pressure(h + 0.5 * dt * k2)
+        k4 = K * pressure(h + dt * k3)
+        h += dt / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
+    return rows
+
+
+def make_run(root, name, w0, t_end, stated_w0=None):
+    """A run directory (fdem and coupling manifests, crater.csv) of the law at w0; its config
+    states stated_w0 (default w0) as fdem.fracture.fill_aperture."""
+    run = root / name
+    (run / "fdem").mkdir(parents=True)
+    (run / "coupling").mkdir()
+    config = (f"coupling:\n  standoff: {S}\nfdem:\n  fracture:\n    fill_aperture: {w0 if stated_w0 is None else stated_w0}\n"
+              f"    fill_viscosity: 0.001\n  mesh:\n    fracturable: [-0.004, -0.004, -0.009, 0.004, 0.004, 0]\n"
+              f"    h_fine: 6e-04\n")
+    (run / "fdem" / "manifest.yaml").write_text("stage: fdem\nconfig: |\n" + "".join("  " + l + "\n" for l in config.splitlines()))
+    (run / "coupling" / "manifest.yaml").write_text(
+        f"notes:\n  decay_law: p_core = {P_CORE} Pa, x_c = {X_C} m, n = {N}\n")
+    with open(run / "fdem" / "crater.csv", "w") as f:
+        f.write("time_s,max_depth_m,width_m\n")
+        for t, h in history(w0, t_end):
+            f.write(f"{t:.17g},{h:.17g},0\n")
+    return run
+
+
+def main():
+    failures = []
+    with tempfile.TemporaryDirectory() as tmp:
+        root = pathlib.Path(tmp)
+        runs = [law.read_run(make_run(root, n, w0, t), 1e-3, None)
+                for n, w0, t in (("a", 4.24e-6, 80e-6), ("b", 3e-6, 150e-6), ("c", 2.12e-6, 300e-6))]
+        law.fit(runs)
+        a = law.onset_law(runs)
+        for r in runs:
+            g = r["K"] / r["w0"] ** 2
+            if abs(g / G - 1) > 1e-6:
+                failures.append(f"{r['name']}: K / w0^2 {g} against {G}")
+            if abs(r["b"] / B - 1) > 1e-6:
+                failures.append(f"{r['name']}: onset b {r['b']} against {B}")
+        if abs(a / A - 1) > 1e-6:
+            failures.append(f"onset a {a} against {A}")
+        bad = make_run(root, "instant", 3e-6, 100e-6, stated_w0=0.0)
+        try:
+            law.read_run(bad, 1e-3, None)
+            failures.append("fill_aperture 0 was accepted")
+        except SystemExit as e:
+            if "fill_aperture is 0" not in str(e):
+                failures.append(f"fill_aperture 0: unexpected message {e}")
+    for f in failures:
+        print("FAIL:", f)
+    print(f"{len(failures)} failures")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
