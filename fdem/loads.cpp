@@ -3,6 +3,8 @@
 
 #include <algorithm>
 
+#include "fdem/prefetch.hpp"
+
 namespace jetgroove::fdem {
 
 double TimeFunction::operator()(double time) const {
@@ -51,11 +53,18 @@ void field_points(const Topology& topo, const double* x, PressureLoad& l, int64_
 
 }  // namespace
 
+// Faces ahead whose corner positions are requested. A face set's faces follow their tets,
+// so its positions lie in ascending order but one cache line per face apart, a stride the
+// hardware prefetcher does not follow: session 7's profile (1e5 block, 1 thread) had 61 % of
+// this kernel's samples on the first position load.
+constexpr int64_t kFacesAhead = 16;
+
 void pressure_forces(const Topology& topo, const double* x, double t,
                      std::vector<PressureLoad>& loads, double* f_face, int64_t pmin) {
   for (const auto& l : loads)
     for (int32_t f : l.faces)
       for (int i = 0; i < 9; ++i) f_face[9 * f + i] = 0.0;
+  const int32_t* fnodes = topo.face_nodes.data();
   for (auto& l : loads) {
     const double s = l.scale(t);
     const int64_t nf = static_cast<int64_t>(l.faces.size());
@@ -63,15 +72,30 @@ void pressure_forces(const Topology& topo, const double* x, double t,
       field_points(topo, x, l, pmin);
       l.field(l.qp_xyz.data(), 3 * l.faces.size(), t, l.qp_p.data());
     }
+    // Corner weights sum_q p N_a(q) / 3 of a uniform load, the same sum as per face.
+    double wu[3];
+    for (int a = 0; a < 3; ++a) {
+      double w = 0.0;
+      for (int q = 0; q < 3; ++q) w += l.pressure * kFaceQuadBary[q][a] / 3.0;
+      wu[a] = w;
+    }
+    const int32_t* faces = l.faces.data();
+    const double* qp = l.field ? l.qp_p.data() : nullptr;
 #pragma omp parallel for schedule(static) if (nf >= pmin)
     for (int64_t i = 0; i < nf; ++i) {
-      const int32_t f = l.faces[i];
+      if (i + kFacesAhead < nf) {
+        const int32_t* ahead = fnodes + 3 * static_cast<int64_t>(faces[i + kFacesAhead]);
+        for (int c = 0; c < 3; ++c) prefetch_line(x + 3 * static_cast<int64_t>(ahead[c]));
+      }
+      const int32_t f = faces[i];
       double an[3];
-      area_normal(x, &topo.face_nodes[3 * f], an);
+      area_normal(x, fnodes + 3 * static_cast<int64_t>(f), an);
       for (int a = 0; a < 3; ++a) {
-        double w = 0.0;  // sum_q p_q N_a(q) / 3
-        for (int q = 0; q < 3; ++q)
-          w += (l.field ? l.qp_p[3 * i + q] : l.pressure) * kFaceQuadBary[q][a] / 3.0;
+        double w = wu[a];  // sum_q p_q N_a(q) / 3
+        if (qp) {
+          w = 0.0;
+          for (int q = 0; q < 3; ++q) w += qp[3 * i + q] * kFaceQuadBary[q][a] / 3.0;
+        }
         for (int k = 0; k < 3; ++k) f_face[9 * f + 3 * a + k] -= s * w * an[k];
       }
     }

@@ -67,7 +67,9 @@ constexpr int64_t kBlock = 4096;  // reduction block: fixed, so sums do not depe
 // code for every node, so a node's update depends neither on its block nor on the kernel.
 constexpr int NL = 4 * kTetLanes;
 
-struct NodeBlock {
+// Rows on 64-byte boundaries, so each 512-bit load of integrate_block lies in one cache line
+// (as TetBlock, tet_kernel.cpp).
+struct alignas(64) NodeBlock {
   double fi[3][NL], fl[3][NL];  // internal forces; loads and gravity [N]
   double x[3][NL], v[3][NL];    // positions [m], velocities [m/s]
   double m[NL];                 // lumped mass [kg]

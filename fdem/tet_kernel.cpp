@@ -76,7 +76,11 @@ constexpr int L = kTetLanes;
 
 // Inputs of one block of L tets, lane-major (x[3 a + c][l]: component c of corner a of the
 // lane's tet), so every formula below is one SIMD loop over the lanes.
-struct TetBlock {
+// Every row on a 64-byte boundary (each row of L doubles is 64 B, so aligning the block aligns
+// them all): a row is one 512-bit load, and without the alignment GCC kept the block 16-byte
+// aligned on the stack of tet_lane_forces, so each such load could span two cache lines
+// (session 7, docs/fdem.md Performance "Session 7": 3 %).
+struct alignas(64) TetBlock {
   double x[12][L];    // corner positions [m]
   double v[12][L];    // corner velocities [m/s] (filled with damping only)
   double dmi[9][L];   // Dm^-1, row-major [1/m]
@@ -183,7 +187,7 @@ void load_tet_block(const TetKernelView& k, const int32_t* ids, int n, TetBlock&
 // stress J sigma_d F^-T into Pd and the dissipated power J V0 eta D:D [W] into power.
 [[gnu::noinline]] void lane_viscous(const TetBlock& b, const double (&F)[9][L], double (&Pd)[9][L],
                          double (&power)[L]) {
-  double Fdot[9][L];
+  alignas(64) double Fdot[9][L];  // rows on 64-byte boundaries, as TetBlock
   lane_gradient(b.v, b.dmi, Fdot);
 #pragma omp simd
   for (int l = 0; l < L; ++l) {
@@ -247,12 +251,14 @@ void tet_lane_forces(const TetKernelView& k, const int32_t* ids, int n, double d
                      TetLaneForces& out) {
   TetBlock b;
   load_tet_block(k, ids, n, b);
-  double F[9][L], P[9][L], psi[L];
+  alignas(64) double F[9][L];  // rows on 64-byte boundaries, as TetBlock
+  alignas(64) double P[9][L];
+  alignas(64) double psi[L];
   lane_gradient(b.x, b.dmi, F);
   lane_svk(b, F, P, k.energy ? psi : nullptr);
   lane_piola_forces(b, P, false, out.f);
   if (k.eta) {
-    double power[L];
+    alignas(64) double power[L];
     lane_viscous(b, F, P, power);
     lane_piola_forces(b, P, true, out.f);
     for (int l = 0; l < n; ++l)
