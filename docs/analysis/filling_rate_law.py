@@ -106,12 +106,22 @@ def onset_law(runs):
 
 
 def extrapolate(runs, a, t_exp, depth_range):
-    """Depth after t_exp per run for a grid of w0: K and the onset scaled with w0^2 [m]."""
+    """Depth after t_exp per run for a grid of w0 (K and the onset scaled with w0^2) [m];
+    prints every 10th row and the w0 intervals that put the mean, and every run, in range."""
     print(f"extrapolation to {t_exp:g} s, each run with its own K / w0^2 and onset: depth [mm] mean (min-max)")
-    for w0 in np.geomspace(0.01e-6, 0.2e-6, 27):
+    grid = np.geomspace(0.01e-6, 0.2e-6, 261)
+    inside_mean, inside_all = [], []
+    for i, w0 in enumerate(grid):
         d = np.array([depth_at(t_exp, r["K"] / r["w0"] ** 2 * w0 ** 2, a + r["b"] / w0 ** 2, r) for r in runs])
-        mark = " <- all in range" if d.min() >= depth_range[0] and d.max() <= depth_range[1] else ""
-        print(f"  w0 {w0 * 1e6:.4f} um: {d.mean() * 1e3:.2f} ({d.min() * 1e3:.2f}-{d.max() * 1e3:.2f}){mark}")
+        if depth_range[0] <= d.mean() <= depth_range[1]:
+            inside_mean.append(w0)
+        if d.min() >= depth_range[0] and d.max() <= depth_range[1]:
+            inside_all.append(w0)
+        if i % 10 == 0:
+            print(f"  w0 {w0 * 1e6:.4f} um: {d.mean() * 1e3:.2f} ({d.min() * 1e3:.2f}-{d.max() * 1e3:.2f})")
+    for what, w in (("the mean", inside_mean), ("every run", inside_all)):
+        span = f"w0 {w[0] * 1e6:.4f}-{w[-1] * 1e6:.4f} um" if w else "no w0 of the grid"
+        print(f"{what} inside [{depth_range[0] * 1e3:g}, {depth_range[1] * 1e3:g}] mm: {span}")
 
 
 def plot(runs, a, path):
