@@ -44,20 +44,32 @@ fdem::FdemSettings macro_block_settings(double h, const std::string& time_map) {
 
 namespace {
 
+// Seconds one call of f takes.
+double seconds_of(const std::function<void()>& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 // Best wall time of one call of a and of b [s], called alternately (so both see the same
-// machine state) for warmup untimed rounds and then `rounds` timed ones.
+// machine state) for warmup untimed rounds and then `rounds` timed ones. The order flips every
+// round: with identical code the call made second in a round was ~8 % faster (session 7,
+// docs/fdem.md Performance), so a fixed order would bias the ratio.
 std::pair<double, double> best_alternating(int rounds, int warmup, const std::function<void()>& a,
                                            const std::function<void()>& b) {
   double best_a = 1e30, best_b = 1e30;
   for (int i = 0; i < rounds + warmup; ++i) {
-    const auto t0 = std::chrono::steady_clock::now();
-    a();
-    const auto t1 = std::chrono::steady_clock::now();
-    b();
-    const auto t2 = std::chrono::steady_clock::now();
+    double ta = 0.0, tb = 0.0;
+    if (i % 2 == 0) {
+      ta = seconds_of(a);
+      tb = seconds_of(b);
+    } else {
+      tb = seconds_of(b);
+      ta = seconds_of(a);
+    }
     if (i < warmup) continue;
-    best_a = std::min(best_a, std::chrono::duration<double>(t1 - t0).count());
-    best_b = std::min(best_b, std::chrono::duration<double>(t2 - t1).count());
+    best_a = std::min(best_a, ta);
+    best_b = std::min(best_b, tb);
   }
   return {best_a, best_b};
 }
