@@ -205,6 +205,10 @@ int run_case(const CaseFile& c, const RunOptions& o) {
       throw common::ConfigError(cat("case ", c.name, ": stage ", s.name, " has not completed in ",
                                     ctx.stage_dir(s.name).string(), "; run it first (or drop --from/--only)"));
   }
+  const std::string rev = common::base_versions().at("git_revision");
+  if (rev.ends_with("-dirty"))
+    common::log_warn("run") << "this jetgroove was built from a tree with uncommitted changes (" << rev
+                            << "): its results cannot be reproduced from the revision alone";
   for (const Stage* s : chosen) run_one(*s, ctx, fs::path(o.runs_dir) / ".cache", o.force);
   common::log_info("run") << "results in " << ctx.run_dir.string();
   return 0;
