@@ -232,16 +232,8 @@ BenchRow joint_kernel_ab(const fdem::Model& model, const std::vector<double>& x,
   k.dissipated = diss.data();
   k.parallel_min = 1 << 30;  // serial
   k.damaged = damaged.data();
-  double best_new = 1e30, best_ref = 1e30;
-  for (int r = 0; r < reps; ++r) {
-    auto t0 = std::chrono::steady_clock::now();
-    fdem::joint_forces_all(k);
-    auto t1 = std::chrono::steady_clock::now();
-    reference_joint_forces(k);
-    auto t2 = std::chrono::steady_clock::now();
-    best_new = std::min(best_new, std::chrono::duration<double>(t1 - t0).count());
-    best_ref = std::min(best_ref, std::chrono::duration<double>(t2 - t1).count());
-  }
+  const auto [best_new, best_ref] =
+      best_alternating(reps, 0, [&] { fdem::joint_forces_all(k); }, [&] { reference_joint_forces(k); });
   BenchRow r{"fdem_joint_kernel", {{"threads", "1"}, {"joints", cat(nj)}, {"reps", cat(reps)}}, {}};
   r.figures["joint_ns_per_joint"] = 1e9 * best_new / nj;
   r.figures["reference_ns_per_joint"] = 1e9 * best_ref / nj;
