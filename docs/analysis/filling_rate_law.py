@@ -8,7 +8,7 @@ if the filling, not the rock's mechanics, sets the pace, the crater floor advanc
 with p(h) = p_core min(1, (x_c / (S + h))^n) the coupling stage's standoff law. Integrating,
 t = t0 + F(h) / K with F(h) = int_0^h dh' / p(h'): a straight line in F(h) per run. The test of
 the law: K / w0^2 is the same for every w0 (runs otherwise alike), and so is t0 scaled as
-a + b / w0^2 (the onset is filling-limited too). The extrapolation: the w0 for which the law gives
+a + b / w0^2 (the onset is filling-limited too; a from the setting run at several w0). The extrapolation: the w0 for which the law gives
 a depth in [h_lo, h_hi] after t_exp of jetting.
 
 Usage: docs/analysis/filling_rate_law.py RUN_DIR... [--min-depth 1e-3] [--max-depth M]
@@ -54,7 +54,9 @@ def read_run(run_dir, min_depth, max_depth):
                 h.append(float(row["max_depth_m"]))
     if len(t) < 3:
         raise SystemExit(f"{run}/fdem/crater.csv: fewer than 3 rows with depth in [{min_depth}, {max_depth}] m")
-    return dict(name=run.name, w0=w0, mu=mu, S=standoff, p_core=p_core, x_c=x_c, n=n,
+    granite = cfg["fdem"]["granite"]
+    setting = (granite["seed"], granite["defect_intensity"], granite["jet_target"]["location"])
+    return dict(name=run.name, w0=w0, mu=mu, S=standoff, p_core=p_core, x_c=x_c, n=n, setting=setting,
                 t=np.array(t), h=np.array(h))
 
 
@@ -94,14 +96,23 @@ def fit(runs):
 
 
 def onset_law(runs):
-    """t0 = a + b_run / w0^2: a common (least squares over the w0 of the runs; 0 with a single
-    w0), b per run from its own t0, so each run extrapolates with its own onset [s, m^2 s]."""
-    inv = np.array([1.0 / r["w0"] ** 2 for r in runs])
-    t0s = np.array([r["t0"] for r in runs])
-    b, a = np.polyfit(inv, t0s, 1) if np.ptp(inv) > 0 else (float(np.mean(t0s / inv)), 0.0)
+    """t0 = a + b_run / w0^2. a (the delay that does not scale with the filling) is fitted on one
+    setting's w0 series: the runs sharing seed, DI and jet target with the most distinct w0, so
+    the scatter between seeds does not leak into it (0 if no setting has two w0). b per run from
+    its own t0, floored at 0 (a slower filling cannot start a crater earlier) [s, m^2 s]."""
+    groups = {}
     for r in runs:
-        r["b"] = (r["t0"] - a) * r["w0"] ** 2
-    print(f"onset: t0 = {a * 1e6:.1f} us + {b:.4g} m^2 s / w0^2 (fit over the runs' w0)")
+        groups.setdefault(r["setting"], []).append(r)
+    series = max(groups.values(), key=lambda g: len({r["w0"] for r in g}))
+    a, b = 0.0, 0.0
+    if len({r["w0"] for r in series}) > 1:
+        b, a = np.polyfit([1.0 / r["w0"] ** 2 for r in series], [r["t0"] for r in series], 1)
+    for r in runs:
+        r["b"] = max(0.0, (r["t0"] - a) * r["w0"] ** 2)
+    floored = [r["name"] for r in runs if r["t0"] < a]
+    seed, di, target = series[0]["setting"]
+    print(f"onset: t0 = {a * 1e6:.1f} us + {b:.4g} m^2 s / w0^2 (fit over the {len(series)} runs of seed {seed}, "
+          f"DI {di}, {target}); b floored at 0 for: {', '.join(floored) or 'none'}")
     return a
 
 

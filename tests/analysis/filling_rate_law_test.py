@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """docs/analysis/filling_rate_law.py on synthetic run directories whose depth histories come
 from the law itself, integrated here by RK4 (independent of the script's closed-form F): the
-fit must give back K / w0^2 and the onset law t0 = a + b / w0^2. Tolerance 1e-6 relative: the
+fit must give back K / w0^2 and the onset law t0 = a + b / w0^2, with a taken from the one setting
+run at several w0 (a run of another seed with another b must not move it). Tolerance 1e-6 relative: the
 RK4 error at 4000 steps over the history is ~1e-12 relative, the linear least squares exact on
 exact data, so 1e-6 leaves room only for rounding; a wrong F (checked: the decay exponent off
 by 0.1) moves K by 2 %."""
@@ -23,9 +24,9 @@ def pressure(h):
     return P_CORE * min(1.0, (X_C / (S + h)) ** N)
 
 
-def history(w0, t_end, samples=200, steps=4000):
-    """(t, h) rows of dh/dt = K p(h) from h = 0 at t0, by RK4."""
-    K, t0 = G * w0 ** 2, A + B / w0 ** 2
+def history(w0, t_end, b, samples=200, steps=4000):
+    """(t, h) rows of dh/dt = K p(h) from h = 0 at t0 = A + b / w0^2, by RK4."""
+    K, t0 = G * w0 ** 2, A + b / w0 ** 2
     dt = (t_end - t0) / steps
     rows, h, every = [], 0.0, steps // samples
     for i in range(steps + 1):
@@ -39,21 +40,22 @@ def history(w0, t_end, samples=200, steps=4000):
     return rows
 
 
-def make_run(root, name, w0, t_end, stated_w0=None):
-    """A run directory (fdem and coupling manifests, crater.csv) of the law at w0; its config
-    states stated_w0 (default w0) as fdem.fracture.fill_aperture."""
+def make_run(root, name, w0, t_end, stated_w0=None, seed=1, b=B):
+    """A run directory (fdem and coupling manifests, crater.csv) of the law at w0 with onset
+    b; its config states stated_w0 (default w0) as fdem.fracture.fill_aperture, and seed."""
     run = root / name
     (run / "fdem").mkdir(parents=True)
     (run / "coupling").mkdir()
     config = (f"coupling:\n  standoff: {S}\nfdem:\n  fracture:\n    fill_aperture: {w0 if stated_w0 is None else stated_w0}\n"
               f"    fill_viscosity: 0.001\n  mesh:\n    fracturable: [-0.004, -0.004, -0.009, 0.004, 0.004, 0]\n"
-              f"    h_fine: 6e-04\n")
+              f"    h_fine: 6e-04\n  granite:\n    seed: {seed}\n    defect_intensity: 0.3\n"
+              f"    jet_target: {{location: feldspar_center}}\n")
     (run / "fdem" / "manifest.yaml").write_text("stage: fdem\nconfig: |\n" + "".join("  " + l + "\n" for l in config.splitlines()))
     (run / "coupling" / "manifest.yaml").write_text(
         f"notes:\n  decay_law: p_core = {P_CORE} Pa, x_c = {X_C} m, n = {N}\n")
     with open(run / "fdem" / "crater.csv", "w") as f:
         f.write("time_s,max_depth_m,width_m\n")
-        for t, h in history(w0, t_end):
+        for t, h in history(w0, t_end, b):
             f.write(f"{t:.17g},{h:.17g},0\n")
     return run
 
@@ -62,16 +64,18 @@ def main():
     failures = []
     with tempfile.TemporaryDirectory() as tmp:
         root = pathlib.Path(tmp)
-        runs = [law.read_run(make_run(root, n, w0, t), 1e-3, None)
-                for n, w0, t in (("a", 4.24e-6, 80e-6), ("b", 3e-6, 150e-6), ("c", 2.12e-6, 300e-6))]
+        runs = [law.read_run(make_run(root, n, w0, t, seed=seed, b=b), 1e-3, None)
+                for n, w0, t, seed, b in (("a", 4.24e-6, 80e-6, 1, B), ("b", 3e-6, 150e-6, 1, B),
+                                          ("c", 2.12e-6, 300e-6, 1, B), ("d", 3e-6, 150e-6, 2, 2 * B))]
         law.fit(runs)
         a = law.onset_law(runs)
         for r in runs:
             g = r["K"] / r["w0"] ** 2
             if abs(g / G - 1) > 1e-6:
                 failures.append(f"{r['name']}: K / w0^2 {g} against {G}")
-            if abs(r["b"] / B - 1) > 1e-6:
-                failures.append(f"{r['name']}: onset b {r['b']} against {B}")
+            b = 2 * B if r["name"] == "d" else B
+            if abs(r["b"] / b - 1) > 1e-6:
+                failures.append(f"{r['name']}: onset b {r['b']} against {b}")
         if abs(a / A - 1) > 1e-6:
             failures.append(f"onset a {a} against {A}")
         bad = make_run(root, "instant", 3e-6, 100e-6, stated_w0=0.0)
