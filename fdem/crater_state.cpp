@@ -49,13 +49,13 @@ void Crater::save_state(H5::Group& g) const {
   ckpt::write_u8(g, "removed", removed_);
   ckpt::write_f64(g, "f_wet", f_wet_);
   ckpt::write_f64(g, "aperture", aperture_);
-  if (w_.filling_enabled()) {  // not a replay of the breaks: the filled fractions too
+  // With filling the wetted surface is saved, not only replayed: the filled fractions too.
+  // Its broken / removed flags are not: the replay of the breaks and removals rebuilds them.
+  if (w_.filling_enabled()) {
     const WettedSurface::State ws = w_.state();
     H5::Group wg = g.createGroup("wetted");
     common::h5::set_attr(wg, "fill_time", t_fill_);
     ckpt::write_u8(wg, "wet", ws.wet);
-    ckpt::write_u8(wg, "broken", ws.broken);
-    ckpt::write_u8(wg, "removed", ws.removed);
     ckpt::write_u8(wg, "flooded", ws.flooded);
     ckpt::write_u8(wg, "reached", ws.reached);
     ckpt::write_i32(wg, "pending", ws.pending);
@@ -216,8 +216,8 @@ void Crater::load_state(const H5::Group& g, const CraterJournal& j) {
     const H5::Group wg = g.openGroup("wetted");
     const WettedSurface::State now = w_.state();
     t_fill_ = common::h5::attr_double(wg, "fill_time");
-    w_.set_state({ckpt::read_u8(wg, "wet", now.wet.size()), ckpt::read_u8(wg, "broken", now.broken.size()),
-                  ckpt::read_u8(wg, "removed", now.removed.size()), ckpt::read_u8(wg, "flooded", now.flooded.size()),
+    w_.set_state({ckpt::read_u8(wg, "wet", now.wet.size()), now.broken, now.removed,
+                  ckpt::read_u8(wg, "flooded", now.flooded.size()),
                   ckpt::read_u8(wg, "reached", now.reached.size()), ckpt::read_i32(wg, "pending", ckpt::kAnySize),
                   ckpt::read_i32(wg, "filling", ckpt::kAnySize), ckpt::read_f64(wg, "fill", now.fill.size())},
                  common::h5::where(wg));
