@@ -97,11 +97,12 @@ double cpu_seconds() {
 // (112 B) and its entry in the fused or the other tet list (4 B); per joint 18 force slots, 3
 // point states, dissipation, energy (232 B), the damaged flag (1 B) and the 6 gather codes
 // (24 B); per tet 4 joint offsets of the fused kernel's prefetch list (16 B, tet_prefetch_,
-// session 6); per face 9 force slots (72 B); 4 B per node outside the fused tets (other nodes);
+// session 6) and its corners' joint codes (8 B, tet_joint_code_, session 8); per face 9 force
+// slots (72 B); 4 B per node outside the fused tets (other nodes);
 // with the joints in the sweep 4 B per tet (joint_start_) and 1 B per joint (cross_flag_; the
 // cross-part list, a few % of the joints x 4 B, is left out).
 double solver_state_bytes(const fdem::Topology& t, int32_t fused_tets, bool sweep) {
-  return (sweep ? 4.0 * t.tet_count() + 1.0 * t.joint_count() : 0.0) + 80.0 * t.n_nodes + 132.0 * t.tet_count() +
+  return (sweep ? 4.0 * t.tet_count() + 1.0 * t.joint_count() : 0.0) + 80.0 * t.n_nodes + 140.0 * t.tet_count() +
          (18 * 8.0 + fdem::kJointPoints * sizeof(fdem::JointPointState) + 16 + 1 + 24) * t.joint_count() +
          72.0 * t.face_count() + 4.0 * (t.n_nodes - 4.0 * fused_tets);
 }

@@ -1,6 +1,8 @@
 // Pressure loads (see loads.hpp).
 #include "fdem/loads.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 
 #include "fdem/prefetch.hpp"
@@ -38,10 +40,8 @@ inline void area_normal(const double* x, const int32_t* fn, double an[3]) {
   an[2] = 0.5 * (e1[0] * e2[1] - e1[1] * e2[0]);
 }
 
-void field_points(const Topology& topo, const double* x, PressureLoad& l, int64_t pmin) {
-  const int64_t nf = static_cast<int64_t>(l.faces.size());
-#pragma omp parallel for schedule(static) if (nf >= pmin)
-  for (int64_t i = 0; i < nf; ++i) {
+void field_points(const Topology& topo, const double* x, PressureLoad& l, int64_t i0, int64_t i1) {
+  for (int64_t i = i0; i < i1; ++i) {
     const int32_t* fn = &topo.face_nodes[3 * l.faces[i]];
     for (int q = 0; q < 3; ++q)
       for (int k = 0; k < 3; ++k)
@@ -51,53 +51,90 @@ void field_points(const Topology& topo, const double* x, PressureLoad& l, int64_
   }
 }
 
-}  // namespace
-
 // Faces ahead whose corner positions are requested. A face set's faces follow their tets,
 // so its positions lie in ascending order but one cache line per face apart, a stride the
 // hardware prefetcher does not follow: session 7's profile (1e5 block, 1 thread) had 61 % of
 // this kernel's samples on the first position load.
 constexpr int64_t kFacesAhead = 16;
 
+// Corner weights sum_q p N_a(q) / 3 of a uniform load, the same sum as per face.
+inline void uniform_weights(double p, double wu[3]) {
+  for (int a = 0; a < 3; ++a) {
+    double w = 0.0;
+    for (int q = 0; q < 3; ++q) w += p * kFaceQuadBary[q][a] / 3.0;
+    wu[a] = w;
+  }
+}
+
+// Faces faces[i0 .. i1) of a load: f_face -= s w_a (A n) per corner; qp the field's pressures
+// at the quadrature points (null: the uniform weights wu).
+inline void load_faces(const Topology& topo, const double* x, const int32_t* faces, int64_t i0, int64_t i1,
+                       int64_t nf, double s, const double wu[3], const double* qp, double* f_face) {
+  const int32_t* fnodes = topo.face_nodes.data();
+  for (int64_t i = i0; i < i1; ++i) {
+    if (i + kFacesAhead < nf) {
+      const int32_t* ahead = fnodes + 3 * static_cast<int64_t>(faces[i + kFacesAhead]);
+      for (int c = 0; c < 3; ++c) prefetch_line(x + 3 * static_cast<int64_t>(ahead[c]));
+    }
+    const int32_t f = faces[i];
+    double an[3];
+    area_normal(x, fnodes + 3 * static_cast<int64_t>(f), an);
+    for (int a = 0; a < 3; ++a) {
+      double w = wu[a];  // sum_q p_q N_a(q) / 3
+      if (qp) {
+        w = 0.0;
+        for (int q = 0; q < 3; ++q) w += qp[3 * i + q] * kFaceQuadBary[q][a] / 3.0;
+      }
+      for (int k = 0; k < 3; ++k) f_face[9 * f + 3 * a + k] -= s * w * an[k];
+    }
+  }
+}
+
+// This thread's share [i0, i1) of n items (the split of schedule(static)).
+inline void thread_share(int64_t n, int64_t& i0, int64_t& i1) {
+  const int64_t nt = omp_get_num_threads(), id = omp_get_thread_num();
+  i0 = n * id / nt;
+  i1 = n * (id + 1) / nt;
+}
+
+}  // namespace
+
+// The field loads' pressures first, outside the parallel region (the callback may throw), then
+// one parallel region for the zeroing and every load (session 8: it forked once per load after
+// a serial zeroing pass). A face's value is its loads' terms subtracted in load order whatever
+// the thread (a barrier after each load: face sets may overlap), so the result is the same.
 void pressure_forces(const Topology& topo, const double* x, double t,
                      std::vector<PressureLoad>& loads, double* f_face, int64_t pmin) {
-  for (const auto& l : loads)
-    for (int32_t f : l.faces)
-      for (int i = 0; i < 9; ++i) f_face[9 * f + i] = 0.0;
-  const int32_t* fnodes = topo.face_nodes.data();
+  int64_t total = 0;
   for (auto& l : loads) {
-    const double s = l.scale(t);
     const int64_t nf = static_cast<int64_t>(l.faces.size());
-    if (l.field) {
-      field_points(topo, x, l, pmin);
-      l.field(l.qp_xyz.data(), 3 * l.faces.size(), t, l.qp_p.data());
+    total += nf;
+    if (!l.field) continue;
+#pragma omp parallel if (nf >= pmin)
+    {
+      int64_t i0 = 0, i1 = 0;
+      thread_share(nf, i0, i1);
+      field_points(topo, x, l, i0, i1);
     }
-    // Corner weights sum_q p N_a(q) / 3 of a uniform load, the same sum as per face.
-    double wu[3];
-    for (int a = 0; a < 3; ++a) {
-      double w = 0.0;
-      for (int q = 0; q < 3; ++q) w += l.pressure * kFaceQuadBary[q][a] / 3.0;
-      wu[a] = w;
+    l.field(l.qp_xyz.data(), 3 * l.faces.size(), t, l.qp_p.data());
+  }
+#pragma omp parallel if (total >= pmin)
+  {
+    for (const auto& l : loads) {
+      int64_t i0 = 0, i1 = 0;
+      thread_share(static_cast<int64_t>(l.faces.size()), i0, i1);
+      for (int64_t i = i0; i < i1; ++i)
+        for (int c = 0; c < 9; ++c) f_face[9 * static_cast<int64_t>(l.faces[i]) + c] = 0.0;
     }
-    const int32_t* faces = l.faces.data();
-    const double* qp = l.field ? l.qp_p.data() : nullptr;
-#pragma omp parallel for schedule(static) if (nf >= pmin)
-    for (int64_t i = 0; i < nf; ++i) {
-      if (i + kFacesAhead < nf) {
-        const int32_t* ahead = fnodes + 3 * static_cast<int64_t>(faces[i + kFacesAhead]);
-        for (int c = 0; c < 3; ++c) prefetch_line(x + 3 * static_cast<int64_t>(ahead[c]));
-      }
-      const int32_t f = faces[i];
-      double an[3];
-      area_normal(x, fnodes + 3 * static_cast<int64_t>(f), an);
-      for (int a = 0; a < 3; ++a) {
-        double w = wu[a];  // sum_q p_q N_a(q) / 3
-        if (qp) {
-          w = 0.0;
-          for (int q = 0; q < 3; ++q) w += qp[3 * i + q] * kFaceQuadBary[q][a] / 3.0;
-        }
-        for (int k = 0; k < 3; ++k) f_face[9 * f + 3 * a + k] -= s * w * an[k];
-      }
+#pragma omp barrier
+    for (auto& l : loads) {
+      const int64_t nf = static_cast<int64_t>(l.faces.size());
+      int64_t i0 = 0, i1 = 0;
+      thread_share(nf, i0, i1);
+      double wu[3];
+      uniform_weights(l.pressure, wu);
+      load_faces(topo, x, l.faces.data(), i0, i1, nf, l.scale(t), wu, l.field ? l.qp_p.data() : nullptr, f_face);
+#pragma omp barrier
     }
   }
 }

@@ -41,7 +41,7 @@ constexpr double kFaceQuadBary[3][3] = {
 
 // Recomputes the face forces f_face [9F] (forces ON the 3 face nodes [N]) of every loaded
 // face at positions x [3N] [m] and time t [s]. Unloaded faces keep zero.
-// Loads with fewer than parallel_min faces run serially.
+// Serial below parallel_min faces in all (the field loads' quadrature points: per load).
 void pressure_forces(const Topology& topo, const double* x, double t,
                      std::vector<PressureLoad>& loads, double* f_face, int64_t parallel_min = 0);
 

@@ -59,6 +59,25 @@ inline void gather_joint(const NodeKernelView& k, int32_t i, double s[3]) {
   }
 }
 
+// Joint slots of a fused tet's corner from the tet's codes (NodeKernelView::tet_joint_code):
+// cc holds the corner's 3 slots, row the tet's tet_prefetch row. The same addresses and signs
+// as gather_joint, in the same order (the node's incidence order), so the same sum bitwise.
+// A corner with fewer slots (a face on the boundary) adds +0 for the rest: exact, as the sum,
+// started at +0 and never -0 (x - x rounds to +0), does not change.
+alignas(64) constexpr double kZeroForce[3] = {0.0, 0.0, 0.0};
+constexpr uint32_t kCornerOnFace = 1u << 15;  // in a corner's 16 bits: it has boundary-face slots
+
+inline void gather_joint_coded(const double* f, const int32_t* row, uint32_t cc, double s[3]) {
+  for (int k = 0; k < 3; ++k) {
+    const uint32_t q = (cc >> (5 * k)) & 31u, b = (q >> 2) & 3u;
+    const double* fs = b == 3u ? kZeroForce : f + row[q & 3u] + 3 * b;
+    const double sign = kSlotSign[q >> 4];
+    s[0] += sign * fs[0];
+    s[1] += sign * fs[1];
+    s[2] += sign * fs[2];
+  }
+}
+
 constexpr int64_t kBlock = 4096;  // reduction block: fixed, so sums do not depend on threads
 
 // Nodes are integrated NL = 4 kTetLanes at a time in structure-of-arrays form: the 4 corners
@@ -86,8 +105,10 @@ constexpr uint64_t kExponent = 0x7ff0000000000000ull;  // NaN or Inf: every expo
 // Node i into lane p: its forces summed (the given forces ftet[0], ftet[kTetLanes],
 // ftet[2 kTetLanes] of its only tet, lane-major as TetLaneForces, or its tet slots), joints, loads, wetted surface, contact, in this fixed order.
 // Always inlined: a call per node costs as much as the update (the view's fields reloaded).
+// jrow non-null: the joint slots come from the tet's codes jcode (gather_joint_coded).
 [[gnu::always_inline]] inline void gather_node(const NodeKernelView& k, int32_t i,
-                                               const double* ftet, NodeBlock& b, int p) {
+                                               const double* ftet, NodeBlock& b, int p,
+                                               const int32_t* jrow = nullptr, uint32_t jcode = 0) {
   const double m = k.mass[i];
   double fi[3] = {0, 0, 0}, fl[3] = {m * k.gravity[0], m * k.gravity[1], m * k.gravity[2]};
   if (ftet) {
@@ -95,8 +116,15 @@ constexpr uint64_t kExponent = 0x7ff0000000000000ull;  // NaN or Inf: every expo
   } else {
     gather(*k.tet_inc, k.f_tet, i, fi);
   }
-  if (k.f_joint) gather_joint(k, i, fi);
-  gather(*k.face_inc, k.f_face, i, fl);
+  if (k.f_joint) {
+    if (jrow)
+      gather_joint_coded(k.f_joint, jrow, jcode, fi);
+    else
+      gather_joint(k, i, fi);
+  }
+  // A coded corner without boundary-face slots (bit 15 of its code clear) skips the empty loop
+  // and the read of its offsets.
+  if (!jrow || (jcode & kCornerOnFace) != 0) gather(*k.face_inc, k.f_face, i, fl);
   if (k.f_wet) gather(*k.wet_inc, k.f_wet, i, fl);
   if (k.f_contact)
     for (int32_t p2 = k.c_off[i]; p2 < k.c_off[i + 1]; ++p2)
@@ -269,13 +297,17 @@ namespace {
   TetLaneForces tf;  // a removed tet: zero, as its slots
   tet_lane_forces(tk, tets + q0, n, dt, tf);
   NodeBlock b;
+  const bool coded = k.tet_joint_code && k.tet_prefetch && k.joint_compact && k.f_joint;
   for (int l = 0; l < n; ++l) {
     const int32_t t = tets[q0 + l];
     // The non-finite guard searches f_tet first: a bad force goes there to be named.
     if (!finite_lane(tf, l))
       for (int i = 0; i < 12; ++i) tk.f_slot[12 * static_cast<int64_t>(t) + i] = tf.f[i][l];
     const int32_t* nd = tk.tet_nodes + 4 * static_cast<int64_t>(t);
-    for (int a = 0; a < 4; ++a) gather_node(k, nd[a], &tf.f[3 * a][l], b, 4 * l + a);
+    const uint64_t code = coded ? k.tet_joint_code[t] : kNoTetJointCode;
+    const int32_t* row = code != kNoTetJointCode ? k.tet_prefetch + 4 * static_cast<int64_t>(t) : nullptr;
+    for (int a = 0; a < 4; ++a)
+      gather_node(k, nd[a], &tf.f[3 * a][l], b, 4 * l + a, row, static_cast<uint32_t>(code >> (16 * a)) & 0xffffu);
   }
   clear_lanes(b, 4 * n);
   integrate_block(b, dt, c, a1, a2);
@@ -356,13 +388,53 @@ std::vector<int32_t> make_tet_joint_prefetch(const Topology& t) {
   return pf;
 }
 
+// Per corner: its joint slots in incidence order, each as the row entry that holds the joint,
+// the face-B node of its pair and the side (layout in node_kernel.hpp).
+std::vector<uint64_t> make_tet_joint_codes(const Topology& t, const std::vector<int32_t>& pf) {
+  constexpr uint64_t kNoSlot = 3u << 2;  // b = 3: no slot
+  const Incidence& inc = t.joint_inc;
+  std::vector<uint64_t> code(static_cast<size_t>(t.tet_count()), kNoTetJointCode);
+  for (int32_t e = 0; e < t.tet_count(); ++e) {
+    uint64_t c = 0;
+    bool ok = true;
+    for (int a = 0; a < 4 && ok; ++a) {
+      const int32_t i = t.tet_nodes[4 * static_cast<int64_t>(e) + a];
+      const int32_t n = inc.offset[i + 1] - inc.offset[i];
+      ok = n <= 3;
+      if (t.face_inc.offset[i + 1] > t.face_inc.offset[i]) c |= static_cast<uint64_t>(kCornerOnFace) << (16 * a);
+      for (int k = 0; k < 3 && ok; ++k) {
+        uint64_t q = kNoSlot;
+        if (k < n) {
+          const int32_t slot = inc.slot[inc.offset[i] + k], j = slot / 6, s = slot % 6;
+          int r = 0;
+          while (r < 4 && pf[4 * static_cast<int64_t>(e) + r] != 9 * j) ++r;
+          ok = r < 4;
+          q = static_cast<uint64_t>(r) | static_cast<uint64_t>(s < 3 ? s : s - 3) << 2 | (s < 3 ? 16u : 0u);
+        }
+        c |= q << (16 * a + 5 * k);
+      }
+    }
+    if (ok) code[e] = c;
+  }
+  return code;
+}
+
 // Fused kernel over n_fused tets whose 4 nodes are theirs alone: the tet kernel's reads
 // (kTetBytes without its 2 x 96 B of slot writes) plus the node update's, without each fused
 // node's tet offset (4 B), position read (24 B, already read by the tet part) and tet slot
 // (28 B), plus the tet's prefetch list (16 B, NodeKernelView::tet_prefetch, session 6).
 // Flops: both kernels' (the tet force enters the sum with the same 3 adds).
+// Session 8: the fused nodes' joint gathers read the tet's 8 B of codes (tet_joint_code)
+// instead of the joint offsets (4 B per node), the gather codes (4 B per joint slot) and, at
+// nodes without boundary-face slots, the face offsets (4 B): taken off for the fused share of
+// the nodes (exact when every tet or none is fused, as in the bench's blocks).
 double tet_node_update_bytes(const Topology& t, int32_t n_fused) {
-  return n_fused * (kTetBytes - 2 * 96.0 + 16.0) + node_update_bytes(t) - 4.0 * n_fused * (4 + 24 + 28);
+  const double share = t.tet_count() > 0 ? static_cast<double>(n_fused) / t.tet_count() : 0.0;
+  int64_t no_face = 0;
+  for (int32_t i = 0; i < t.n_nodes; ++i) no_face += t.face_inc.offset[i + 1] == t.face_inc.offset[i] ? 1 : 0;
+  const double index = 4.0 * (t.n_nodes + static_cast<double>(t.joint_inc.slot.size()) + static_cast<double>(no_face));
+  return n_fused * (kTetBytes - 2 * 96.0 + 16.0 + 8.0) + node_update_bytes(t) - 4.0 * n_fused * (4 + 24 + 28) -
+         share * index;
 }
 
 double tet_node_update_flops(const Topology& t, int32_t n_fused) {

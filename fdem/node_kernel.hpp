@@ -55,7 +55,16 @@ struct NodeKernelView {
   // forces ahead from this list, two lines per joint, instead of one line per joint slot of
   // each node read through the incidence offsets and gather codes (the loop cost more than it saved).
   const int32_t* tet_prefetch = nullptr;
+  // [T] optional, with tet_prefetch (fused kernel): per tet, where its corners' joint forces lie
+  // in its tet_prefetch row (make_tet_joint_codes), so a fused node's joint gather needs no
+  // incidence offsets and gather codes (~64 B of index data per tet, session 8). A tet coded
+  // kNoTetJointCode gathers through joint_inc as before.
+  const uint64_t* tet_joint_code = nullptr;
 };
+
+// NodeKernelView::tet_joint_code of a tet that cannot be coded (a corner with a joint slot not
+// in the tet's row, or more than 3 joint slots: a node shared with other tets).
+constexpr uint64_t kNoTetJointCode = ~0ull;
 
 // Work uses the mid-step velocity (v_old + v_new) / 2, which makes the kinetic energy
 // telescope exactly in the audit. Nodes go in fixed blocks of 4 kTetLanes list entries
@@ -87,6 +96,13 @@ NodeRangeResult tet_node_update_range(const TetKernelView& tk, const int32_t* te
 std::vector<int32_t> make_joint_codes(const Topology& t);
 // NodeKernelView::tet_prefetch for the topology [4T].
 std::vector<int32_t> make_tet_joint_prefetch(const Topology& t);
+// NodeKernelView::tet_joint_code [T] for the topology and its make_tet_joint_prefetch rows pf:
+// bits 16 a .. 16 a + 15 describe corner a's joint slots k = 0, 1, 2 in its incidence order
+// (the gather's summation order), 5 bits each at 16 a + 5 k: the row entry e (bits 0-1), the
+// face-B node b of the pair (bits 2-3; 3 = no slot), 1 for a face-A slot (bit 4). The force
+// of a slot lies at f_joint[pf[4 t + e] + 3 b .. + 3), negated for face A. Bit 16 a + 15: the
+// corner has boundary-face slots (face_inc; a corner without skips that gather).
+std::vector<uint64_t> make_tet_joint_codes(const Topology& t, const std::vector<int32_t>& pf);
 
 // Work of one node_update over the topology's incidence lists without contact, for the
 // bench's roofline (formulas in node_kernel.cpp).

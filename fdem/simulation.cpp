@@ -52,6 +52,7 @@ Simulation::Simulation(Model model, SolverSettings settings)
   split_fused_tets();
   joint_code_ = make_joint_codes(m_.topo);
   tet_prefetch_ = make_tet_joint_prefetch(m_.topo);
+  tet_joint_code_ = make_tet_joint_codes(m_.topo, tet_prefetch_);
   prepare_sweep();
   if (s_.joint_screen_interval > 0) {
     screened_.assign(nj, 0);
@@ -296,6 +297,7 @@ void Simulation::update_nodes(bool audit_step, bool fused, bool sweep) {
   nk.joint_compact = compact_joints_;
   nk.joint_code = joint_code_.data();
   nk.tet_prefetch = compact_joints_ ? tet_prefetch_.data() : nullptr;
+  nk.tet_joint_code = compact_joints_ ? tet_joint_code_.data() : nullptr;
   nk.f_face = f_face_.data();
   if (crater_) {
     nk.wet_inc = &crater_->incidence();

@@ -200,6 +200,7 @@ private:
   bool compact_joints_ = false;
   std::vector<int32_t> joint_code_;  // NodeKernelView::joint_code [joint_inc slots]
   std::vector<int32_t> tet_prefetch_;  // NodeKernelView::tet_prefetch [4T]
+  std::vector<uint64_t> tet_joint_code_;  // NodeKernelView::tet_joint_code [T]
   // Joints in the sweep (SolverSettings::fuse_joints): possible when every tet is fused and
   // the joints are sorted by tet A < tet B (Topology). Tets are split into sweep_parts_
   // contiguous parts (bounds sweep_bound_, multiples of kTetLanes), one per thread; each part

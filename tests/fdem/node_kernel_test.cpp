@@ -1,11 +1,13 @@
-// Node kernels' non-finite flag (the guard's check of x and v without a pass of its own) and
-// the fused kernel's per-tet joint prefetch list.
+// Node kernels' non-finite flag (the guard's check of x and v without a pass of its own), the
+// fused kernel's per-tet joint prefetch list and its per-tet joint codes.
 #include "fdem/node_kernel.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include "fdem/model.hpp"
 #include "fdem_test_util.hpp"
@@ -124,6 +126,86 @@ TEST(NodeKernel, TetJointPrefetchListsTheJointsOfEachTet) {
     listed += static_cast<int64_t>(got.size());
   }
   EXPECT_EQ(listed, 2 * int64_t(t.joint_count()));
+}
+
+// Decodes corner a of tet e from make_tet_joint_codes into (f_joint offset, face-A flag) per
+// slot, in slot order, against the incidence gather codes of its node (make_joint_codes): the
+// same list, so the coded gather sums the same terms in the same order.
+std::vector<std::pair<int32_t, int>> decode_corner(uint64_t code, const int32_t* row, int a) {
+  std::vector<std::pair<int32_t, int>> out;
+  for (int k = 0; k < 3; ++k) {
+    const uint32_t q = static_cast<uint32_t>(code >> (16 * a + 5 * k)) & 31u, b = (q >> 2) & 3u;
+    if (b != 3u) out.emplace_back(row[q & 3u] + 3 * static_cast<int32_t>(b), static_cast<int>(q >> 4));
+  }
+  return out;
+}
+
+std::vector<std::pair<int32_t, int>> incidence_corner(const Topology& t, const std::vector<int32_t>& codes,
+                                                      int32_t i) {
+  std::vector<std::pair<int32_t, int>> out;
+  for (int32_t p = t.joint_inc.offset[i]; p < t.joint_inc.offset[i + 1]; ++p)
+    out.emplace_back(codes[p] >> 1, codes[p] & 1);
+  return out;
+}
+
+TEST(NodeKernel, TetJointCodesListEachCornersJointSlotsInIncidenceOrder) {
+  const Block b;
+  const Topology& t = b.m.topo;
+  const std::vector<uint64_t> tc = make_tet_joint_codes(t, b.pf);
+  int on_face = 0;
+  for (int32_t e = 0; e < t.tet_count(); ++e) {
+    ASSERT_NE(tc[e], kNoTetJointCode) << "tet " << e << ": every tet of a jointed block owns its nodes";
+    for (int a = 0; a < 4; ++a) {
+      const int32_t i = t.tet_nodes[4 * e + a];
+      EXPECT_EQ(decode_corner(tc[e], &b.pf[4 * e], a), incidence_corner(t, b.codes, i))
+          << "tet " << e << " corner " << a;
+      const bool face = t.face_inc.offset[i + 1] > t.face_inc.offset[i];
+      EXPECT_EQ((tc[e] >> (16 * a + 15)) & 1u, face ? 1u : 0u) << "tet " << e << " corner " << a;
+      on_face += face ? 1 : 0;
+    }
+  }
+  EXPECT_GT(on_face, 0);  // the box's boundary corners exercise the face flag
+}
+
+// A continuum zone (shared nodes with the slots of other tets' joints, or none) next to the
+// jointed one: a tet is either coded with its corners' incidence lists or not coded at all.
+TEST(NodeKernel, TetJointCodesOfSharedNodesAreExactOrAbsent) {
+  TetMesh mesh = testing::structured_box(3, 3, 3, 0.3, 0.3, 0.3);
+  std::vector<uint8_t> zone(mesh.tet_count(), 0);
+  for (int32_t e = 0; e < mesh.tet_count() / 2; ++e) zone[e] = 1;
+  const Topology t = build_topology(mesh, zone);
+  const std::vector<int32_t> codes = make_joint_codes(t), pf = make_tet_joint_prefetch(t);
+  const std::vector<uint64_t> tc = make_tet_joint_codes(t, pf);
+  int coded = 0;
+  for (int32_t e = 0; e < t.tet_count(); ++e) {
+    if (tc[e] == kNoTetJointCode) continue;
+    ++coded;
+    for (int a = 0; a < 4; ++a)
+      EXPECT_EQ(decode_corner(tc[e], &pf[4 * e], a), incidence_corner(t, codes, t.tet_nodes[4 * e + a])) << "tet " << e;
+  }
+  EXPECT_GT(coded, 0);
+}
+
+// The fused kernel with the codes against the incidence gather (tet_joint_code null), from a
+// state with non-zero joint forces, boundary-face loads and velocities: bitwise the same x, v
+// and work books.
+TEST(NodeKernel, FusedKernelWithTetJointCodesEqualsTheIncidenceGatherBitwise) {
+  Block start;
+  for (size_t q = 0; q < start.f_joint.size(); ++q) start.f_joint[q] = 1e3 * std::sin(0.7 * double(q) + 0.3);
+  for (size_t q = 0; q < start.f_face.size(); ++q) start.f_face[q] = 5e2 * std::cos(1.3 * double(q));
+  for (size_t q = 0; q < start.v.size(); ++q) start.v[q] = 1e-2 * std::sin(2.1 * double(q));
+  const std::vector<uint64_t> tc = make_tet_joint_codes(start.m.topo, start.pf);
+  Block a = start, c = start;
+  uint8_t fa = 0, fc = 0;
+  const int32_t nt = static_cast<int32_t>(start.tets.size());
+  tet_node_update(a.tk(), a.tets.data(), nt, a.nk(&fa), kDt);
+  NodeKernelView kc = c.nk(&fc);
+  kc.tet_joint_code = tc.data();
+  tet_node_update(c.tk(), c.tets.data(), nt, kc, kDt);
+  EXPECT_TRUE(a.x == c.x);
+  EXPECT_TRUE(a.v == c.v);
+  EXPECT_TRUE(a.w_ext == c.w_ext);
+  EXPECT_TRUE(a.x != start.x);  // the forces moved the nodes
 }
 
 }  // namespace
