@@ -422,11 +422,11 @@ void Simulation::count_joints(EnergyAudit& a) const {
 }
 
 void Simulation::check_audit(const EnergyAudit& a) const {
-  const double vals[] = {a.external, a.kinetic,  a.elastic, a.joint_elastic,
-                         a.fracture, a.damping, a.residual, a.removed};
+  const double vals[] = {a.external, a.kinetic, a.elastic,  a.joint_elastic, a.fracture,
+                         a.damping,  a.residual, a.removed, a.contact};
   const char* names[] = {"external work", "kinetic energy", "strain energy", "joint elastic energy",
-                         "fracture energy", "damping energy", "residual", "removed energy"};
-  for (int i = 0; i < 8; ++i)
+                         "fracture energy", "damping energy", "residual", "removed energy", "contact work"};
+  for (int i = 0; i < 9; ++i)
     if (!std::isfinite(vals[i]))
       throw common::NumericsError(
           cat("fdem: energy audit at step ", a.step, ", t = ", a.time, " s: ", names[i],
@@ -438,7 +438,8 @@ void Simulation::check_audit(const EnergyAudit& a) const {
             a.residual, " J is ", 100.0 * a.relative, " % of the energy scale ", energy_scale_,
             " J, above the tolerance ", 100.0 * s_.audit_tolerance, " % (external ", a.external,
             ", kinetic ", a.kinetic, ", strain ", a.elastic, ", joint ", a.joint_elastic,
-            ", fracture ", a.fracture, ", damping ", a.damping, ", removed ", a.removed, " J; ",
+            ", fracture ", a.fracture, ", damping ", a.damping, ", removed ", a.removed, ", contact ",
+            a.contact, " J; ",
             dt_.describe(),
             "); the time step is probably too large"));
 }
