@@ -237,11 +237,12 @@ void write_energy_csv(const std::filesystem::path& file, const std::vector<Energ
   std::ostringstream os;
   os.precision(12);
   os << "time_s,step,external_J,kinetic_J,elastic_J,joint_elastic_J,fracture_J,damping_J,"
-        "residual_J,relative_residual,broken_joints,softening_joints\n";
+        "residual_J,relative_residual,broken_joints,softening_joints,removed_J,contact_J\n";
   for (const auto& a : audits)
     os << a.time << ',' << a.step << ',' << a.external << ',' << a.kinetic << ',' << a.elastic
        << ',' << a.joint_elastic << ',' << a.fracture << ',' << a.damping << ',' << a.residual
-       << ',' << a.relative << ',' << a.broken_joints << ',' << a.softening_joints << '\n';
+       << ',' << a.relative << ',' << a.broken_joints << ',' << a.softening_joints << ','
+       << a.removed << ',' << a.contact << '\n';
   common::write_file_atomic(file, os.str());
 }
 

@@ -5,11 +5,14 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
+#include <sstream>
 
 #include "common/error.hpp"
 #include "common/files.hpp"
 #include "common/manifest.hpp"
 #include "coupling/table/boundary_table.hpp"
+#include "fdem/output.hpp"
 #include "fdem/settings.hpp"
 
 namespace jetgroove::fdem {
@@ -156,6 +159,38 @@ TEST(FdemStage, FractureBlockWritesCraterSeriesAndSurface) {
   const std::string csv = common::read_file(out / "crater.csv");
   EXPECT_EQ(csv.rfind("time_s,max_depth_m,width_m,removed_volume_m3,removed_mass_kg", 0), 0u) << csv;
   std::filesystem::remove_all(dir);
+}
+
+// energy.csv carries every term of the audit's balance under its name: external minus the
+// named energies (removed fragments and contact work included) gives the residual column, so a
+// reader can close the balance from the file alone. Distinct values per term catch a swap.
+TEST(EnergyCsv, NamedColumnsCloseTheAuditBalance) {
+  EnergyAudit a;
+  a.time = 8.2e-5;
+  a.step = 40400;
+  a.kinetic = 1.0, a.elastic = 2.0, a.joint_elastic = 4.0, a.fracture = 8.0, a.damping = 16.0;
+  a.removed = 32.0, a.contact = 64.0;
+  a.external = 127.5;  // residual 0.5
+  a.residual = a.external - (a.kinetic + a.elastic + a.joint_elastic + a.fracture + a.damping + a.removed + a.contact);
+  const auto file = std::filesystem::temp_directory_path() / "jetgroove_energy_csv_test.csv";
+  write_energy_csv(file, {a});
+  std::istringstream in(common::read_file(file));
+  std::filesystem::remove(file);
+  std::string header, row, name, value;
+  std::getline(in, header);
+  std::getline(in, row);
+  std::map<std::string, double> col;
+  std::istringstream hs(header), rs(row);
+  while (std::getline(hs, name, ',') && std::getline(rs, value, ',')) col[name] = std::stod(value);
+  double booked = 0.0;
+  for (const char* k : {"kinetic_J", "elastic_J", "joint_elastic_J", "fracture_J", "damping_J", "removed_J", "contact_J"}) {
+    ASSERT_TRUE(col.count(k)) << k << " missing in " << header;
+    booked += col[k];
+  }
+  EXPECT_EQ(col["external_J"] - booked, col["residual_J"]);  // exact: small integers and a half
+  EXPECT_EQ(col["residual_J"], 0.5);
+  EXPECT_EQ(col["contact_J"], 64.0);
+  EXPECT_EQ(col["removed_J"], 32.0);
 }
 
 TEST(FdemSettings, FractureNeedsTheJetAndANamedPolicy) {
