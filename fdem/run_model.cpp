@@ -189,11 +189,26 @@ public:
       if (s_.early_stop.enabled) run_until_converged();
       else sim_.run(s_.end_time, [this](const Simulation&) { after_step(); }, 1);
     } catch (const common::NumericsError& e) {
-      if (cp_.last().empty()) throw;
+      const std::string kept = keep_energy_history();
+      if (cp_.last().empty()) throw common::NumericsError(cat(e.what(), kept));
       throw common::NumericsError(cat(e.what(), "; last good state: ", cp_.last().string(), " (step ",
-                                      cp_.last_step(), ")"));
+                                      cp_.last_step(), ")", kept));
     }
     crater_row();
+  }
+
+  // A failed run's audits up to the failure, for its diagnosis (the stage stays incomplete:
+  // no manifest, no inputs.sha256). Returns the note for the error message; a failed write is
+  // only logged, so the original error is the one reported.
+  std::string keep_energy_history() const {
+    if (out_dir_.empty()) return "";
+    try {
+      write_energy_csv(out_dir_ / "energy.csv", sim_.audits());
+      return cat("; the energy audits so far: ", (out_dir_ / "energy.csv").string());
+    } catch (const std::exception& w) {
+      common::log_warn("fdem") << "could not keep the audits of the failed run: " << w.what();
+      return "";
+    }
   }
 
   void finish(RunResult& r) {

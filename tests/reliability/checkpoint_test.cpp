@@ -316,7 +316,14 @@ TEST(NonFiniteGuard, NamesKernelFaceAndLastGoodCheckpoint) {
     EXPECT_NE(msg.find("non-finite state at step"), std::string::npos) << msg;
     EXPECT_NE(msg.find("kernel loads, boundary face " + std::to_string(face) + " "), std::string::npos) << msg;
     EXPECT_NE(msg.find("last good state: "), std::string::npos) << msg;
+    EXPECT_NE(msg.find("the energy audits so far: " + (out / "energy.csv").string()), std::string::npos) << msg;
   }
+  // The audits up to the failure are kept for its diagnosis: every row before the NaN.
+  const std::string energy = common::read_file(out / "energy.csv");
+  ASSERT_EQ(energy.rfind("time_s,step,", 0), 0u) << energy;
+  const size_t last = energy.rfind('\n', energy.size() - 2);
+  ASSERT_NE(last, std::string::npos) << "no audit row: " << energy;
+  EXPECT_LE(std::stod(energy.substr(last + 1)), 0.1e-6) << energy.substr(last + 1);
   const auto files = list_checkpoints(out / "checkpoints");
   ASSERT_FALSE(files.empty());
   Simulation sim(build_model(s, make_mesh(s.mesh), {}), s.solver);
