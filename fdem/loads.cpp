@@ -1,8 +1,6 @@
 // Pressure loads (see loads.hpp).
 #include "fdem/loads.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 
 #include "fdem/prefetch.hpp"
@@ -40,8 +38,10 @@ inline void area_normal(const double* x, const int32_t* fn, double an[3]) {
   an[2] = 0.5 * (e1[0] * e2[1] - e1[1] * e2[0]);
 }
 
-void field_points(const Topology& topo, const double* x, PressureLoad& l, int64_t i0, int64_t i1) {
-  for (int64_t i = i0; i < i1; ++i) {
+void field_points(const Topology& topo, const double* x, PressureLoad& l, int64_t pmin) {
+  const int64_t nf = static_cast<int64_t>(l.faces.size());
+#pragma omp parallel for schedule(static) if (nf >= pmin)
+  for (int64_t i = 0; i < nf; ++i) {
     const int32_t* fn = &topo.face_nodes[3 * l.faces[i]];
     for (int q = 0; q < 3; ++q)
       for (int k = 0; k < 3; ++k)
@@ -66,75 +66,59 @@ inline void uniform_weights(double p, double wu[3]) {
   }
 }
 
-// Faces faces[i0 .. i1) of a load: f_face -= s w_a (A n) per corner; qp the field's pressures
-// at the quadrature points (null: the uniform weights wu).
-inline void load_faces(const Topology& topo, const double* x, const int32_t* faces, int64_t i0, int64_t i1,
-                       int64_t nf, double s, const double wu[3], const double* qp, double* f_face) {
-  const int32_t* fnodes = topo.face_nodes.data();
-  for (int64_t i = i0; i < i1; ++i) {
-    if (i + kFacesAhead < nf) {
-      const int32_t* ahead = fnodes + 3 * static_cast<int64_t>(faces[i + kFacesAhead]);
-      for (int c = 0; c < 3; ++c) prefetch_line(x + 3 * static_cast<int64_t>(ahead[c]));
-    }
-    const int32_t f = faces[i];
-    double an[3];
-    area_normal(x, fnodes + 3 * static_cast<int64_t>(f), an);
-    for (int a = 0; a < 3; ++a) {
-      double w = wu[a];  // sum_q p_q N_a(q) / 3
-      if (qp) {
-        w = 0.0;
-        for (int q = 0; q < 3; ++q) w += qp[3 * i + q] * kFaceQuadBary[q][a] / 3.0;
-      }
-      for (int k = 0; k < 3; ++k) f_face[9 * f + 3 * a + k] -= s * w * an[k];
-    }
+// Face i of a load's faces: f_face -= s w_a (A n) per corner, prefetching the face kFacesAhead
+// on; qp the field's pressures at the quadrature points (null: the uniform weights wu).
+inline void load_face(const int32_t* fnodes, const double* x, const int32_t* faces, int64_t i, int64_t nf,
+                      double s, const double wu[3], const double* qp, double* f_face) {
+  if (i + kFacesAhead < nf) {
+    const int32_t* ahead = fnodes + 3 * static_cast<int64_t>(faces[i + kFacesAhead]);
+    for (int c = 0; c < 3; ++c) prefetch_line(x + 3 * static_cast<int64_t>(ahead[c]));
   }
-}
-
-// This thread's share [i0, i1) of n items (the split of schedule(static)).
-inline void thread_share(int64_t n, int64_t& i0, int64_t& i1) {
-  const int64_t nt = omp_get_num_threads(), id = omp_get_thread_num();
-  i0 = n * id / nt;
-  i1 = n * (id + 1) / nt;
+  const int32_t f = faces[i];
+  double an[3];
+  area_normal(x, fnodes + 3 * static_cast<int64_t>(f), an);
+  for (int a = 0; a < 3; ++a) {
+    double w = wu[a];  // sum_q p_q N_a(q) / 3
+    if (qp) {
+      w = 0.0;
+      for (int q = 0; q < 3; ++q) w += qp[3 * i + q] * kFaceQuadBary[q][a] / 3.0;
+    }
+    for (int k = 0; k < 3; ++k) f_face[9 * f + 3 * a + k] -= s * w * an[k];
+  }
 }
 
 }  // namespace
 
 // The field loads' pressures first, outside the parallel region (the callback may throw), then
 // one parallel region for the zeroing and every load (session 8: it forked once per load after
-// a serial zeroing pass). A face's value is its loads' terms subtracted in load order whatever
-// the thread (a barrier after each load: face sets may overlap), so the result is the same.
+// a serial zeroing pass). Each load is one worksharing loop whose implicit barrier keeps the
+// loads in order (face sets may overlap), so a face's value does not depend on the threads.
 void pressure_forces(const Topology& topo, const double* x, double t,
                      std::vector<PressureLoad>& loads, double* f_face, int64_t pmin) {
   int64_t total = 0;
   for (auto& l : loads) {
-    const int64_t nf = static_cast<int64_t>(l.faces.size());
-    total += nf;
+    total += static_cast<int64_t>(l.faces.size());
     if (!l.field) continue;
-#pragma omp parallel if (nf >= pmin)
-    {
-      int64_t i0 = 0, i1 = 0;
-      thread_share(nf, i0, i1);
-      field_points(topo, x, l, i0, i1);
-    }
+    field_points(topo, x, l, pmin);
     l.field(l.qp_xyz.data(), 3 * l.faces.size(), t, l.qp_p.data());
   }
+  const int32_t* fnodes = topo.face_nodes.data();
 #pragma omp parallel if (total >= pmin)
   {
     for (const auto& l : loads) {
-      int64_t i0 = 0, i1 = 0;
-      thread_share(static_cast<int64_t>(l.faces.size()), i0, i1);
-      for (int64_t i = i0; i < i1; ++i)
+      const int64_t nf = static_cast<int64_t>(l.faces.size());
+#pragma omp for schedule(static)
+      for (int64_t i = 0; i < nf; ++i)
         for (int c = 0; c < 9; ++c) f_face[9 * static_cast<int64_t>(l.faces[i]) + c] = 0.0;
     }
-#pragma omp barrier
-    for (auto& l : loads) {
+    for (const auto& l : loads) {
       const int64_t nf = static_cast<int64_t>(l.faces.size());
-      int64_t i0 = 0, i1 = 0;
-      thread_share(nf, i0, i1);
+      const double s = l.scale(t);
+      const double* qp = l.field ? l.qp_p.data() : nullptr;
       double wu[3];
       uniform_weights(l.pressure, wu);
-      load_faces(topo, x, l.faces.data(), i0, i1, nf, l.scale(t), wu, l.field ? l.qp_p.data() : nullptr, f_face);
-#pragma omp barrier
+#pragma omp for schedule(static)
+      for (int64_t i = 0; i < nf; ++i) load_face(fnodes, x, l.faces.data(), i, nf, s, wu, qp, f_face);
     }
   }
 }

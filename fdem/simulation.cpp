@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <iterator>
 #include <limits>
 
 #include "common/error.hpp"
@@ -426,7 +427,8 @@ void Simulation::check_audit(const EnergyAudit& a) const {
                          a.damping,  a.residual, a.removed, a.contact};
   const char* names[] = {"external work", "kinetic energy", "strain energy", "joint elastic energy",
                          "fracture energy", "damping energy", "residual", "removed energy", "contact work"};
-  for (int i = 0; i < 9; ++i)
+  static_assert(std::size(vals) == std::size(names));
+  for (size_t i = 0; i < std::size(vals); ++i)
     if (!std::isfinite(vals[i]))
       throw common::NumericsError(
           cat("fdem: energy audit at step ", a.step, ", t = ", a.time, " s: ", names[i],
