@@ -11,6 +11,7 @@
 #include "common/error.hpp"
 #include "common/files.hpp"
 #include "common/log.hpp"
+#include "fdem/fracture/wetted_surface.hpp"
 #include "fdem/granite/granite_model.hpp"
 #include "fdem/node_kernel.hpp"
 
@@ -217,6 +218,31 @@ std::string granite_legends(const FdemSettings& s, const GraniteBuild& b) {
   return os.str();
 }
 
+// The flaws as the water would see them if every flaw broke and nothing else: how many the
+// top surface reaches through flaws alone and how deep, against the microstructure region's
+// depth (docs/fdem.md, "Flaw network"). Logged and returned as a granite.yaml block.
+std::string flaw_network(const Model& m, const GraniteModel& g, const GraniteSettings& gs) {
+  const Topology& t = m.topo;
+  std::vector<int32_t> flaws;
+  for (size_t j = 0; j < g.joints.flaw.size(); ++j)
+    if (g.joints.flaw[j]) flaws.push_back(static_cast<int32_t>(j));
+  const JointReach r =
+      reachable_joints(build_surface_faces(t.face_nodes, t.face_tet, t.joint_nodes, t.joint_tets, t.node_origin),
+                       t.tet_count(), named_face_set(t, "zmax"), flaws, t.x0);
+  const double fraction = flaws.empty() ? 0.0 : static_cast<double>(r.joints) / static_cast<double>(flaws.size());
+  const double region = gs.microstructure.region.hi[2] - gs.microstructure.region.lo[2];
+  common::log_info("granite") << "flaw network: " << r.joints << " of " << flaws.size() << " flaws ("
+                              << std::round(1e3 * fraction) / 10.0 << " %) reachable from the top surface through "
+                              << "flaws alone, down to " << std::round(1e5 * r.depth) / 100.0
+                              << " mm (microstructure region " << std::round(1e5 * region) / 100.0 << " mm deep)";
+  std::ostringstream os;
+  os.precision(9);
+  os << "flaw_network:  # the water's reach if every flaw broke and nothing else\n  flaws: " << flaws.size()
+     << "\n  reachable: " << r.joints << "\n  reachable_fraction: " << fraction << "\n  depth_m: " << r.depth
+     << "\n  region_depth_m: " << region << "\n";
+  return os.str();
+}
+
 // Per-tet mineral properties, per-joint role/flaw rows and the jet placement from fdem.granite.
 void apply_granite(const FdemSettings& s, Model& m, GraniteBuild& b) {
   std::vector<double> centroids, volumes;
@@ -245,7 +271,7 @@ void apply_granite(const FdemSettings& s, Model& m, GraniteBuild& b) {
     b.jet_offset[0] = g.jet.x - s.crater.path_origin[0];
     b.jet_offset[1] = g.jet.y - s.crater.path_origin[1];
   }
-  b.summary = granite_summary(g, s.granite) + granite_legends(s, b);
+  b.summary = granite_summary(g, s.granite) + flaw_network(m, g, s.granite) + granite_legends(s, b);
   common::log_info("granite") << "microstructure of fdem.granite:\n" << b.summary;
 }
 

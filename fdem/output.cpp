@@ -141,8 +141,9 @@ void write_tets(const Simulation& sim, const OutputSelection& sel, const std::fi
   write_grid(g, file);
 }
 
-// Joints as triangles on their current mid-surface; state (status 0 intact, 1 softening,
-// 2 broken), damage, opening, material row, role and flaw flag per joint.
+// Joints as triangles on their current mid-surface; per joint its state (status: the most
+// advanced of its points, 0 intact, 1 softening, 2 broken; broken_points: how many of its 3
+// points are broken), damage, opening, material row, role and flaw flag.
 void write_joints(const Simulation& sim, const std::filesystem::path& file) {
   const Topology& t = sim.model().topo;
   const int32_t nj = t.joint_count();
@@ -153,7 +154,7 @@ void write_joints(const Simulation& sim, const std::filesystem::path& file) {
   g->Allocate(nj);
   const std::vector<double> jd = sim.joint_damage();
   auto dam = array("damage", 1, nj), open = array("opening", 1, nj);
-  auto status = iarray("status", nj), mode = iarray("failure_mode", nj);
+  auto status = iarray("status", nj), mode = iarray("failure_mode", nj), nbroken = iarray("broken_points", nj);
   auto prop = iarray("joint_material", nj), role = iarray("role", nj), flaw = iarray("flaw", nj);
   const std::vector<uint8_t> roles = joint_role_labels(sim.model());
   const std::vector<uint8_t> flaws = joint_flaw_labels(sim.model(), roles);
@@ -169,14 +170,16 @@ void write_joints(const Simulation& sim, const std::filesystem::path& file) {
     }
     const vtkIdType ids[3] = {3 * j, 3 * j + 1, 3 * j + 2};
     g->InsertNextCell(VTK_TRIANGLE, 3, ids);
-    int s = 0, md = 0;
+    int s = 0, md = 0, nb = 0;
     for (int p = 0; p < kJointPoints; ++p) {
       s = std::max(s, static_cast<int>(st[kJointPoints * j + p].status));
       md |= static_cast<int>(st[kJointPoints * j + p].mode);
+      nb += st[kJointPoints * j + p].status == JointStatus::Broken;
     }
     dam->SetValue(j, jd[j]);
     open->SetValue(j, gap);
     status->SetValue(j, s);
+    nbroken->SetValue(j, nb);
     mode->SetValue(j, md);
     prop->SetValue(j, sim.model().joint_prop[j]);
     role->SetValue(j, roles[j]);
@@ -187,6 +190,7 @@ void write_joints(const Simulation& sim, const std::filesystem::path& file) {
   g->GetCellData()->AddArray(open);
   g->GetCellData()->AddArray(status);
   g->GetCellData()->AddArray(mode);
+  g->GetCellData()->AddArray(nbroken);
   g->GetCellData()->AddArray(prop);
   g->GetCellData()->AddArray(role);
   g->GetCellData()->AddArray(flaw);

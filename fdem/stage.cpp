@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <memory>
+#include <sstream>
 #include <string>
 
 #include "common/error.hpp"
@@ -106,6 +107,19 @@ void run_stage(const common::StageContext& ctx) {
   man.write(out);
   // The run is complete: its checkpoints are no longer needed (and are large).
   std::filesystem::remove_all(ck.dir);
+}
+
+std::string describe_model(const common::ConfigView& fdem) {
+  FdemSettings s = parse_fdem_settings(fdem);
+  s.loads.jet = false;
+  GraniteBuild granite;
+  const Model model = build_model(s, make_mesh(s.mesh), {}, &granite);
+  const SurroundCounts c = count_surround(s, model);
+  std::ostringstream os;
+  os << "model:  # fdem block as built (no jet, nothing run)\n  tets: " << c.model_tets << "\n  nodes: " << c.model_nodes
+     << "\n  joints: " << c.model_joints << "\n  surround: " << c.kind << "\n";
+  if (granite.enabled) os << granite.summary;
+  return os.str();
 }
 
 }  // namespace jetgroove::fdem

@@ -12,6 +12,7 @@
 #include "common/nozzle.hpp"
 #include "coupling/regression.hpp"
 #include "fdem/brazilian.hpp"
+#include "fdem/stage.hpp"
 #include "common/log.hpp"
 #include "common/manifest.hpp"
 #include "pipelines/calibrate.hpp"
@@ -40,6 +41,7 @@ int cmd_check(const Args& a) {
   std::printf("%s: OK (case \"%s\", %zu defaults used)\n", c.path.c_str(), c.name.c_str(),
               c.config.defaults_used().size());
   if (a.flag("resolved")) std::printf("%s", c.config.resolved_yaml().c_str());
+  if (a.flag("model")) std::printf("%s", fdem::describe_model(c.config.root().map("fdem")).c_str());
   return 0;
 }
 
@@ -78,7 +80,14 @@ int cmd_sweep(const Args& a) {
     emit_snakemake(s, a.get("emit-snakemake"), self);
     return 0;
   }
-  if (!a.flag("compare")) run_sweep_local(s, a.get_int("jobs", 1), self);
+  if (!a.flag("compare")) {
+    try {
+      run_sweep_local(s, a.get_int("jobs", 1), self);
+    } catch (const common::NumericsError&) {
+      write_comparison(s);  // the runs that finished still get their table (failed rows empty)
+      throw;
+    }
+  }
   write_comparison(s);
   return 0;
 }
@@ -170,9 +179,12 @@ const std::vector<Command>& commands() {
        "Runs cfd -> coupling -> fdem -> report, each stage in runs/<case>/<stage>/ with its manifest.yaml.\n"
        "A stage whose inputs are unchanged is skipped.",
        kRunOptions, cmd_run},
-      {"check", "validate a case file without running it", "jetgroove check CASE [--resolved]",
+      {"check", "validate a case file without running it", "jetgroove check CASE [--resolved] [--model]",
        "Reports every problem in the case file as file:line:col: key.path: message; exit status 1 if any.",
-       {{"resolved", "", "also print the resolved configuration with every default filled in"}}, cmd_check},
+       {{"resolved", "", "also print the resolved configuration with every default filled in"},
+        {"model", "", "also build the FDEM model (mesh, microstructure, flaws; no jet, nothing run) and print its "
+                      "counts and granite summary, with the flaw network"}},
+       cmd_check},
       {"schema", "print the case-file key reference (Markdown)", "jetgroove schema",
        "Generated from the same declarations the parser uses.", {}, cmd_schema},
       {"cfd", "run the CFD stage, or import profiles made elsewhere",

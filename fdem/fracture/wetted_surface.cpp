@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <utility>
 
@@ -302,6 +303,27 @@ void WettedSurface::wetted_tets(std::vector<uint8_t>& out) const {
   out.assign(removed_.size(), 0);
   for (int32_t f = 0; f < f_.count(); ++f)
     if (wet_[f] && active(f)) out[f_.tet[f]] = 1;
+}
+
+JointReach reachable_joints(SurfaceFaces faces, int32_t n_tets, std::span<const int32_t> seeds,
+                            std::span<const int32_t> joints, std::span<const double> x0) {
+  WettedSurface w(std::move(faces), n_tets, 0.0);
+  w.seed(seeds);
+  w.update(joints, {}, {});
+  const SurfaceFaces& f = w.faces();
+  const auto z = [&](int32_t face, int c) { return x0[3 * static_cast<size_t>(f.nodes[3 * face + c]) + 2]; };
+  double top = -std::numeric_limits<double>::infinity(), low = std::numeric_limits<double>::infinity();
+  for (int32_t face : seeds)
+    for (int c = 0; c < 3; ++c) top = std::max(top, z(face, c));
+  JointReach r;
+  for (int32_t j = 0; j < (f.count() - f.n_boundary) / 2; ++j) {
+    const int32_t face = f.joint_face(j, 0);
+    if (!w.wetted()[face]) continue;
+    ++r.joints;
+    for (int c = 0; c < 3; ++c) low = std::min(low, z(face, c));
+  }
+  if (r.joints > 0) r.depth = top - low;
+  return r;
 }
 
 double joint_aperture(const int32_t* n, const double* x) {

@@ -98,6 +98,16 @@ private:
   std::vector<double> fill_;           // [J] filled fraction [-]
 };
 
+// The network the water could reach through the listed joints alone, as if they were all broken
+// and nothing else (a diagnostic of the granite's flaw network: granite.yaml `flaw_network`):
+// the surface grown from `seeds` as WettedSurface grows it. x0: [3N] node coordinates [m].
+struct JointReach {
+  int32_t joints = 0;   // listed joints whose faces the water reaches [-]
+  double depth = 0.0;   // deepest vertex of those faces below the highest seed vertex [m]
+};
+JointReach reachable_joints(SurfaceFaces faces, int32_t n_tets, std::span<const int32_t> seeds,
+                            std::span<const int32_t> joints, std::span<const double> x0);
+
 // Opening of a joint: mean over its node pairs of the gap along face A's normal [m]; n its 6
 // node ids, x [3N] [m].
 double joint_aperture(const int32_t* n, const double* x);

@@ -14,6 +14,7 @@ target_compile_definitions(fdem_crater_block_test PRIVATE JETGROOVE_SOURCE_DIR="
 # Acceptance 7 (jet block symmetry) reads the same golden table.
 target_compile_definitions(fdem_jet_block_test PRIVATE JETGROOVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 jetgroove_add_test(NAME fdem_contact_test SOURCES contact_test.cpp LIBS fdem LABELS fdem fracture)
+jetgroove_add_test(NAME fdem_joint_output_test SOURCES joint_output_test.cpp LIBS fdem VTK::IOXML VTK::CommonDataModel VTK::CommonCore LABELS fdem)
 # Joint-to-contact hand-over and the block on an incline (issue 6, acceptance 1).
 jetgroove_add_test(NAME fdem_contact_handover_test SOURCES contact_handover_test.cpp LIBS fdem LABELS fdem fracture)
 # Bound-based joint screen (issue 9 point 5): the bound, bitwise equality with the screen off.

@@ -1,7 +1,8 @@
 // Wetted surface: on a hand-built face graph (a crack not connected stays dry, a crack opening
 // into the surface is wetted within one update, closing faces stay wetted, removals flood
 // their voids) and on a block mesh (incremental updates equal a full rebuild; a closed wetted
-// cavity under uniform pressure carries no net force).
+// cavity under uniform pressure carries no net force; the flaw-network reach follows only the
+// listed joints).
 #include "fdem/fracture/wetted_surface.hpp"
 
 #include <gtest/gtest.h>
@@ -193,6 +194,40 @@ TEST(WettedSurface, IncrementalEqualsFullRebuild) {
     if (added > 2 * static_cast<int32_t>(now.size())) grew_from_old_cracks = true;
   }
   EXPECT_TRUE(grew_from_old_cracks) << "the sequence should connect earlier, dry cracks";
+}
+
+// The flaw-network diagnostic: the listed joints of the top layer of a 3-layer block are all
+// reached, down to the layer's floor (exactly h: its vertical joints end there); the bottom
+// layer's joints are not, alone or beside the top layer's (the unlisted middle layer cuts
+// them off); listing every joint reaches all of them, to the block's floor.
+TEST(WettedSurface, ReachableJointsFollowOnlyTheListedJoints) {
+  const double h = 0.01;
+  const testing::BlockMesh m = testing::make_block_mesh(3, 3, 3, h);
+  const SurfaceFaces s =
+      build_surface_faces(m.face_nodes, m.face_tet, m.joint_nodes, m.joint_tets, m.node_origin);
+  const std::vector<int32_t> top = testing::faces_at_z(m, 0.0, 1e-12);
+  std::vector<int32_t> layer0, layer2, all;
+  for (int32_t j = 0; j < m.n_joints(); ++j) {
+    const int la = m.cell_of(m.joint_tets[2 * j])[2], lb = m.cell_of(m.joint_tets[2 * j + 1])[2];
+    if (la == 0 && lb == 0) layer0.push_back(j);
+    if (la == 2 && lb == 2) layer2.push_back(j);
+    all.push_back(j);
+  }
+  ASSERT_FALSE(layer0.empty());
+  ASSERT_EQ(layer0.size(), layer2.size());
+  const JointReach r0 = reachable_joints(s, m.n_tets(), top, layer0, m.x0);
+  EXPECT_EQ(r0.joints, static_cast<int32_t>(layer0.size()));
+  EXPECT_NEAR(r0.depth, h, 1e-15);
+  const JointReach r2 = reachable_joints(s, m.n_tets(), top, layer2, m.x0);
+  EXPECT_EQ(r2.joints, 0);
+  EXPECT_EQ(r2.depth, 0.0);
+  std::vector<int32_t> both = layer0;
+  both.insert(both.end(), layer2.begin(), layer2.end());
+  const JointReach r02 = reachable_joints(s, m.n_tets(), top, both, m.x0);
+  EXPECT_EQ(r02.joints, static_cast<int32_t>(layer0.size()));
+  const JointReach ra = reachable_joints(s, m.n_tets(), top, all, m.x0);
+  EXPECT_EQ(ra.joints, m.n_joints());
+  EXPECT_NEAR(ra.depth, 3 * h, 1e-15);
 }
 
 TEST(WettedSurface, ClosedWettedCavityHasNoNetForce) {

@@ -66,6 +66,31 @@ TEST(CheckCommand, DemoCaseIsValid) {
   EXPECT_NE(o.output.find("OK"), std::string::npos);
 }
 
+// `check --model` builds the benchmark's model without running it and prints its counts and
+// granite summary; the flaw network is consistent with the defects block, and at DI 0.3 it
+// spans the 3.5 mm microstructure region (docs/validation.md, "Flaw network").
+TEST(CheckCommand, ModelOptionPrintsTheFlawNetwork) {
+  const Outcome o = run_binary("--quiet check cases/sidobre-benchmark --model");
+  ASSERT_EQ(o.status, 0) << o.output;
+  std::string yaml;  // stdout's YAML, without the log lines on stderr
+  for (size_t pos = o.output.find("model:"); pos != std::string::npos && pos < o.output.size();) {
+    const size_t end = o.output.find('\n', pos);
+    const std::string line = o.output.substr(pos, end - pos);
+    if (line.rfind("[", 0) != 0) yaml += line + "\n";
+    pos = end == std::string::npos ? end : end + 1;
+  }
+  const YAML::Node y = YAML::Load(yaml);
+  EXPECT_GT(y["model"]["tets"].as<int>(), 1000) << yaml;
+  const YAML::Node f = y["flaw_network"];
+  ASSERT_TRUE(f.IsMap()) << yaml;
+  EXPECT_EQ(f["flaws"].as<int>(), y["defects"]["flaws"].as<int>());
+  EXPECT_GT(f["reachable"].as<int>(), 0.9 * f["flaws"].as<int>());
+  EXPECT_LE(f["reachable"].as<int>(), f["flaws"].as<int>());
+  EXPECT_NEAR(f["reachable_fraction"].as<double>(), f["reachable"].as<double>() / f["flaws"].as<double>(), 1e-8);
+  EXPECT_DOUBLE_EQ(f["region_depth_m"].as<double>(), 3.5e-3);
+  EXPECT_GE(f["depth_m"].as<double>(), f["region_depth_m"].as<double>());
+}
+
 TEST(CheckCommand, MissingCaseIsAUserError) {
   const Outcome o = run_binary("check cases/no-such-case");
   EXPECT_EQ(o.status, 1);

@@ -1,5 +1,6 @@
-// Sweeps through the emitted Snakemake workflow against the local worker pool, report.html in
-// headless Chromium, and the runner's resume / cache-key rules, on the tiny case.
+// Sweeps through the emitted Snakemake workflow against the local worker pool, a sweep with a
+// failed run, report.html in headless Chromium, and the runner's resume / cache-key rules, on
+// the tiny case.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <yaml-cpp/yaml.h>
@@ -97,6 +98,27 @@ TEST(Snakemake, EmittedWorkflowMatchesTheLocalPoolBitwise) {
             common::read_file(dir / "local/snk/standoff-4_mm/fdem/energy.csv"));
   EXPECT_NE(coupling::read_boundary_table(dir / "local/snk/standoff-3_mm/coupling/boundary_table.h5").nozzle_height,
             coupling::read_boundary_table(dir / "local/snk/standoff-4_mm/coupling/boundary_table.h5").nozzle_height);
+  fs::remove_all(dir);
+}
+
+// A sweep with a run that fails (here the energy audit at a tolerance no run can meet) exits
+// with the numerical-error status, and still writes the comparison of the runs that finished,
+// the failed one without metrics (empty in the .csv, "-" in the .md).
+TEST(Sweep, FailedRunStillGetsTheComparisonOfTheOthers) {
+  const fs::path dir = fresh_dir("failed_run");
+  const fs::path file = dir / "sweep.yaml";
+  common::write_file_atomic(file, "sweep:\n  name: part\n  base: " + fs::absolute("tests/pipelines/tiny").string() +
+                                      "\n  parameters:\n    - key: fdem.time.audit_tolerance\n      values: [0.02, 1e-300]\n"
+                                      "  metrics: [max_depth_m]\n");
+  const Outcome o = run_binary("sweep " + file.string() + " --jobs 1 --runs-dir " + (dir / "runs").string());
+  EXPECT_EQ(o.status, 2) << o.output;
+  EXPECT_NE(o.output.find("1 of 2 runs failed"), std::string::npos) << o.output;
+  const fs::path table = dir / "runs" / "part" / "comparison.csv";
+  ASSERT_TRUE(fs::exists(table)) << o.output;
+  const std::string csv = common::read_file(table);
+  EXPECT_NE(csv.find("audit_tolerance-0.02"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("audit_tolerance-1e-300,1e-300,\n"), std::string::npos) << csv;  // no metrics
+  EXPECT_NE(common::read_file(dir / "runs" / "part" / "comparison.md").find("| 1e-300 | - |"), std::string::npos);
   fs::remove_all(dir);
 }
 
