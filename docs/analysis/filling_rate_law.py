@@ -12,9 +12,12 @@ a + b / w0^2 (the onset is filling-limited too; a from the setting run at severa
 a depth in [h_lo, h_hi] after t_exp of jetting.
 
 Usage: docs/analysis/filling_rate_law.py RUN_DIR... [--min-depth 1e-3] [--max-depth M]
-       [--t-exp 0.2] [--depth-range 2e-3 6e-3] [--plot PNG]
+       [--t-exp 0.2] [--depth-range 2e-3 6e-3] [--onset-offset A] [--w0 W] [--plot PNG]
 Rows are fitted from min-depth (the first removals are single tets) to max-depth (default: the
-fracturable zone's floor less two elements, where the zone, not the rock, sets the depth).
+fracturable zone's floor less two elements, where the zone, not the rock, sets the depth). A run
+whose crater never gets deeper than min-depth is not fitted: it does not drill, and counts as
+depth 0 in the extrapolation. --onset-offset gives a instead of fitting it (for runs without a
+w0 series); --w0 prints every run's extrapolated depth at that aperture.
 Each RUN_DIR is a `jetgroove run` directory (fdem/manifest.yaml, fdem/crater.csv and
 coupling/manifest.yaml are read). Reads SI units; prints mm, us, um.
 """
@@ -46,18 +49,20 @@ def read_run(run_dir, min_depth, max_depth):
     if not m:
         raise SystemExit(f"{run}/coupling/manifest.yaml: no decay_law line (expected 'p_core = .. Pa, x_c = .. m, n = ..')")
     p_core, x_c, n = map(float, m.groups())
-    t, h = [], []
+    t, h, deepest, end = [], [], 0.0, 0.0
     with open(run / "fdem" / "crater.csv") as f:
         for row in csv.DictReader(f):
+            deepest, end = max(deepest, float(row["max_depth_m"])), float(row["time_s"])
             if min_depth <= float(row["max_depth_m"]) <= max_depth:
                 t.append(float(row["time_s"]))
                 h.append(float(row["max_depth_m"]))
-    if len(t) < 3:
+    drills = deepest >= min_depth
+    if drills and len(t) < 3:
         raise SystemExit(f"{run}/fdem/crater.csv: fewer than 3 rows with depth in [{min_depth}, {max_depth}] m")
     granite = cfg["fdem"]["granite"]
     setting = (granite["seed"], granite["defect_intensity"], granite["jet_target"]["location"])
     return dict(name=run.name, w0=w0, mu=mu, S=standoff, p_core=p_core, x_c=x_c, n=n, setting=setting,
-                t=np.array(t), h=np.array(h))
+                t=np.array(t), h=np.array(h), drills=drills, deepest=deepest, end=end)
 
 
 def F(h, r):
@@ -85,35 +90,53 @@ def fit(runs):
     """Per run: K and t0 of t = t0 + F(h)/K (least squares), and its rms depth misfit."""
     print("run | w0 [um] | rows | K [m/(Pa s)] | K / w0^2 [1/(Pa s m)] | t0 [us] | rms depth misfit [mm]")
     for r in runs:
+        if not r["drills"]:
+            print(f"{r['name']} | {r['w0'] * 1e6:.3g} | 0 | - | - | - | - (deepest {r['deepest'] * 1e3:.2f} mm "
+                  f"by {r['end'] * 1e6:.1f} us: does not drill)")
+            continue
         x = F(r["h"], r)
         slope, t0 = np.polyfit(x, r["t"], 1)
         r["K"], r["t0"] = 1.0 / slope, t0
         misfit = [depth_at(ti, r["K"], t0, r) - hi for ti, hi in zip(r["t"], r["h"])]
         print(f"{r['name']} | {r['w0'] * 1e6:.3g} | {len(x)} | {r['K']:.4g} | {r['K'] / r['w0'] ** 2:.4g} | "
               f"{t0 * 1e6:.1f} | {1e3 * math.sqrt(np.mean(np.square(misfit))):.3f}")
-    g = np.array([r["K"] / r["w0"] ** 2 for r in runs])
+    g = np.array([r["K"] / r["w0"] ** 2 for r in runs if r["drills"]])
     print(f"K / w0^2: mean {g.mean():.4g}, max/min {g.max() / g.min():.3f}")
 
 
-def onset_law(runs):
+def onset_law(runs, offset=None):
     """t0 = a + b_run / w0^2. a (the delay that does not scale with the filling) is fitted on one
     setting's w0 series: the runs sharing seed, DI and jet target with the most distinct w0, so
     the scatter between seeds does not leak into it (0 if no setting has two w0). b per run from
-    its own t0, floored at 0 (a slower filling cannot start a crater earlier) [s, m^2 s]."""
+    its own t0, floored at 0 (a slower filling cannot start a crater earlier) [s, m^2 s]. With
+    offset, a is that value and not fitted."""
+    drilling = [r for r in runs if r["drills"]]
     groups = {}
-    for r in runs:
+    for r in drilling:
         groups.setdefault(r["setting"], []).append(r)
     series = max(groups.values(), key=lambda g: len({r["w0"] for r in g}))
     a, b = 0.0, 0.0
-    if len({r["w0"] for r in series}) > 1:
-        b, a = np.polyfit([1.0 / r["w0"] ** 2 for r in series], [r["t0"] for r in series], 1)
-    for r in runs:
+    if offset is not None:
+        a = offset
+        source = "a given by --onset-offset, b per run"
+    else:
+        if len({r["w0"] for r in series}) > 1:
+            b, a = np.polyfit([1.0 / r["w0"] ** 2 for r in series], [r["t0"] for r in series], 1)
+        seed, di, target = series[0]["setting"]
+        source = f"b {b:.4g} m^2 s: fit over the {len(series)} runs of seed {seed}, DI {di}, {target}"
+    for r in drilling:
         r["b"] = max(0.0, (r["t0"] - a) * r["w0"] ** 2)
-    floored = [r["name"] for r in runs if r["t0"] < a]
-    seed, di, target = series[0]["setting"]
-    print(f"onset: t0 = {a * 1e6:.1f} us + {b:.4g} m^2 s / w0^2 (fit over the {len(series)} runs of seed {seed}, "
-          f"DI {di}, {target}); b floored at 0 for: {', '.join(floored) or 'none'}")
+    floored = [r["name"] for r in drilling if r["t0"] < a]
+    print(f"onset: t0 = {a * 1e6:.1f} us + b / w0^2 ({source}); b floored at 0 for: {', '.join(floored) or 'none'}")
     return a
+
+
+def extrapolated_depth(r, a, t_exp, w0):
+    """Depth of run r after t_exp with aperture w0 (its K and onset scaled with w0^2; 0 if the run
+    does not drill) [m]."""
+    if not r["drills"]:
+        return 0.0
+    return depth_at(t_exp, r["K"] / r["w0"] ** 2 * w0 ** 2, a + r["b"] / w0 ** 2, r)
 
 
 def extrapolate(runs, a, t_exp, depth_range):
@@ -123,7 +146,7 @@ def extrapolate(runs, a, t_exp, depth_range):
     grid = np.geomspace(0.01e-6, 0.2e-6, 261)
     inside_mean, inside_all = [], []
     for i, w0 in enumerate(grid):
-        d = np.array([depth_at(t_exp, r["K"] / r["w0"] ** 2 * w0 ** 2, a + r["b"] / w0 ** 2, r) for r in runs])
+        d = np.array([extrapolated_depth(r, a, t_exp, w0) for r in runs])
         if depth_range[0] <= d.mean() <= depth_range[1]:
             inside_mean.append(w0)
         if d.min() >= depth_range[0] and d.max() <= depth_range[1]:
@@ -135,13 +158,22 @@ def extrapolate(runs, a, t_exp, depth_range):
         print(f"{what} inside [{depth_range[0] * 1e3:g}, {depth_range[1] * 1e3:g}] mm: {span}")
 
 
+def per_run(runs, a, t_exp, w0):
+    """Every run's extrapolated depth after t_exp at aperture w0."""
+    print(f"depth after {t_exp:g} s at w0 {w0 * 1e6:.4g} um, per run: seed | DI | target | depth [mm]")
+    for r in runs:
+        seed, di, target = r["setting"]
+        print(f"  {seed} | {di} | {target} | {extrapolated_depth(r, a, t_exp, w0) * 1e3:.2f}"
+              + ("" if r["drills"] else " (does not drill)"))
+
+
 def plot(runs, a, path):
     """Depth vs time with the fitted law (left) and vs the filling-scaled time (right)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 4))
-    for r in runs:
+    for r in (r for r in runs if r["drills"]):
         label = f"{r['name']} (w0 {r['w0'] * 1e6:.3g} um)"
         line, = ax1.plot(r["t"] * 1e6, r["h"] * 1e3, ".", ms=3, label=label)
         tt = np.linspace(r["t0"], r["t"].max(), 100)
@@ -163,12 +195,19 @@ def main():
                     help="fit rows up to this depth [m] (default: the zone floor less 2 h_fine)")
     ap.add_argument("--t-exp", type=float, default=0.2, help="the experiments' jetting time [s]")
     ap.add_argument("--depth-range", type=float, nargs=2, default=[2e-3, 6e-3], help="target depths [m]")
+    ap.add_argument("--onset-offset", type=float, default=None,
+                    help="onset offset a [s] to use instead of fitting it on a w0 series")
+    ap.add_argument("--w0", type=float, default=None, help="print every run's depth after t-exp at this w0 [m]")
     ap.add_argument("--plot", help="write the depth-time figure to this PNG")
     args = ap.parse_args()
     runs = [read_run(d, args.min_depth, args.max_depth) for d in args.runs]
+    if not any(r["drills"] for r in runs):
+        raise SystemExit(f"no run drills deeper than {args.min_depth} m: nothing to fit")
     fit(runs)
-    a = onset_law(runs)
+    a = onset_law(runs, args.onset_offset)
     extrapolate(runs, a, args.t_exp, args.depth_range)
+    if args.w0 is not None:
+        per_run(runs, a, args.t_exp, args.w0)
     if args.plot:
         plot(runs, a, args.plot)
 

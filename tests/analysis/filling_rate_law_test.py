@@ -2,7 +2,9 @@
 """docs/analysis/filling_rate_law.py on synthetic run directories whose depth histories come
 from the law itself, integrated here by RK4 (independent of the script's closed-form F): the
 fit must give back K / w0^2 and the onset law t0 = a + b / w0^2, with a taken from the one setting
-run at several w0 (a run of another seed with another b must not move it). Tolerance 1e-6 relative: the
+run at several w0 (a run of another seed with another b must not move it), or given (the same b
+must come back); a run that never drills past the fit's minimum depth is not fitted and
+extrapolates to depth 0. Tolerance 1e-6 relative: the
 RK4 error at 4000 steps over the history is ~1e-12 relative, the linear least squares exact on
 exact data, so 1e-6 leaves room only for rounding; a wrong F (checked: the decay exponent off
 by 0.1) moves K by 2 %."""
@@ -40,9 +42,10 @@ def history(w0, t_end, b, samples=200, steps=4000):
     return rows
 
 
-def make_run(root, name, w0, t_end, stated_w0=None, seed=1, b=B):
+def make_run(root, name, w0, t_end, stated_w0=None, seed=1, b=B, rows=None):
     """A run directory (fdem and coupling manifests, crater.csv) of the law at w0 with onset
-    b; its config states stated_w0 (default w0) as fdem.fracture.fill_aperture, and seed."""
+    b (or the given (t, h) rows); its config states stated_w0 (default w0) as
+    fdem.fracture.fill_aperture, and seed."""
     run = root / name
     (run / "fdem").mkdir(parents=True)
     (run / "coupling").mkdir()
@@ -55,7 +58,7 @@ def make_run(root, name, w0, t_end, stated_w0=None, seed=1, b=B):
         f"notes:\n  decay_law: p_core = {P_CORE} Pa, x_c = {X_C} m, n = {N}\n")
     with open(run / "fdem" / "crater.csv", "w") as f:
         f.write("time_s,max_depth_m,width_m\n")
-        for t, h in history(w0, t_end, b):
+        for t, h in rows or history(w0, t_end, b):
             f.write(f"{t:.17g},{h:.17g},0\n")
     return run
 
@@ -78,6 +81,26 @@ def main():
                 failures.append(f"{r['name']}: onset b {r['b']} against {b}")
         if abs(a / A - 1) > 1e-6:
             failures.append(f"onset a {a} against {A}")
+        # A given offset: the same a gives back the same b per run.
+        for r in runs:
+            r["b"] = None
+        if law.onset_law(runs, offset=A) != A:
+            failures.append("--onset-offset was not used as a")
+        for r in runs:
+            b = 2 * B if r["name"] == "d" else B
+            if abs(r["b"] / b - 1) > 1e-6:
+                failures.append(f"{r['name']} with a given: onset b {r['b']} against {b}")
+        # A run whose crater stays at one 0.3 mm tet: not fitted, depth 0 after any time.
+        still = law.read_run(make_run(root, "still", 3e-6, 100e-6, rows=[(t * 1e-6, 3e-4 if t > 40 else 0.0)
+                                                                         for t in range(101)]), 1e-3, None)
+        if still["drills"]:
+            failures.append("a run never deeper than 0.3 mm counts as drilling")
+        both = runs + [still]
+        law.fit(both)
+        if abs(law.onset_law(both) / A - 1) > 1e-6:
+            failures.append("a run that does not drill moved the onset a")
+        if law.extrapolated_depth(still, A, 0.2, 0.05e-6) != 0.0:
+            failures.append("a run that does not drill extrapolates to a crater")
         bad = make_run(root, "instant", 3e-6, 100e-6, stated_w0=0.0)
         try:
             law.read_run(bad, 1e-3, None)
