@@ -144,7 +144,10 @@ void Crater::contact_forces(const std::vector<double>& x, const std::vector<doub
 // friction from a bonded entry; its two tets stay out of potential contact, so nothing is
 // counted twice. Once all its points are open, the broken law's force and energy are exactly
 // zero: the joint is switched off and the faces go to potential contact, which starts at zero
-// force too. Joints of removed tets leave the list. Returns true if the list changed.
+// force too. So does a joint whose node pairs are wide apart (joint_gap_wide) while a point is
+// still compressed: its gap measure no longer describes the faces, potential contact does; the
+// compression energy it still stored is booked with the contact work. Joints of removed tets
+// leave the list. Returns true if the list changed.
 bool Crater::update_pairing(const Model& m, const CraterSolverArrays& a) {
   const size_t mid = paired_.size();
   paired_.insert(paired_.end(), newly_broken_.begin(), newly_broken_.end());
@@ -160,10 +163,11 @@ bool Crater::update_pairing(const Model& m, const CraterSolverArrays& a) {
     const int32_t* n = &m.topo.joint_nodes[6 * static_cast<size_t>(j)];
     for (int k = 0; k < 6; ++k)
       for (int d = 0; d < 3; ++d) xl[3 * k + d] = a.x[3 * n[k] + d];
-    if (!bonded_open(xl)) return false;
+    if (!bonded_open(xl) && !joint_gap_wide(xl, m.joint_h[j])) return false;
     joint_off_[j] = 1;
     excluded_[j] = 0;
-    a.e_joint[j] = 0.0;  // exactly 0 already (open broken joint), and no longer evaluated
+    contact_work_ += a.e_joint[j];  // 0 for an open broken joint; a wide one's compression energy
+    a.e_joint[j] = 0.0;  // no longer evaluated
     std::fill_n(a.f_joint.begin() + 18 * static_cast<size_t>(j), 18, 0.0);
     ++handed_over_;
     return changed = true;

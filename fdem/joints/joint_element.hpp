@@ -106,6 +106,23 @@ inline double joint_point_gap(const JointFrame& fr, int g, double dt[3]) {
   return dn;
 }
 
+// A joint with a broken point whose node pairs have moved apart by more than this fraction of
+// h is a crack hinging about its last points, where the small-gap frame of joint_forces (the
+// frame's own derivatives neglected, an error O(gap / h)) no longer holds: its remaining points
+// break (docs/fdem.md, "Wide-gap rule").
+constexpr double kWideGapFraction = 0.01;
+
+// True if a node pair of the joint at x [18] is more than kWideGapFraction h apart.
+inline bool joint_gap_wide(const double x[18], double h) {
+  const double lim2 = kWideGapFraction * kWideGapFraction * h * h;
+  bool wide = false;
+  for (int i = 0; i < 3; ++i) {
+    const double a = x[9 + 3 * i] - x[3 * i], b = x[10 + 3 * i] - x[3 * i + 1], c = x[11 + 3 * i] - x[3 * i + 2];
+    wide = wide || a * a + b * b + c * c > lim2;
+  }
+  return wide;
+}
+
 inline JointStatus joint_status_of(double damage) {
   return damage >= 1.0 ? JointStatus::Broken
                        : (damage > 0.0 ? JointStatus::Softening : JointStatus::Intact);
@@ -116,18 +133,30 @@ inline JointStatus joint_status_of(double damage) {
 // (18, xyz per node) [m]; h: characteristic length of the adjacent tets [m] (penalty
 // stiffness per area = p / h). Writes f[18] = forces ON the 6 nodes [N]; updates st[]; ev may
 // be null. Forces are traction x shape function x weight x current mid-surface area (the
-// geometric stiffness of the frame is neglected: it is O(gap / h) relative).
+// geometric stiffness of the frame is neglected: it is O(gap / h) relative). Wide-gap rule: if
+// a point is broken and a node-pair gap exceeds kWideGapFraction h, the other points break
+// here; what they stored beyond the broken law's compression energy is dissipated.
 inline void joint_forces(const double x[18], double h, const JointProps& p,
                          JointPointState st[kJointPoints], double f[18], JointEval* ev) {
   const JointLawParams q = joint_law_params(p, h);
   const JointFrame fr = joint_frame(x);
   const double wa = fr.area / kJointPoints;
   for (int i = 0; i < 18; ++i) f[i] = 0.0;
+  const bool wide = (st[0].damage >= 1.0 || st[1].damage >= 1.0 || st[2].damage >= 1.0) && joint_gap_wide(x, h);
   double psi = 0.0, diss = 0.0;
   for (int g = 0; g < kJointPoints; ++g) {
     double dt[3];
     const double dn = joint_point_gap(fr, g, dt);
     const double dt2 = dt[0] * dt[0] + dt[1] * dt[1] + dt[2] * dt[2];
+    if (wide && st[g].damage < 1.0) {  // the law's state at this gap, then the break
+      const JointPointResult r0 = joint_point_law(q, dn, dt2, st[g].damage, st[g].shear_strength);
+      const JointPointResult r1 = joint_point_law(q, dn, dt2, 1.0, r0.shear_strength);
+      diss += r0.dissipated + r0.psi - r1.psi;
+      st[g].damage = 1.0;
+      st[g].shear_strength = r0.shear_strength;
+      const uint8_t bits = r0.mode_bits ? r0.mode_bits : (dn * dn > dt2 ? 1 : 2);  // the larger gap
+      st[g].mode = static_cast<FailureMode>(static_cast<uint8_t>(st[g].mode) | bits);
+    }
     const JointPointResult r = joint_point_law(q, dn, dt2, st[g].damage, st[g].shear_strength);
     st[g].damage = r.damage;
     st[g].shear_strength = r.shear_strength;

@@ -1,7 +1,8 @@
 // The joint-to-contact hand-over (issue 6) and the block on an incline through Simulation
 // (acceptance 1): a broken joint keeps the intact normal stiffness and gets friction, its
 // tets stay out of potential contact (no doubled stiffness, nothing counted twice in the
-// audit), an opened broken joint goes to potential contact without a force jump, and a block
+// audit), an opened broken joint goes to potential contact without a force jump, so does a
+// compressed one slid wide apart, and a block
 // slides down a fixed base at g (sin th - mu cos th) or stays put, in both contact modes.
 #include <gtest/gtest.h>
 
@@ -231,6 +232,42 @@ TEST(ContactHandOver, OpenedBrokenJointGoesToContactWithoutAForceJump) {
   // Through the hand-over the residual stays at round-off (1e-15 measured); the potential
   // contact of the landing (tets only 8x stiffer than the contact spring, edge overlaps,
   // rotation) is not exactly conservative: 0.76 % measured, bounded by the audit's 2 %.
+  EXPECT_LT(max_rel, 0.02);
+}
+
+TEST(ContactHandOver, CompressedJointSlidWideApartGoesToContact) {
+  // The block, pressed onto the base by a strong gravity (1e4 m/s2: the pre-cut interface stays
+  // in compression), slides frictionless at 5 m/s. Its paired interface joints never open, so
+  // before the wide-gap rule they stayed paired however far the block slid (the node-pair gap
+  // measure then describes nothing); now they are handed over to potential contact at the first
+  // refresh after a node pair is 0.01 h apart, and the block goes on sliding on contact, the
+  // audit (contact work with the handed-over compression energy) within its 2 %.
+  Model m = stack(0.0, true);
+  m.gravity[2] = -1e4;
+  const double h = m.joint_h[interface_joints(m.topo)[0]];
+  Simulation sim(std::move(m), solver());
+  FractureSettings fs = contact_settings(0.0);
+  fs.normal_penalty_factor = 1.0;
+  sim.enable_fracture(fs, CraterSettings{}, "", true);
+  sim.precut_joints(interface_joints(sim.model().topo));
+  std::vector<double> v(sim.v().size(), 0.0);
+  for (int32_t i = 0; i < sim.model().topo.n_nodes; ++i)
+    if (!sim.model().fixed[i]) v[3 * i] = 5.0;
+  sim.set_velocities(v);
+  double slid_at_hand_over = -1.0, max_rel = 0.0;
+  for (int s = 0; s < 4000 && block_mean(sim, 0) < 0.03 * h; ++s) {
+    sim.step();
+    if (slid_at_hand_over < 0.0 && sim.crater()->handed_over() == 2) slid_at_hand_over = block_mean(sim, 0);
+    if (!sim.audits().empty()) max_rel = std::max(max_rel, sim.audits().back().relative);
+  }
+  std::printf("wide slide: h %.4e m, handed over after sliding %.3e m (0.01 h = %.3e m), block at %.3e m, vx "
+              "%.4f m/s, max audit residual %.3e\n", h, slid_at_hand_over, 0.01 * h, block_mean(sim, 0),
+              block_mean(sim, 3), max_rel);
+  EXPECT_GT(slid_at_hand_over, 0.5 * 0.01 * h);  // not before the gap is wide (a node pair leads the mean)
+  EXPECT_LT(slid_at_hand_over, 3.0 * 0.01 * h);  // and within a refresh or so of it
+  EXPECT_TRUE(sim.crater()->paired_joints().empty());
+  EXPECT_GT(block_mean(sim, 0), 0.029 * h);  // it slid on
+  EXPECT_NEAR(block_mean(sim, 3), 5.0, 0.05);  // frictionless: still ~5 m/s
   EXPECT_LT(max_rel, 0.02);
 }
 

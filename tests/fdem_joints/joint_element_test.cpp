@@ -1,6 +1,7 @@
 // Kinematics of the 6-node joint element: rigid motions give no force, opening is objective
 // under finite rotation, the 3-point rule integrates the penalty energy exactly, action equals
-// reaction, the strength pre-check is conservative, and bad materials are rejected.
+// reaction, a hinge beyond the wide gap breaks its last point with its energy dissipated, the
+// strength pre-check is conservative, and bad materials are rejected.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -190,6 +191,47 @@ TEST(JointElement, ForcesOnFacesAreOpposite) {
                                  Vec3{0.7 * s * dn_peak, 0, 0.1 * s * dn_peak}});
     const Eval e = evaluate(x, kH, p, kIntact3);
     for (int i = 0; i < 9; ++i) EXPECT_EQ(e.f[i], -e.f[9 + i]);
+  }
+}
+
+// Wide-gap rule: a joint hinging about its one intact point (points 1, 2 broken; node pairs 1, 2
+// opened by G, pair 0 closed by G / 2 so point 0 stays at zero opening, a uniform slip below the
+// shear peak on all pairs) keeps point 0 intact while G is under kWideGapFraction h, and breaks
+// it beyond; the shear energy point 0 stored (the broken law keeps none in slip) is dissipated,
+// so elastic + dissipated equals what the law gives point 0 at that gap. Expectations from the
+// frame and the point law of this header.
+TEST(JointElement, HingeBeyondTheWideGapBreaksItsLastPoint) {
+  const JointProps p = test::macro_props();
+  const JointRig rig;
+  const double dt_peak = p.cohesion * kH / p.tangential_penalty;
+  const JointPointState hinge[kJointPoints] = {
+      kIntactJointPoint, {1.0, 0.0, JointStatus::Broken, FailureMode::Tensile},
+      {1.0, 0.0, JointStatus::Broken, FailureMode::Tensile}};
+  for (double frac : {0.5, 2.0}) {
+    const double G = frac * kWideGapFraction * kH, s = 0.3 * dt_peak;
+    const X18 x = rig.positions({Vec3{s, 0, -0.5 * G}, Vec3{s, 0, G}, Vec3{s, 0, G}});
+    const Eval e = evaluate(x, kH, p, hinge);
+    const JointFrame fr = joint_frame(x.data());
+    double dt[3];
+    const double dn = joint_point_gap(fr, 0, dt);
+    const double dt2 = dt[0] * dt[0] + dt[1] * dt[1] + dt[2] * dt[2];
+    const JointLawParams q = joint_law_params(p, kH);
+    const double wa = fr.area / kJointPoints;
+    const double psi_intact = wa * joint_point_law(q, dn, dt2, 0.0, 0.0).psi;
+    ASSERT_GT(psi_intact, 0.0);
+    EXPECT_EQ(e.st[1].status, JointStatus::Broken);
+    EXPECT_EQ(e.st[2].status, JointStatus::Broken);
+    if (frac < 1.0) {
+      EXPECT_EQ(e.st[0].status, JointStatus::Intact) << "G = " << G;
+      EXPECT_EQ(e.ev.dissipated, 0.0);
+      EXPECT_NEAR(e.ev.elastic_energy, psi_intact, 1e-12 * psi_intact);
+    } else {
+      EXPECT_EQ(e.st[0].status, JointStatus::Broken) << "G = " << G;
+      EXPECT_EQ(e.st[0].mode, FailureMode::Shear);  // slip is the larger gap at point 0
+      const double psi_broken = wa * joint_point_law(q, dn, dt2, 1.0, 0.0).psi;
+      EXPECT_NEAR(e.ev.dissipated, psi_intact - psi_broken, 1e-12 * psi_intact);
+      EXPECT_NEAR(e.ev.elastic_energy + e.ev.dissipated, psi_intact, 1e-12 * psi_intact);
+    }
   }
 }
 

@@ -1,17 +1,20 @@
 // Stability stress tests (issue 10 point 1) on small meshes: the time-step safety-factor sweep
 // (the default must be at most half the factor where the energy audit fails), extreme loads
 // (Pc 400 MPa, Pb 50 MPa, confinement 125/125/110 MPa), very stiff and very soft joint
-// penalties, a sliver element, DI 0.95, and a long elastic run with its energy-drift bound.
+// penalties, a sliver element, DI 0.95, a long elastic run with its energy-drift bound, and a
+// free tet spinning at 1e6 rad/s.
 // Each case asserts its outcome: a stable run (audit residual under the default 2 %) or the
 // typed error. Tables: docs/validation.md "Reliability"; longer variants via the variables
 // JETGROOVE_SWEEP_FACTORS (comma list) and JETGROOVE_LONG_RUN_STEPS.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "common/config.hpp"
 #include "common/error.hpp"
@@ -237,6 +240,47 @@ TEST(Stability, LongElasticRunHasNoEnergyDrift) {
               static_cast<long long>(again.step_count()), a.size(), early, late, late - early);
   EXPECT_LE(late, 1.25 * early);
   EXPECT_LT(late, 2e-4);
+}
+
+// A loose fragment spinning fast (docs/reliability.md, "Open": the hinged fragment spins at
+// ~1e5 rad/s): one free 0.6 mm biotite tet given a rigid rotation of 1e6 rad/s and a 1 %
+// stretch, 20 000 steps (about 20 turns). The constant-strain tet with finite rotation is
+// hyperelastic, so the audit sees only the central-difference energy error of its elastic
+// modes: of order (omega_el dt)^2 / 8 <= 1e-2 of the elastic energy, itself ~1 % of the
+// kinetic here, hence the 1e-4 bound (measured: at most 2.4e-5).
+TEST(Stability, FreeTetSpinningAt1e6RadPerSecondKeepsItsEnergy) {
+  TetMesh mesh;
+  const double L = 6e-4, w = 1e6;
+  mesh.x = {0, 0, 0, L, 0, 0, 0, L, 0, 0, 0, L};
+  mesh.tets = {0, 1, 2, 3};
+  mesh.tet_tag = {0};
+  Model m;
+  m.topo = build_topology(mesh, {});
+  m.laws = {make_tet_law(3050.0, 23.62e9, 0.29)};
+  m.damping_ratio = {0.0};
+  m.tet_material = {0};
+  finish_model(m);
+  SolverSettings ss;
+  ss.audit_interval = 100;
+  ss.thermo_interval = 1e9;
+  ss.audit_tolerance = 1.0;  // asserted below
+  Simulation sim(std::move(m), ss);
+  std::vector<double> v(12);
+  const double om[3] = {w, 0.3 * w, 0.2 * w};
+  for (int i = 0; i < 4; ++i) {
+    const double* x = &sim.model().topo.x0[3 * i];
+    const double r[3] = {x[0] - L / 4, x[1] - L / 4, x[2] - L / 4};
+    v[3 * i] = om[1] * r[2] - om[2] * r[1] + 0.01 * w * r[0];
+    v[3 * i + 1] = om[2] * r[0] - om[0] * r[2];
+    v[3 * i + 2] = om[0] * r[1] - om[1] * r[0];
+  }
+  sim.set_velocities(v);
+  for (int k = 0; k < 20000; ++k) sim.step();
+  double worst = 0.0;
+  for (const EnergyAudit& a : sim.audits()) worst = std::max(worst, a.relative);
+  ASSERT_GT(sim.audits().size(), 100u);
+  EXPECT_GT(sim.audits().back().kinetic, 0.99 * sim.audits().front().kinetic);  // still spinning
+  EXPECT_LT(worst, 1e-4);
 }
 
 }  // namespace
