@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include "fdem/node_kernel.hpp"
 #include "fdem/simulation.hpp"
@@ -188,23 +189,31 @@ TEST(ContactHandOver, BrokenJointUnderCompressionKeepsTheIntactStiffnessAndIsNot
   EXPECT_NEAR(paired.max_rel, intact.max_rel, 1e-6);
 }
 
+// The block on the fixed base with its interface pre-cut (paired), pressed on by a strong
+// gravity (1e4 m/s2), contact on and frictionless, set moving at `speed` [m/s] along axis d.
+std::unique_ptr<Simulation> moving_block(int d, double speed) {
+  Model m = stack(0.0, true);
+  m.gravity[2] = -1e4;
+  auto sim = std::make_unique<Simulation>(std::move(m), solver());
+  FractureSettings fs = contact_settings(0.0);
+  fs.normal_penalty_factor = 1.0;
+  sim->enable_fracture(fs, CraterSettings{}, "", true);
+  sim->precut_joints(interface_joints(sim->model().topo));
+  std::vector<double> v(sim->v().size(), 0.0);
+  for (int32_t i = 0; i < sim->model().topo.n_nodes; ++i)
+    if (!sim->model().fixed[i]) v[3 * i + d] = speed;
+  sim->set_velocities(v);
+  return sim;
+}
+
 TEST(ContactHandOver, OpenedBrokenJointGoesToContactWithoutAForceJump) {
   // The block (pre-cut interface) is thrown up at 0.1 m/s under a strong gravity (1e4 m/s2,
   // so it lands within the test): its interface joints open, are handed over at the first
   // refresh after opening (both exactly force-free then), and the landing is carried by
   // potential contact. Energy is conserved through the hand-over and the bounce: the audit
   // (joint, contact and gravity work) stays within its 2 %.
-  Model m = stack(0.0, true);
-  m.gravity[2] = -1e4;
-  Simulation sim(std::move(m), solver());
-  FractureSettings fs = contact_settings(0.0);
-  fs.normal_penalty_factor = 1.0;
-  sim.enable_fracture(fs, CraterSettings{}, "", true);
-  sim.precut_joints(interface_joints(sim.model().topo));
-  std::vector<double> v(sim.v().size(), 0.0);
-  for (int32_t i = 0; i < sim.model().topo.n_nodes; ++i)
-    if (!sim.model().fixed[i]) v[3 * i + 2] = 0.1;
-  sim.set_velocities(v);
+  const std::unique_ptr<Simulation> run = moving_block(2, 0.1);
+  Simulation& sim = *run;
   int handed_step = -1, touching_steps = 0;
   double slot_at_hand_over = -1.0, max_rel = 0.0, min_uz = 0.0, rebound = 0.0;
   for (int s = 0; s < 1000; ++s) {
@@ -242,18 +251,9 @@ TEST(ContactHandOver, CompressedJointSlidWideApartGoesToContact) {
   // measure then describes nothing); now they are handed over to potential contact at the first
   // refresh after a node pair is 0.01 h apart, and the block goes on sliding on contact, the
   // audit (contact work with the handed-over compression energy) within its 2 %.
-  Model m = stack(0.0, true);
-  m.gravity[2] = -1e4;
-  const double h = m.joint_h[interface_joints(m.topo)[0]];
-  Simulation sim(std::move(m), solver());
-  FractureSettings fs = contact_settings(0.0);
-  fs.normal_penalty_factor = 1.0;
-  sim.enable_fracture(fs, CraterSettings{}, "", true);
-  sim.precut_joints(interface_joints(sim.model().topo));
-  std::vector<double> v(sim.v().size(), 0.0);
-  for (int32_t i = 0; i < sim.model().topo.n_nodes; ++i)
-    if (!sim.model().fixed[i]) v[3 * i] = 5.0;
-  sim.set_velocities(v);
+  const std::unique_ptr<Simulation> run = moving_block(0, 5.0);
+  Simulation& sim = *run;
+  const double h = sim.model().joint_h[interface_joints(sim.model().topo)[0]];
   double slid_at_hand_over = -1.0, max_rel = 0.0;
   for (int s = 0; s < 4000 && block_mean(sim, 0) < 0.03 * h; ++s) {
     sim.step();
