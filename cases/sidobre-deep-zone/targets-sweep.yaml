@@ -3,10 +3,9 @@
 # each run and extrapolated to the experiments' 0.2 s). Seeds 1 and 5 have no biotite-quartz
 # boundary on their top surface (refused with that message), so the five seeds with all three
 # targets are 2, 3, 4, 6 and 7. Seeds 2, 3, 4 on the feldspar centre and seed 2 on the quartz
-# centre and on the boundary repeat runs of filling-sweep.yaml (the same settings, the same
-# depths). Session 9: eleven drill, four never start a crater (seeds 4 and 6 on the quartz
-# centre, seed 7 on both centres); seed 6 on the boundary stops on the energy audit at 33 us
-# (docs/reliability.md, "Open"; at fdem.time.safety_factor 0.8 it runs through).
+# centre and on the boundary repeat runs of filling-sweep.yaml (the same settings). Session 9:
+# eleven drill, four never start a crater (seeds 4 and 6 on the quartz centre, seed 7 on both
+# centres); docs/validation.md, "Five seeds x three jet targets".
 sweep:
   name: sidobre-targets
   base: .
