@@ -30,10 +30,6 @@ PressureLoad take_load(Model& m, const std::string& name) {
   return l;
 }
 
-SurfaceFaces surface_of(const Topology& t) {
-  return build_surface_faces(t.face_nodes, t.face_tet, t.joint_nodes, t.joint_tets, t.node_origin);
-}
-
 // node -> slots 3 f + k over every face of the table, ascending per node (faces in order).
 Incidence face_incidence(const SurfaceFaces& s, int32_t n_nodes) {
   Incidence inc;
@@ -47,6 +43,10 @@ Incidence face_incidence(const SurfaceFaces& s, int32_t n_nodes) {
 }
 
 }  // namespace
+
+SurfaceFaces surface_of(const Topology& t) {
+  return build_surface_faces(t.face_nodes, t.face_tet, t.joint_nodes, t.joint_tets, t.node_origin);
+}
 
 Crater::Crater(Model& m, const FractureSettings& fs, const CraterSettings& cs,
                const std::string& water_load, bool contact)

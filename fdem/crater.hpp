@@ -26,6 +26,9 @@ namespace jetgroove::fdem {
 
 struct CraterJournal;  // checkpoint state (fdem/simulation.hpp)
 
+// Every face water could touch in the model's topology (the table of WettedSurface).
+SurfaceFaces surface_of(const Topology& t);
+
 // The solver arrays a refresh reads and edits (views into Simulation's state).
 struct CraterSolverArrays {
   std::vector<double>& x;        // [3N] positions [m]

@@ -11,7 +11,7 @@
 #include "common/error.hpp"
 #include "common/files.hpp"
 #include "common/log.hpp"
-#include "fdem/fracture/wetted_surface.hpp"
+#include "fdem/crater.hpp"
 #include "fdem/granite/granite_model.hpp"
 #include "fdem/node_kernel.hpp"
 
@@ -227,8 +227,7 @@ std::string flaw_network(const Model& m, const GraniteModel& g, const GraniteSet
   for (size_t j = 0; j < g.joints.flaw.size(); ++j)
     if (g.joints.flaw[j]) flaws.push_back(static_cast<int32_t>(j));
   const JointReach r =
-      reachable_joints(build_surface_faces(t.face_nodes, t.face_tet, t.joint_nodes, t.joint_tets, t.node_origin),
-                       t.tet_count(), named_face_set(t, "zmax"), flaws, t.x0);
+      reachable_joints(surface_of(t), t.tet_count(), named_face_set(t, "zmax"), flaws, t.x0);
   const double fraction = flaws.empty() ? 0.0 : static_cast<double>(r.joints) / static_cast<double>(flaws.size());
   const double region = gs.microstructure.region.hi[2] - gs.microstructure.region.lo[2];
   common::log_info("granite") << "flaw network: " << r.joints << " of " << flaws.size() << " flaws ("

@@ -197,7 +197,6 @@ std::vector<double> run_point(const CalibrationFile& f, double x, const fs::path
   s.last_stage = "fdem";  // the crater metrics are all it needs; no report per run
   expand_sweep(s);
   run_sweep_local(s, jobs, bin);
-  write_comparison(s);
   std::vector<double> out;
   for (const auto& v : s.variants) {
     const fs::path crater = runs_dir / name / v.name / "fdem" / "crater.yaml";

@@ -80,15 +80,10 @@ int cmd_sweep(const Args& a) {
     emit_snakemake(s, a.get("emit-snakemake"), self);
     return 0;
   }
-  if (!a.flag("compare")) {
-    try {
-      run_sweep_local(s, a.get_int("jobs", 1), self);
-    } catch (const common::NumericsError&) {
-      write_comparison(s);  // the runs that finished still get their table (failed rows empty)
-      throw;
-    }
-  }
-  write_comparison(s);
+  if (a.flag("compare"))
+    write_comparison(s);
+  else
+    run_sweep_local(s, a.get_int("jobs", 1), self);
   return 0;
 }
 

@@ -213,6 +213,7 @@ void run_sweep_local(const Sweep& s, int jobs, const std::string& bin) {
       wait_one();
     }
   }
+  write_comparison(s);  // with failed runs too: their rows are empty
   if (failed) throw common::NumericsError(cat("sweep ", s.name, ": ", failed, " of ", s.variants.size(), " runs failed"));
 }
 

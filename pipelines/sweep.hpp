@@ -38,7 +38,9 @@ Sweep load_sweep(const std::filesystem::path& file, const std::filesystem::path&
 // Writes one case file per grid point under runs/<sweep>/cases/<variant>/case.yaml, each
 // validated against the case schema (a bad key path or value is reported against the sweep file).
 void expand_sweep(Sweep& s);
-// Runs every variant with `jetgroove run` in at most `jobs` concurrent processes.
+// Runs every variant with `jetgroove run` in at most `jobs` concurrent processes, then writes
+// the comparison (write_comparison); if runs failed, after the table of the others, throws
+// common::NumericsError naming how many.
 void run_sweep_local(const Sweep& s, int jobs, const std::string& jetgroove_binary);
 // Emits DIR/Snakefile whose rules call the stage commands; `snakemake --cores N` runs it.
 void emit_snakemake(const Sweep& s, const std::filesystem::path& dir, const std::string& jetgroove_binary);
