@@ -12,7 +12,7 @@ namespace jetgroove::common {
 struct Manifest {
   int schema_version = 1;
   std::string stage;                               // "cfd", "coupling", "fdem", "report"
-  std::string status = "complete";                 // only complete manifests are written
+  std::string status = "complete";                 // "complete" (manifest.yaml); "failed" only in a failed stage's manifest.failed.yaml
   std::string config_yaml;                         // resolved stage configuration (YAML)
   std::vector<std::string> defaults_used;          // dotted key paths that took defaults
   std::map<std::string, std::string> input_hashes; // input name -> sha256

@@ -83,14 +83,28 @@ void run_stage(const common::StageContext& ctx) {
       jl->pressure_batch(xyz, n, t, p);
     };
   }
-  const TetMesh mesh = make_mesh(s.mesh);
-  // fdem.granite: the jet field is shifted onto the targeted axis; the crater path follows.
+  // A run that fails (bad mesh or microstructure, energy audit, interruption) leaves
+  // manifest.failed.yaml beside its partial outputs: the configuration it ran with, the defaults
+  // it took, the model it built and the error. manifest.yaml stays the mark of a complete stage.
+  const std::filesystem::path failed = out / "manifest.failed.yaml";
+  std::string granite_yaml;
   GraniteBuild granite;
-  Model model = build_model(s, mesh, field, &granite);
-  add_model_counts(man, count_surround(s, model));
-  shift_crater_path(s, granite);
-  const std::string granite_yaml = write_granite_yaml(out, granite);
-  RunResult r = run_model(s, std::move(model), out, {}, ck);
+  RunResult r;
+  try {
+    const TetMesh mesh = make_mesh(s.mesh);
+    // fdem.granite: the jet field is shifted onto the targeted axis; the crater path follows.
+    Model model = build_model(s, mesh, field, &granite);
+    add_model_counts(man, count_surround(s, model));
+    shift_crater_path(s, granite);
+    granite_yaml = write_granite_yaml(out, granite);
+    r = run_model(s, std::move(model), out, {}, ck);
+  } catch (const std::exception& e) {
+    man.status = "failed";
+    man.notes["error"] = e.what();
+    common::write_file_atomic(failed, man.to_yaml());
+    throw;
+  }
+  std::filesystem::remove(failed);
   man.timings_s["total"] = r.wall_s;
   for (const auto& f : r.outputs) man.outputs[f] = f;
   if (!granite_yaml.empty()) {

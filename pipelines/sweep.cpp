@@ -144,7 +144,10 @@ void expand_sweep(Sweep& s) {
       const auto& p = s.parameters[i];
       const std::string& val = p.values[idx[i]];
       set_path(doc, p.key, val);
-      for (const auto& [key, vals] : p.linked) set_path(doc, key, vals[idx[i]]);
+      for (const auto& [key, vals] : p.linked) {
+        set_path(doc, key, vals[idx[i]]);
+        v.linked.emplace_back(key, vals[idx[i]]);
+      }
       v.values.emplace_back(p.key, val);
       const std::string leaf = p.key.substr(p.key.rfind('.') + 1);
       v.name += (v.name.empty() ? "" : "_") + leaf + "-" + sanitize(val);
@@ -262,6 +265,7 @@ void plot_first_metric(const Sweep& s, const std::vector<std::string>& cols,
     std::string rest;
     for (size_t k = 1; k < s.variants[i].values.size(); ++k)
       rest += (rest.empty() ? "" : ", ") + s.variants[i].values[k].first + "=" + s.variants[i].values[k].second;
+    for (const auto& [key, val] : s.variants[i].linked) rest += (rest.empty() ? "" : ", ") + key + "=" + val;
     auto& line = lines[rest];
     line.label = rest;
     line.style = "o-";
@@ -288,6 +292,7 @@ void write_seed_summary(const Sweep& s, const std::vector<std::string>& cols,
     std::string g;
     for (size_t k = 0; k < s.variants[i].values.size(); ++k)
       if (k != seed_axis) g += (g.empty() ? "" : ",") + s.variants[i].values[k].second;
+    for (const auto& kv : s.variants[i].linked) g += (g.empty() ? "" : ",") + kv.second;
     groups[g].push_back(i);
   }
   std::ostringstream csv, md, plot;
@@ -364,15 +369,19 @@ void write_comparison(const Sweep& s) {
   csv << "variant";
   md << "| variant |";
   for (const auto& p : s.parameters) csv << "," << p.key, md << " " << p.key << " |";
+  size_t key_cols = s.parameters.size();
+  for (const auto& p : s.parameters)
+    for (const auto& l : p.linked) csv << "," << l.first, md << " " << l.first << " |", ++key_cols;
   for (const auto& c : cols) csv << "," << c, md << " " << c << " |";
   csv << "\n";
   md << "\n|---|";
-  for (size_t i = 0; i < s.parameters.size() + cols.size(); ++i) md << "---|";
+  for (size_t i = 0; i < key_cols + cols.size(); ++i) md << "---|";
   md << "\n";
   for (size_t i = 0; i < s.variants.size(); ++i) {
     csv << s.variants[i].name;
     md << "| " << s.variants[i].name << " |";
     for (const auto& kv : s.variants[i].values) csv << "," << kv.second, md << " " << kv.second << " |";
+    for (const auto& kv : s.variants[i].linked) csv << "," << kv.second, md << " " << kv.second << " |";
     for (const auto& c : cols) {
       const auto it = rows[i].find(c);
       if (it != rows[i].end()) csv << "," << it->second, md << " " << it->second << " |";

@@ -19,7 +19,8 @@ struct SweepParameter {
 
 struct SweepVariant {
   std::string name;                                        // e.g. "di-0.2_seed-1"
-  std::vector<std::pair<std::string, std::string>> values; // key -> value
+  std::vector<std::pair<std::string, std::string>> values; // key -> value, one per axis
+  std::vector<std::pair<std::string, std::string>> linked; // the axes' linked keys -> value
   std::filesystem::path case_file;                         // generated case.yaml
 };
 

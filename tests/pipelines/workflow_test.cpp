@@ -119,6 +119,16 @@ TEST(Sweep, FailedRunStillGetsTheComparisonOfTheOthers) {
   EXPECT_NE(csv.find("audit_tolerance-0.02"), std::string::npos) << csv;
   EXPECT_NE(csv.find("audit_tolerance-1e-300,1e-300,\n"), std::string::npos) << csv;  // no metrics
   EXPECT_NE(common::read_file(dir / "runs" / "part" / "comparison.md").find("| 1e-300 | - |"), std::string::npos);
+  // The failed run's fdem directory says what it ran with and why it stopped; the good run's does not.
+  const fs::path fdem_dir = dir / "runs" / "part" / "audit_tolerance-1e-300" / "fdem";
+  EXPECT_FALSE(fs::exists(fdem_dir / "manifest.yaml"));
+  ASSERT_TRUE(fs::exists(fdem_dir / "manifest.failed.yaml")) << o.output;
+  const std::string failed = common::read_file(fdem_dir / "manifest.failed.yaml");
+  EXPECT_NE(failed.find("status: failed"), std::string::npos) << failed;
+  EXPECT_NE(failed.find("energy audit"), std::string::npos) << failed;
+  EXPECT_NE(failed.find("audit_tolerance: 1e-300"), std::string::npos) << failed;
+  EXPECT_NE(failed.find("model_tets:"), std::string::npos) << failed;
+  EXPECT_FALSE(fs::exists(dir / "runs" / "part" / "audit_tolerance-0.02" / "fdem" / "manifest.failed.yaml"));
   fs::remove_all(dir);
 }
 
