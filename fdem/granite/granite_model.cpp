@@ -70,7 +70,7 @@ std::string granite_summary(const GraniteModel& m, const GraniteSettings& s) {
        << ", fraction: " << st.fraction << "}\n";
   }
   os << "jet: {location: " << jet_target_mode_name(s.jet.mode) << ", x_m: " << m.jet.x << ", y_m: " << m.jet.y
-     << ", grain: " << m.jet.grain << "}\n";
+     << ", grain: " << m.jet.grain << ", boundary_distance_m: " << m.jet.boundary_distance << "}\n";
   return os.str();
 }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 
 #include "common/error.hpp"
 #include "common/log.hpp"
@@ -145,6 +146,22 @@ JetTarget boundary_point(const Microstructure& ms, const TopGrid& g, int biotite
   return t;
 }
 
+// The smallest ring radius (in steps of g.step, up to the top face's half diagonal) on which a
+// sample of the top face lies in another grain than t.grain; -1 if none does.
+double boundary_distance(const Microstructure& ms, const TopGrid& g, const JetTarget& t) {
+  if (t.grain < 0) return -1.0;
+  const double reach = std::hypot(g.top.hi[0] - g.top.lo[0], g.top.hi[1] - g.top.lo[1]);
+  for (double r = g.step; r <= reach; r += g.step) {
+    const int n = std::max(8, static_cast<int>(std::ceil(2.0 * std::numbers::pi * r / g.step)));
+    for (int k = 0; k < n; ++k) {
+      const double a = 2.0 * std::numbers::pi * k / n;
+      const double p[3] = {t.x + r * std::cos(a), t.y + r * std::sin(a), g.z};
+      if (g.top.contains(p) && ms.locate(p) != t.grain) return r;
+    }
+  }
+  return -1.0;
+}
+
 }  // namespace
 
 const char* jet_target_mode_name(JetTargetMode m) {
@@ -177,8 +194,10 @@ JetTarget place_jet(const Microstructure& ms, const MaterialLibrary& lib, const 
       t = boundary_point(ms, g, mineral_named(lib, "biotite", spec.mode), mineral_named(lib, "quartz", spec.mode));
       break;
   }
+  t.boundary_distance = boundary_distance(ms, g, t);
   common::log_info("granite") << "jet target " << jet_target_mode_name(spec.mode) << ": axis (" << t.x << ", " << t.y
-                              << ") m, grain " << t.grain;
+                              << ") m, grain " << t.grain << ", nearest other grain on the surface at "
+                              << t.boundary_distance << " m";
   return t;
 }
 

@@ -23,6 +23,10 @@ struct JetTarget {
   int32_t grain = -1;       // grain under the axis (for the boundary mode: the biotite grain)
   int32_t other_grain = -1; // boundary mode: the quartz grain across the boundary, else -1
   double section_area = 0.0;  // [m2] centre modes: top-surface section of the chosen grain in the search disc
+  // [m] on the top surface, the distance from the axis to the nearest point of another grain
+  // (to one sampling step; -1 if none within the top face): how far the grain under the jet
+  // reaches compared with the jet's loaded radius (~1 mm for the benchmark nozzle).
+  double boundary_distance = -1.0;
 };
 
 // Top surface: z = region.hi[2] (just below it, inside the microstructure). Mineral names are
@@ -33,6 +37,7 @@ struct JetTarget {
 //    largest section inside it; the axis is the centroid of that section (a power cell is
 //    convex, so is its section clipped by the disc: the centroid lies inside the grain);
 //  - boundary mode: the point of the biotite/quartz boundary trace nearest the centre.
+// Every mode also measures boundary_distance (rings around the axis at the sampling step).
 JetTarget place_jet(const Microstructure& ms, const MaterialLibrary& lib, const JetTargetSpec& spec);
 
 const char* jet_target_mode_name(JetTargetMode m);

@@ -93,6 +93,33 @@ TEST_F(JetTargetTest, SearchDiscWidensUntilItFindsTheMineral) {
   }
 }
 
+// boundary_distance against a brute-force reference: the nearest sample in another grain of a
+// square grid (spacing 4 um) over a disc 1.5 times wider. The rings step by the target's
+// resolution (5 um), so the two agree to one step plus half a grid diagonal.
+TEST_F(JetTargetTest, BoundaryDistanceIsTheNearestOtherGrainOnTheSurface) {
+  for (const JetTargetMode mode : {JetTargetMode::FeldsparCenter, JetTargetMode::QuartzCenter}) {
+    JetTargetSpec spec;
+    spec.mode = mode;
+    spec.resolution = 5e-6;
+    const JetTarget t = place_jet(*ms_, *lib_, spec);
+    ASSERT_GT(t.boundary_distance, 0.0) << jet_target_mode_name(mode);
+    const double grid = 4e-6, reach = 1.5 * t.boundary_distance;
+    double nearest = 1e300;
+    for (double dx = -reach; dx <= reach; dx += grid)
+      for (double dy = -reach; dy <= reach; dy += grid) {
+        const double p[3] = {t.x + dx, t.y + dy, -1e-9};
+        if (std::abs(p[0]) < 6e-3 && std::abs(p[1]) < 6e-3 && ms_->locate(p) != t.grain)
+          nearest = std::min(nearest, std::hypot(dx, dy));
+      }
+    EXPECT_NEAR(t.boundary_distance, nearest, spec.resolution + 0.71 * grid) << jet_target_mode_name(mode);
+  }
+  // On the biotite-quartz boundary the other grain is at the first ring.
+  JetTargetSpec spec;
+  spec.mode = JetTargetMode::BiotiteQuartzBoundary;
+  spec.resolution = 5e-6;
+  EXPECT_LE(place_jet(*ms_, *lib_, spec).boundary_distance, 5e-6);
+}
+
 TEST_F(JetTargetTest, ExplicitAxis) {
   JetTargetSpec spec;
   spec.mode = JetTargetMode::Explicit;
