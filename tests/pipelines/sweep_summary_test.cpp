@@ -14,13 +14,29 @@
 namespace fs = std::filesystem;
 namespace jp = jetgroove::pipelines;
 
-TEST(SweepSummary, SeedAxisGivesMeanStdMinMaxPerPoint) {
-  const fs::path runs = fs::temp_directory_path() / "jetgroove_sweep_summary";
+namespace {
+
+// A sweep named `name` over max_depth_m in a fresh temporary runs directory; the test adds its
+// axes, variants and their crater.yaml files (in runs / name / variant / fdem).
+jp::Sweep depth_sweep(const std::string& name, const fs::path& runs) {
   fs::remove_all(runs);
   jp::Sweep s;
-  s.name = "di";
+  s.name = name;
   s.runs_dir = runs;
   s.metrics = {"max_depth_m"};
+  return s;
+}
+
+void write_depth(const jp::Sweep& s, const jp::SweepVariant& v, double depth) {
+  jetgroove::common::write_file_atomic(s.runs_dir / s.name / v.name / "fdem" / "crater.yaml",
+                                       "max_depth_m: " + std::to_string(depth) + "\n");
+}
+
+}  // namespace
+
+TEST(SweepSummary, SeedAxisGivesMeanStdMinMaxPerPoint) {
+  const fs::path runs = fs::temp_directory_path() / "jetgroove_sweep_summary";
+  jp::Sweep s = depth_sweep("di", runs);
   s.parameters = {{"fdem.granite.defect_intensity", {"0.2", "0.3"}, {}}, {"fdem.granite.seed", {"1", "2", "3"}, {}}};
   // depth = DI x seed x 1 mm: at DI 0.2 the seeds give 0.2, 0.4, 0.6 mm (mean 0.4, std 0.2).
   for (const char* di : {"0.2", "0.3"})
@@ -28,9 +44,7 @@ TEST(SweepSummary, SeedAxisGivesMeanStdMinMaxPerPoint) {
       jp::SweepVariant v;
       v.name = std::string("di-") + di + "_seed-" + seed;
       v.values = {{"fdem.granite.defect_intensity", di}, {"fdem.granite.seed", seed}};
-      const double depth = std::stod(di) * std::stod(seed) * 1e-3;
-      jetgroove::common::write_file_atomic(runs / "di" / v.name / "fdem" / "crater.yaml",
-                                           "max_depth_m: " + std::to_string(depth) + "\n");
+      write_depth(s, v, std::stod(di) * std::stod(seed) * 1e-3);
       s.variants.push_back(v);
     }
   jp::write_comparison(s);
@@ -45,11 +59,7 @@ TEST(SweepSummary, SeedAxisGivesMeanStdMinMaxPerPoint) {
 // before, comparison.* had no column for the target and the seed summary pooled all targets.
 TEST(SweepSummary, LinkedKeysGetColumnsAndTheirOwnSeedPoints) {
   const fs::path runs = fs::temp_directory_path() / "jetgroove_sweep_summary_linked";
-  fs::remove_all(runs);
-  jp::Sweep s;
-  s.name = "targets";
-  s.runs_dir = runs;
-  s.metrics = {"max_depth_m"};
+  jp::Sweep s = depth_sweep("targets", runs);
   const std::string loc = "fdem.granite.jet_target.location";
   s.parameters = {{"fdem.granite.seed", {"1", "3", "1", "3"}, {{loc, {"a", "a", "b", "b"}}}}};
   // depth = seed x 1 mm on target a, seed x 2 mm on b: a gives 1 and 3 mm, b 2 and 6 mm.
@@ -59,9 +69,7 @@ TEST(SweepSummary, LinkedKeysGetColumnsAndTheirOwnSeedPoints) {
     v.name = "seed-" + seed + "_location-" + target;
     v.values = {{"fdem.granite.seed", seed}};
     v.linked = {{loc, target}};
-    const double depth = std::stod(seed) * (target == "a" ? 1e-3 : 2e-3);
-    jetgroove::common::write_file_atomic(runs / "targets" / v.name / "fdem" / "crater.yaml",
-                                         "max_depth_m: " + std::to_string(depth) + "\n");
+    write_depth(s, v, std::stod(seed) * (target == "a" ? 1e-3 : 2e-3));
     s.variants.push_back(v);
   }
   jp::write_comparison(s);
