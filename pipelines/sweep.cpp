@@ -368,10 +368,12 @@ void write_comparison(const Sweep& s) {
   md.precision(4);
   csv << "variant";
   md << "| variant |";
-  for (const auto& p : s.parameters) csv << "," << p.key, md << " " << p.key << " |";
-  size_t key_cols = s.parameters.size();
-  for (const auto& p : s.parameters)
+  // Each axis's key, then its linked keys (SweepVariant::linked holds them in that order).
+  size_t key_cols = 0;
+  for (const auto& p : s.parameters) {
+    csv << "," << p.key, md << " " << p.key << " |", ++key_cols;
     for (const auto& l : p.linked) csv << "," << l.first, md << " " << l.first << " |", ++key_cols;
+  }
   for (const auto& c : cols) csv << "," << c, md << " " << c << " |";
   csv << "\n";
   md << "\n|---|";
@@ -380,8 +382,12 @@ void write_comparison(const Sweep& s) {
   for (size_t i = 0; i < s.variants.size(); ++i) {
     csv << s.variants[i].name;
     md << "| " << s.variants[i].name << " |";
-    for (const auto& kv : s.variants[i].values) csv << "," << kv.second, md << " " << kv.second << " |";
-    for (const auto& kv : s.variants[i].linked) csv << "," << kv.second, md << " " << kv.second << " |";
+    for (size_t k = 0, l = 0; k < s.parameters.size(); ++k) {
+      const std::string& own = s.variants[i].values[k].second;
+      csv << "," << own, md << " " << own << " |";
+      for (size_t n = 0; n < s.parameters[k].linked.size(); ++n, ++l)
+        csv << "," << s.variants[i].linked[l].second, md << " " << s.variants[i].linked[l].second << " |";
+    }
     for (const auto& c : cols) {
       const auto it = rows[i].find(c);
       if (it != rows[i].end()) csv << "," << it->second, md << " " << it->second << " |";

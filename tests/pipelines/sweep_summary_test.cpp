@@ -61,27 +61,29 @@ TEST(SweepSummary, LinkedKeysGetColumnsAndTheirOwnSeedPoints) {
   const fs::path runs = fs::temp_directory_path() / "jetgroove_sweep_summary_linked";
   jp::Sweep s = depth_sweep("targets", runs);
   const std::string loc = "fdem.granite.jet_target.location";
-  s.parameters = {{"fdem.granite.seed", {"1", "3", "1", "3"}, {{loc, {"a", "a", "b", "b"}}}}};
+  s.parameters = {{"fdem.granite.seed", {"1", "3", "1", "3"}, {{loc, {"a", "a", "b", "b"}}}},
+                  {"fdem.time.end_time", {"100e-6"}, {}}};
   // depth = seed x 1 mm on target a, seed x 2 mm on b: a gives 1 and 3 mm, b 2 and 6 mm.
   for (int i = 0; i < 4; ++i) {
     jp::SweepVariant v;
     const std::string seed = s.parameters[0].values[i], target = s.parameters[0].linked[0].second[i];
     v.name = "seed-" + seed + "_location-" + target;
-    v.values = {{"fdem.granite.seed", seed}};
+    v.values = {{"fdem.granite.seed", seed}, {"fdem.time.end_time", "100e-6"}};
     v.linked = {{loc, target}};
     write_depth(s, v, std::stod(seed) * (target == "a" ? 1e-3 : 2e-3));
     s.variants.push_back(v);
   }
   jp::write_comparison(s);
   const std::string table = jetgroove::common::read_file(runs / "targets" / "comparison.csv");
-  EXPECT_NE(table.find("variant,fdem.granite.seed," + loc + ",max_depth_m\n"), std::string::npos) << table;
-  EXPECT_NE(table.find("seed-3_location-b,3,b,0.006\n"), std::string::npos) << table;
+  // The linked key's column follows its axis's, before the next axis.
+  EXPECT_NE(table.find("variant,fdem.granite.seed," + loc + ",fdem.time.end_time,max_depth_m\n"), std::string::npos) << table;
+  EXPECT_NE(table.find("seed-3_location-b,3,b,100e-6,0.006\n"), std::string::npos) << table;
   const std::string md = jetgroove::common::read_file(runs / "targets" / "comparison.md");
-  EXPECT_NE(md.find("\n|---|---|---|---|\n"), std::string::npos) << md;
+  EXPECT_NE(md.find("\n|---|---|---|---|---|\n"), std::string::npos) << md;
   const std::string csv = jetgroove::common::read_file(runs / "targets" / "comparison_by_seed.csv");
-  EXPECT_NE(csv.find("\"a\",max_depth_m,0.002,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\"100e-6,a\",max_depth_m,0.002,"), std::string::npos) << csv;
   EXPECT_NE(csv.find(",0.001,0.003,2\n"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("\"b\",max_depth_m,0.004,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\"100e-6,b\",max_depth_m,0.004,"), std::string::npos) << csv;
   EXPECT_NE(csv.find(",0.002,0.006,2\n"), std::string::npos) << csv;
   fs::remove_all(runs);
 }
