@@ -229,8 +229,12 @@ void Simulation::compute_forces(bool energies, bool fused, bool compact, bool sw
   pressure_forces(m_.topo, x_.data(), t_load, m_.loads, f_face_.data(),
                   std::max<int64_t>(1, s_.parallel_min / 4));
   if (crater_) crater_->pressure_forces(x_.data(), t_load);
-  if (crater_ && crater_->contact()) crater_->contact_forces(x_, v_, dt_.dt);
-  times_.loads += omp_get_wtime() - t2;
+  const double t3 = omp_get_wtime();
+  times_.loads += t3 - t2;
+  if (crater_ && crater_->contact()) {
+    crater_->contact_forces(x_, v_, dt_.dt);
+    times_.contact += omp_get_wtime() - t3;
+  }
 }
 
 // Screens the joints every joint_screen_interval steps (and after anything that dropped the
@@ -359,7 +363,11 @@ void Simulation::step() {
   if (audit_step) ke_minus = kinetic_energy(m_.mass.data(), v_.data(), m_.topo.n_nodes, scratch_);
   update_nodes(audit_step, fused, sweep);
   book_screen_motion();
-  if (crater_ && crater_->contact()) crater_->book_contact_work(v_, dt_.dt);
+  if (crater_ && crater_->contact()) {
+    const double t0 = omp_get_wtime();
+    crater_->book_contact_work(v_, dt_.dt);
+    times_.contact += omp_get_wtime() - t0;
+  }
   ++step_;
   if (!frozen_time_) t_ += dt_.dt;
   if (s_.finite_check_interval > 0 && step_ % s_.finite_check_interval == 0) {
@@ -639,10 +647,10 @@ std::string Simulation::thermo_line() const {
 }
 
 std::string Simulation::timing_table() const {
-  const double total = times_.tets + times_.joints + times_.loads + times_.nodes +
+  const double total = times_.tets + times_.joints + times_.loads + times_.contact + times_.nodes +
                        times_.tets_nodes + times_.audit + times_.output + times_.fracture;
   const std::pair<const char*, double> rows[] = {
-      {"tets", times_.tets},   {"joints", times_.joints}, {"loads", times_.loads},
+      {"tets", times_.tets},   {"joints", times_.joints}, {"loads", times_.loads}, {"contact", times_.contact},
       {"nodes", times_.nodes}, {"tets+nodes", times_.tets_nodes}, {"audit", times_.audit},
       {"output", times_.output}, {"fracture", times_.fracture}};
   std::string out = "kernel      wall [s]   share   per step [us]\n";

@@ -92,6 +92,7 @@ struct EnergyAudit {
 // Wall time per kernel [s].
 struct KernelTimes {
   double tets = 0, joints = 0, loads = 0, nodes = 0, audit = 0, output = 0, fracture = 0;
+  double contact = 0;     // potential contact and bonded friction, with their power for the audit
   double tets_nodes = 0;  // the fused tet + node kernel (tet_node_update)
 };
 

@@ -101,6 +101,8 @@ void ContactForces::restore(std::span<const int32_t> pairs, std::span<const doub
   bstate_.assign(bonded_.size(), 0);
   size_slots();
   std::copy(slots.begin(), slots.end(), slots_.begin());
+  // The restored slots may hold forces before the next compute(): power() counts every pair.
+  std::fill(state_.begin(), state_.end(), uint8_t{1});
   build_incidence();
 }
 
@@ -192,10 +194,15 @@ void ContactForces::gather(std::span<double> f) const {
 double ContactForces::power(std::span<const double> v) {
   if (v.size() != 3 * static_cast<size_t>(n_nodes_))
     throw common::InternalError("ContactForces::power: v must be 3N long");
-  // Entry e (pairs, then bonded joints) owns a contiguous run of slots: 8 or 6 nodes.
+  // Entry e (pairs, then bonded joints) owns a contiguous run of slots: 8 or 6 nodes. A pair
+  // that was not touching at the last compute() has zero forces, so zero power, exactly.
   const int32_t np = pair_count(), ne = np + bonded_count();
 #pragma omp parallel for schedule(static) if(ne >= kParallelMinCheap)
   for (int32_t e = 0; e < ne; ++e) {
+    if (e < np && !(state_[e] & 1)) {
+      power_[e] = 0.0;
+      continue;
+    }
     const size_t ue = static_cast<size_t>(e), unp = static_cast<size_t>(np);
     const size_t first = e < np ? 8 * ue : 8 * unp + 6 * (ue - unp);
     const size_t count = e < np ? 8 : 6;

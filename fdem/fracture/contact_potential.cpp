@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace jetgroove::fdem {
 namespace {
@@ -133,13 +134,15 @@ void face_normal(const double x[12], int k, double n[3]) {
 void surface_in_potential(const double xs[12], const Bary& bp,
                           double penalty, double* fs, double* fp, Acc& acc) {
   Vtx poly[kMaxPoly], tmp[kMaxPoly];
+  double corner_lp[4][4];  // each corner of S in P's barycentrics, shared by its three faces
+  for (int c = 0; c < 4; ++c) bary(bp, &xs[3 * c], corner_lp[c]);
   for (int k = 0; k < 4; ++k) {
     Vtx tri[3];
     for (int i = 0; i < 3; ++i) {
       const int c = kFace[k][i];
       for (int d = 0; d < 3; ++d) tri[i].p[d] = xs[3 * c + d];
       for (int d = 0; d < 4; ++d) tri[i].ls[d] = d == c ? 1.0 : 0.0;
-      bary(bp, tri[i].p, tri[i].lp);
+      std::copy_n(corner_lp[c], 4, tri[i].lp);
     }
     bool outside = false;  // all three corners beyond one face plane of P
     for (int m = 0; m < 4 && !outside; ++m)
@@ -148,15 +151,17 @@ void surface_in_potential(const double xs[12], const Bary& bp,
     double n[3];
     face_normal(xs, k, n);
     for (int s = 0; s < 4; ++s) {  // sub-tet s of P: lambda_s >= 0 and lambda_s <= lambda_j
-      std::copy(tri, tri + 3, poly);
-      int np = clip(poly, 3, tmp, s, -1);
+      // Each clip writes into the other buffer (no copying back).
+      Vtx* cur = poly;
+      Vtx* next = tmp;
+      int np = clip(tri, 3, cur, s, -1);
       for (int j = 0; j < 4 && np >= 3; ++j) {
         if (j == s) continue;
-        np = clip(tmp, np, poly, j, s);
-        std::copy(poly, poly + np, tmp);
+        np = clip(cur, np, next, j, s);
+        std::swap(cur, next);
       }
       for (int i = 1; i + 1 < np; ++i)
-        integrate_triangle(tmp[0], tmp[i], tmp[i + 1], s, penalty, n, fs, fp, acc);
+        integrate_triangle(cur[0], cur[i], cur[i + 1], s, penalty, n, fs, fp, acc);
     }
   }
 }
