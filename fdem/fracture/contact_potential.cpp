@@ -150,7 +150,21 @@ void surface_in_potential(const double xs[12], const Bary& bp,
     if (outside) continue;
     double n[3];
     face_normal(xs, k, n);
+    // A sub-tet s the triangle misses by a margin is skipped without clipping: if all three
+    // corners have lambda_j - lambda_s < -margin for some j, so does every point the clips
+    // could make (convex combinations of the corners, each lerp off by a few ulp of the
+    // largest |lambda|; 1e-12 of it is ~500 times that bound), so the clip by (j, s) would
+    // empty the polygon and nothing would be integrated: the result is bitwise the same.
+    double big = 1.0;
+    for (const Vtx& v : tri)
+      for (double l : v.lp) big = std::max(big, std::abs(l));
+    const double margin = 1e-12 * big;
     for (int s = 0; s < 4; ++s) {  // sub-tet s of P: lambda_s >= 0 and lambda_s <= lambda_j
+      bool missed = tri[0].lp[s] < 0.0 && tri[1].lp[s] < 0.0 && tri[2].lp[s] < 0.0;
+      for (int j = 0; j < 4 && !missed; ++j)
+        missed = j != s && tri[0].lp[j] - tri[0].lp[s] < -margin && tri[1].lp[j] - tri[1].lp[s] < -margin &&
+                 tri[2].lp[j] - tri[2].lp[s] < -margin;
+      if (missed) continue;
       // Each clip writes into the other buffer (no copying back).
       Vtx* cur = poly;
       Vtx* next = tmp;
