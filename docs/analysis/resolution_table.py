@@ -103,9 +103,9 @@ def main():
         raise SystemExit(f"{a.sweep_dir}: no run directory with fdem/manifest.yaml and fdem/crater.yaml")
     print(table(levels(runs, a.ignited), a.default))
     print()
-    print("per run: h_fine [mm] | seed | depth [mm] | fdem wall [s]")
+    print("per run: h_fine [mm] | seed | depth [mm] | volume [mm3] | fdem wall [s]")
     for r in sorted(runs, key=lambda r: (-r["h"], r["seed"])):
-        print(f"  {r['h'] * 1e3:g} | {r['seed']} | {r['depth'] * 1e3:.3f} | {r['wall']:.0f}")
+        print(f"  {r['h'] * 1e3:g} | {r['seed']} | {r['depth'] * 1e3:.3f} | {r['volume'] * 1e9:.2f} | {r['wall']:.0f}")
     if failed:
         print("failed or unfinished (no crater.yaml or manifest.yaml): " + ", ".join(failed))
 

@@ -146,7 +146,7 @@ JetTarget boundary_point(const Microstructure& ms, const TopGrid& g, int biotite
   return t;
 }
 
-// The smallest ring radius (in steps of g.step, up to the top face's half diagonal) on which a
+// The smallest ring radius (in steps of g.step, up to the top face's diagonal) on which a
 // sample of the top face lies in another grain than t.grain; -1 if none does.
 double boundary_distance(const Microstructure& ms, const TopGrid& g, const JetTarget& t) {
   if (t.grain < 0) return -1.0;
