@@ -9,12 +9,14 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "common/error.hpp"
 #include "common/files.hpp"
 #include "common/log.hpp"
 #include "common/plot.hpp"
+#include "common/units.hpp"
 #include "pipelines/case_file.hpp"
 #include "pipelines/stages.hpp"
 
@@ -45,15 +47,41 @@ KeySpec sweep_schema() {
 namespace {
 
 // Checks that a dotted key path names a declared scalar key of the case schema.
-bool key_declared(const KeySpec& root, const std::string& path) {
+// The declared leaf key at a dotted path, or null.
+const KeySpec* leaf_key(const KeySpec& root, const std::string& path) {
   const KeySpec* k = &root;
   std::stringstream ss(path);
   std::string part;
   while (std::getline(ss, part, '.')) {
     k = k->find(part);
-    if (!k) return false;
+    if (!k) return nullptr;
   }
-  return k->kind != common::KeyKind::Map && k->kind != common::KeyKind::MapList;
+  return k->kind != common::KeyKind::Map && k->kind != common::KeyKind::MapList ? k : nullptr;
+}
+
+bool key_declared(const KeySpec& root, const std::string& path) { return leaf_key(root, path) != nullptr; }
+
+// A swept value as a number for the plots: in the key's SI unit ("0.28 mm" of a length key
+// -> 0.00028), a bare number as written; nullopt if neither (a jet target name).
+std::optional<double> axis_number(const std::string& key, const std::string& text) {
+  static const KeySpec schema = case_schema();
+  const KeySpec* k = leaf_key(schema, key);
+  std::string error;
+  if (k && k->kind == common::KeyKind::Number) return common::parse_quantity(text, k->unit, error);
+  size_t used = 0;
+  try {
+    const double x = std::stod(text, &used);
+    if (text.find_first_not_of(' ', used) == std::string::npos) return x;
+  } catch (const std::exception&) {
+  }
+  return std::nullopt;
+}
+
+// The plots' axis label: the key and its SI unit, if it has one.
+std::string axis_label(const std::string& key) {
+  static const KeySpec schema = case_schema();
+  const KeySpec* k = leaf_key(schema, key);
+  return k && !k->unit.empty() ? cat(key, " [", k->unit, "]") : key;
 }
 
 void set_path(YAML::Node node, const std::string& path, const std::string& value) {
@@ -256,12 +284,8 @@ void plot_first_metric(const Sweep& s, const std::vector<std::string>& cols,
   for (size_t i = 0; i < s.variants.size(); ++i) {
     const auto it = rows[i].find(cols[0]);
     if (it == rows[i].end()) continue;
-    double x = 0;
-    try {
-      x = std::stod(s.variants[i].values[0].second);
-    } catch (const std::exception&) {
-      return;  // first axis is not numeric (e.g. a jet target name): the table says it all
-    }
+    const std::optional<double> x = axis_number(s.parameters[0].key, s.variants[i].values[0].second);
+    if (!x) return;  // first axis is not numeric (e.g. a jet target name): the table says it all
     std::string rest;
     for (size_t k = 1; k < s.variants[i].values.size(); ++k)
       rest += (rest.empty() ? "" : ", ") + s.variants[i].values[k].first + "=" + s.variants[i].values[k].second;
@@ -269,10 +293,10 @@ void plot_first_metric(const Sweep& s, const std::vector<std::string>& cols,
     auto& line = lines[rest];
     line.label = rest;
     line.style = "o-";
-    line.x.push_back(x);
+    line.x.push_back(*x);
     line.y.push_back(it->second);
   }
-  common::PlotSpec spec{cat(s.name, ": ", cols[0], " vs ", s.parameters[0].key), s.parameters[0].key, cols[0],
+  common::PlotSpec spec{cat(s.name, ": ", cols[0], " vs ", s.parameters[0].key), axis_label(s.parameters[0].key), cols[0],
                         false, false, {}};
   for (auto& [k, l] : lines) spec.series.push_back(l);
   if (!spec.series.empty()) common::plot_png(dir / "comparison.png", spec);
@@ -302,9 +326,11 @@ void write_seed_summary(const Sweep& s, const std::vector<std::string>& cols,
   csv << "point,metric,mean,std,min,max,n\n";
   md << "| point | metric | mean | std | min | max | seeds |\n|---|---|---|---|---|---|---|\n";
   const size_t x_axis = seed_axis == 0 ? 1 : 0;
-  const bool numeric_x = x_axis < s.parameters.size();
+  bool numeric_x = x_axis < s.parameters.size();
+  for (size_t i = 0; i < s.variants.size() && numeric_x; ++i)
+    numeric_x = axis_number(s.parameters[x_axis].key, s.variants[i].values[x_axis].second).has_value();
   plot << s.name << ": mean +- std over " << s.parameters[seed_axis].values.size() << " seeds\n"
-       << (numeric_x ? s.parameters[x_axis].key : std::string("point")) << "\n";
+       << (numeric_x ? axis_label(s.parameters[x_axis].key) : std::string("point")) << "\n";
   for (const auto& [g, members] : groups)
     for (const auto& c : cols) {
       std::vector<double> v;
@@ -318,17 +344,13 @@ void write_seed_summary(const Sweep& s, const std::vector<std::string>& cols,
       csv << "\"" << g << "\"," << c << "," << mean << "," << std::sqrt(var) << "," << *lo << "," << *hi << "," << v.size() << "\n";
       md << "| " << g << " | " << c << " | " << mean << " | " << std::sqrt(var) << " | " << *lo << " | " << *hi << " | " << v.size() << " |\n";
       if (numeric_x)
-        plot << c << "," << s.variants[members.front()].values[x_axis].second << "," << mean << "," << std::sqrt(var)
+        plot << c << "," << *axis_number(s.parameters[x_axis].key, s.variants[members.front()].values[x_axis].second)
+             << "," << mean << "," << std::sqrt(var)
              << "," << *lo << "," << *hi << "," << v.size() << "\n";
     }
   common::write_file_atomic(dir / "comparison_by_seed.csv", csv.str());
   common::write_file_atomic(dir / "comparison_by_seed.md", md.str());
-  if (!numeric_x) return;
-  try {
-    std::stod(s.parameters[x_axis].values.front());
-  } catch (const std::exception&) {
-    return;  // a named axis (e.g. a jet target): the table says it all
-  }
+  if (!numeric_x) return;  // a named axis (e.g. a jet target): the table says it all
   common::write_file_atomic(dir / "comparison_by_seed_plot.csv", plot.str());
   common::run_plot_script("pipelines/plot/seed_scatter.py", dir / "comparison_by_seed_plot.csv",
                           dir / "comparison_by_seed.png", "the sweep's seed scatter plot");

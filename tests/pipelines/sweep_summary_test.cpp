@@ -55,6 +55,31 @@ TEST(SweepSummary, SeedAxisGivesMeanStdMinMaxPerPoint) {
   fs::remove_all(runs);
 }
 
+// Values with units (cases/sidobre-benchmark/resolution-seeds-sweep.yaml sweeps h_fine in mm):
+// the plots take them in the key's SI unit. Before, the seed scatter plot got "0.5 mm" and its
+// script failed after the whole campaign had run.
+TEST(SweepSummary, AxisValuesWithUnitsArePlottedInSI) {
+  const fs::path runs = fs::temp_directory_path() / "jetgroove_sweep_summary_units";
+  jp::Sweep s = depth_sweep("res", runs);
+  s.parameters = {{"fdem.mesh.h_fine", {"0.5 mm", "0.4 mm"}, {}}, {"fdem.granite.seed", {"1", "2"}, {}}};
+  for (const char* h : {"0.5 mm", "0.4 mm"})
+    for (const char* seed : {"1", "2"}) {
+      jp::SweepVariant v;
+      v.name = std::string("h-") + h + "_seed-" + seed;
+      v.values = {{"fdem.mesh.h_fine", h}, {"fdem.granite.seed", seed}};
+      write_depth(s, v, std::stod(seed) * 1e-3);
+      s.variants.push_back(v);
+    }
+  jp::write_comparison(s);
+  const std::string plot = jetgroove::common::read_file(runs / "res" / "comparison_by_seed_plot.csv");
+  EXPECT_NE(plot.find("fdem.mesh.h_fine [m]\n"), std::string::npos) << plot;
+  EXPECT_NE(plot.find("max_depth_m,0.0005,0.0015,"), std::string::npos) << plot;
+  EXPECT_NE(plot.find("max_depth_m,0.0004,0.0015,"), std::string::npos) << plot;
+  EXPECT_TRUE(fs::exists(runs / "res" / "comparison_by_seed.png"));
+  EXPECT_TRUE(fs::exists(runs / "res" / "comparison.png"));
+  fs::remove_all(runs);
+}
+
 // A seed axis whose values repeat with a linked jet target (cases/sidobre-deep-zone/targets-sweep.yaml):
 // before, comparison.* had no column for the target and the seed summary pooled all targets.
 TEST(SweepSummary, LinkedKeysGetColumnsAndTheirOwnSeedPoints) {
