@@ -46,8 +46,7 @@ KeySpec sweep_schema() {
 
 namespace {
 
-// Checks that a dotted key path names a declared scalar key of the case schema.
-// The declared leaf key at a dotted path, or null.
+// The declared scalar (leaf) key at a dotted path, or null.
 const KeySpec* leaf_key(const KeySpec& root, const std::string& path) {
   const KeySpec* k = &root;
   std::stringstream ss(path);
@@ -59,13 +58,19 @@ const KeySpec* leaf_key(const KeySpec& root, const std::string& path) {
   return k->kind != common::KeyKind::Map && k->kind != common::KeyKind::MapList ? k : nullptr;
 }
 
+// Checks that a dotted key path names a declared scalar key of the case schema.
 bool key_declared(const KeySpec& root, const std::string& path) { return leaf_key(root, path) != nullptr; }
+
+// The case schema's key at a swept path (null if undeclared).
+const KeySpec* case_key(const std::string& path) {
+  static const KeySpec schema = case_schema();
+  return leaf_key(schema, path);
+}
 
 // A swept value as a number for the plots: in the key's SI unit ("0.28 mm" of a length key
 // -> 0.00028), a bare number as written; nullopt if neither (a jet target name).
 std::optional<double> axis_number(const std::string& key, const std::string& text) {
-  static const KeySpec schema = case_schema();
-  const KeySpec* k = leaf_key(schema, key);
+  const KeySpec* k = case_key(key);
   std::string error;
   if (k && k->kind == common::KeyKind::Number) return common::parse_quantity(text, k->unit, error);
   size_t used = 0;
@@ -79,8 +84,7 @@ std::optional<double> axis_number(const std::string& key, const std::string& tex
 
 // The plots' axis label: the key and its SI unit, if it has one.
 std::string axis_label(const std::string& key) {
-  static const KeySpec schema = case_schema();
-  const KeySpec* k = leaf_key(schema, key);
+  const KeySpec* k = case_key(key);
   return k && !k->unit.empty() ? cat(key, " [", k->unit, "]") : key;
 }
 
