@@ -163,7 +163,7 @@ bool Crater::update_pairing(const Model& m, const CraterSolverArrays& a) {
     const int32_t* n = &m.topo.joint_nodes[6 * static_cast<size_t>(j)];
     for (int k = 0; k < 6; ++k)
       for (int d = 0; d < 3; ++d) xl[3 * k + d] = a.x[3 * n[k] + d];
-    if (!bonded_open(xl) && !joint_gap_wide(xl, m.joint_h[j])) return false;
+    if (!bonded_open(xl) && !joint_gap_wide(joint_frame(xl), m.joint_h[j])) return false;
     joint_off_[j] = 1;
     excluded_[j] = 0;
     contact_work_ += a.e_joint[j];  // 0 for an open broken joint; a wide one's compression energy

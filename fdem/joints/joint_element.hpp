@@ -112,14 +112,11 @@ inline double joint_point_gap(const JointFrame& fr, int g, double dt[3]) {
 // break (docs/fdem.md, "Wide-gap rule").
 constexpr double kWideGapFraction = 0.01;
 
-// True if a node pair of the joint at x [18] is more than kWideGapFraction h apart.
-inline bool joint_gap_wide(const double x[18], double h) {
+// True if a node pair of the joint (its frame's gaps) is more than kWideGapFraction h apart.
+inline bool joint_gap_wide(const JointFrame& fr, double h) {
   const double lim2 = kWideGapFraction * kWideGapFraction * h * h;
   bool wide = false;
-  for (int i = 0; i < 3; ++i) {
-    const double a = x[9 + 3 * i] - x[3 * i], b = x[10 + 3 * i] - x[3 * i + 1], c = x[11 + 3 * i] - x[3 * i + 2];
-    wide = wide || a * a + b * b + c * c > lim2;
-  }
+  for (const auto& g : fr.gap) wide = wide || g[0] * g[0] + g[1] * g[1] + g[2] * g[2] > lim2;
   return wide;
 }
 
@@ -142,7 +139,7 @@ inline void joint_forces(const double x[18], double h, const JointProps& p,
   const JointFrame fr = joint_frame(x);
   const double wa = fr.area / kJointPoints;
   for (int i = 0; i < 18; ++i) f[i] = 0.0;
-  const bool wide = (st[0].damage >= 1.0 || st[1].damage >= 1.0 || st[2].damage >= 1.0) && joint_gap_wide(x, h);
+  const bool wide = (st[0].damage >= 1.0 || st[1].damage >= 1.0 || st[2].damage >= 1.0) && joint_gap_wide(fr, h);
   double psi = 0.0, diss = 0.0;
   for (int g = 0; g < kJointPoints; ++g) {
     double dt[3];
