@@ -1,5 +1,5 @@
 # bench: `jetgroove bench` benchmarks (not part of ctest). Sees every stage, like pipelines.
-add_library(bench STATIC bench.cpp machine_limits.cpp fdem_bench.cpp error_tables.cpp cfd_tables.cpp)
+add_library(bench STATIC bench.cpp machine_limits.cpp fdem_bench.cpp fractured_bench.cpp error_tables.cpp cfd_tables.cpp)
 target_link_libraries(bench PUBLIC common PRIVATE fdem fdem_fracture cfd OpenMP::OpenMP_CXX)
 # cfd_tables.cpp reads the committed benchmark nozzle case cfd/cases/benchmark.yaml.
 target_compile_definitions(bench PRIVATE JETGROOVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -103,6 +103,8 @@ const std::vector<Benchmark>& benchmarks() {
       {"fdem_intact_step", "intact-phase step of a confined, fully jointed Macro block", fdem_benchmarks_step},
       {"contact_detection", "binned contact detection: cost per detection vs element count",
        fdem_benchmarks_detection},
+      {"fdem_fractured_step", "step of a granite crater run with active contact, split by kernel",
+       fdem_benchmarks_fractured},
       {"fdem_halfspace_error", "table (a): half-space quadratic load, error vs element size vs time",
        fdem_benchmarks_halfspace},
       {"fdem_safety_factor", "table (d): time-step safety factor vs audit residual vs time",

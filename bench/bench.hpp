@@ -41,6 +41,8 @@ std::vector<BenchRow> fdem_benchmarks_step(const BenchOptions& o);
 // 20 MPa all round): mesh size h [m] and the `fdem.time` block as a YAML flow map.
 fdem::FdemSettings macro_block_settings(double h, const std::string& time_map);
 std::vector<BenchRow> fdem_benchmarks_detection(const BenchOptions& o);
+// The step of a granite crater run with active contact, split by kernel (fractured_bench.cpp).
+std::vector<BenchRow> fdem_benchmarks_fractured(const BenchOptions& o);
 // Run time against error tables (error_tables.cpp): (a) half-space, (d) safety factor.
 std::vector<BenchRow> fdem_benchmarks_halfspace(const BenchOptions& o);
 std::vector<BenchRow> fdem_benchmarks_safety(const BenchOptions& o);

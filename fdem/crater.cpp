@@ -133,7 +133,7 @@ void Crater::refresh_participants(const Model& m) {
 
 void Crater::contact_forces(const std::vector<double>& x, const std::vector<double>& v, double dt) {
   if (det_->update(x, participant_, excluded_)) cf_->set_pairs(det_->pairs());
-  const ContactTotals t = cf_->compute(x, v, dt);
+  const ContactTotals& t = last_totals_ = cf_->compute(x, v, dt);
   contact_diss_ += t.dissipated + t.damping_dissipated;
   contact_damp_ += t.damping_dissipated;
   p_minus_ = cf_->power(v);

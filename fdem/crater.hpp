@@ -69,6 +69,8 @@ public:
   double contact_damping_dissipated() const { return contact_damp_; }
   const ContactForces* contact_forces_state() const { return cf_ ? &*cf_ : nullptr; }
   const ContactDetector* contact_detector() const { return det_ ? &*det_ : nullptr; }
+  // Counts of the last contact evaluation (touching and slipping pairs, bonded joints).
+  const ContactTotals& last_contact_totals() const { return last_totals_; }
   // Work done against the contact forces up to step n (half of step n's increment) [J] =
   // stored contact energy + friction and damping dissipation.
   double contact_work_at_audit() const { return contact_work_ - 0.5 * last_contact_dw_; }
@@ -146,6 +148,7 @@ private:
   std::vector<int32_t> tet_vertex_;   // [4T] mesh vertex of each tet corner
   int32_t handed_over_ = 0;
   double contact_diss_ = 0.0, contact_damp_ = 0.0;  // [J]
+  ContactTotals last_totals_;
   double contact_work_ = 0.0, last_contact_dw_ = 0.0, p_minus_ = 0.0;  // [J], [J], [W]
   PressureLoad water_;           // the water load (field or uniform x scale)
   WettedSurface w_;

@@ -131,11 +131,10 @@ void face_normal(const double x[12], int k, double n[3]) {
 
 // Faces of S against the potential of P: force = -p * integral of phi_P n_S over S's surface
 // inside P, one traction sample acting on S and (opposite) on P at the same point.
-void surface_in_potential(const double xs[12], const Bary& bp,
+// corner_lp: each corner of S in P's barycentrics (corners_in), shared by S's three faces.
+void surface_in_potential(const double xs[12], const double corner_lp[4][4],
                           double penalty, double* fs, double* fp, Acc& acc) {
   Vtx poly[kMaxPoly], tmp[kMaxPoly];
-  double corner_lp[4][4];  // each corner of S in P's barycentrics, shared by its three faces
-  for (int c = 0; c < 4; ++c) bary(bp, &xs[3 * c], corner_lp[c]);
   for (int k = 0; k < 4; ++k) {
     Vtx tri[3];
     for (int i = 0; i < 3; ++i) {
@@ -180,6 +179,27 @@ void surface_in_potential(const double xs[12], const Bary& bp,
   }
 }
 
+// Each corner of S in the barycentrics of P [corner][lambda].
+void corners_in(const double xs[12], const Bary& bp, double lp[4][4]) {
+  for (int c = 0; c < 4; ++c) bary(bp, &xs[3 * c], lp[c]);
+}
+
+// True if S lies beyond one face plane of P by a margin: lambda_m < -1e-9 max(1, |lambda|) at
+// all four corners of S for some m. Then neither direction integrates anything: S's faces
+// fail the face test of surface_in_potential (all corners at lambda_m < 0), and a point the
+// clips make from P's faces is a convex combination of P's corners (lambda_m >= 0, to a few
+// ulp), ~1e-9 of P's height away from S, while the clips' rounding is a few ulp of |lambda|
+// in S: it cannot pass all four. So skipping the pair gives the same forces, bitwise.
+bool beyond_a_face(const double lp[4][4]) {
+  double big = 1.0;
+  for (int c = 0; c < 4; ++c)
+    for (int m = 0; m < 4; ++m) big = std::max(big, std::abs(lp[c][m]));
+  const double margin = 1e-9 * big;
+  for (int m = 0; m < 4; ++m)
+    if (lp[0][m] < -margin && lp[1][m] < -margin && lp[2][m] < -margin && lp[3][m] < -margin) return true;
+  return false;
+}
+
 bool boxes_apart(const double xa[12], const double xb[12]) {
   for (int d = 0; d < 3; ++d) {
     double alo = xa[d], ahi = xa[d], blo = xb[d], bhi = xb[d];
@@ -201,12 +221,21 @@ PotentialContact potential_contact(const double xa[12], const double xb[12], dou
   PotentialContact r;
   std::fill(f, f + 24, 0.0);
   if (boxes_apart(xa, xb)) return r;
-  const Bary ba = make_bary(xa), bb = make_bary(xb);
-  if (!ba.ok || !bb.ok) return r;  // a collapsed tet has no potential
+  // A collapsed tet has no potential; tets separated by a face plane have no overlap (each
+  // test before the next map is made: most candidate pairs stop at the first).
+  const Bary ba = make_bary(xa);
+  if (!ba.ok) return r;
+  double a_in_b[4][4], b_in_a[4][4];
+  corners_in(xb, ba, b_in_a);
+  if (beyond_a_face(b_in_a)) return r;
+  const Bary bb = make_bary(xb);
+  if (!bb.ok) return r;
+  corners_in(xa, bb, a_in_b);
+  if (beyond_a_face(a_in_b)) return r;
   double pa[4] = {0, 0, 0, 0}, pb[4] = {0, 0, 0, 0};
   Acc ab{0.0, 0.0, pa, pb}, ba_acc{0.0, 0.0, pb, pa};
-  surface_in_potential(xa, bb, penalty, f, f + 12, ab);
-  surface_in_potential(xb, ba, penalty, f + 12, f, ba_acc);
+  surface_in_potential(xa, a_in_b, penalty, f, f + 12, ab);
+  surface_in_potential(xb, b_in_a, penalty, f + 12, f, ba_acc);
   const double w = ab.weight + ba_acc.weight;
   if (!(w > 0.0)) return r;
   r.touching = true;
