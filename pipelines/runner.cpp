@@ -147,6 +147,38 @@ private:
   int fd_ = -1;
 };
 
+// A stage that throws leaves manifest.failed.yaml beside its partial outputs (manifest.yaml
+// stays the mark of a complete stage): its configuration, the defaults it took, the upstream
+// files' hashes, versions, wall time, status failed and the error. A stage that wrote a richer
+// record of its own (fdem: the model it built) keeps it. Best effort: the stage's error is what
+// the caller must see, so a failure to write the record is only logged.
+void record_failure(const Stage& s, const common::StageContext& ctx, const fs::path& dir, const std::string& error,
+                    double seconds) {
+  const fs::path file = dir / "manifest.failed.yaml";
+  if (fs::exists(file)) return;
+  try {
+    common::Manifest man;
+    man.stage = s.name;
+    man.status = "failed";
+    man.config_yaml = ctx.config->resolved_yaml();
+    for (const auto& d : ctx.config->defaults_used())
+      for (const auto& b : s.blocks)
+        if (d.rfind(b + ".", 0) == 0) man.defaults_used.push_back(d);
+    std::vector<fs::path> files;  // upstream files and the files the stage's keys name
+    for (const auto& in : s.inputs) files.push_back(ctx.run_dir / in);
+    for (const auto& k : s.file_keys)
+      if (const std::string v = string_at(ctx.config->root().self(), k); !v.empty()) files.push_back(ctx.input_path(v));
+    for (const auto& f : files)
+      if (fs::exists(f)) man.input_hashes[f.filename().string()] = common::sha256_file(f);
+    man.versions = common::base_versions();
+    man.timings_s["total"] = seconds;
+    man.notes["error"] = error;
+    common::write_file_atomic(file, man.to_yaml());
+  } catch (const std::exception& e) {
+    common::log_warn("run") << file.string() << ": could not record the failure (" << e.what() << ")";
+  }
+}
+
 void run_one(const Stage& s, common::StageContext ctx, const fs::path& cache_root, bool force) {
   const fs::path dir = ctx.stage_dir(s.name);
   const std::string inputs = stage_inputs(s, ctx);
@@ -166,9 +198,16 @@ void run_one(const Stage& s, common::StageContext ctx, const fs::path& cache_roo
   const bool resume = prepare_stage_dir(dir, key, force);
   ctx.resume = ctx.resume || resume;
   const auto t0 = std::chrono::steady_clock::now();
+  const auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   common::log_info("run") << "stage " << s.name << ": " << s.summary
                           << (resume ? " (interrupted run with the same inputs: its directory is kept)" : "");
-  s.run(ctx);
+  fs::remove(dir / "manifest.failed.yaml");  // an earlier attempt's record
+  try {
+    s.run(ctx);
+  } catch (const std::exception& e) {
+    record_failure(s, ctx, dir, e.what(), seconds());
+    throw;
+  }
   if (!fs::exists(dir / s.output))
     throw common::InternalError(cat("stage ", s.name, " finished without writing ", (dir / s.output).string()));
   common::write_file_atomic(dir / "inputs.sha256", key + "\n" + inputs);
@@ -177,8 +216,7 @@ void run_one(const Stage& s, common::StageContext ctx, const fs::path& cache_roo
     fs::create_directories(cache_root / s.name);
     publish_to_cache(dir, cached);
   }
-  const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  common::log_info("run") << "stage " << s.name << " done in " << common::format_duration(dt);
+  common::log_info("run") << "stage " << s.name << " done in " << common::format_duration(seconds());
 }
 
 }  // namespace

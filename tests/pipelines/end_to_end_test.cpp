@@ -77,6 +77,41 @@ TEST(EndToEnd, TinyCaseThroughEveryStageThenSkipsOnRerun) {
         << again.output;
 }
 
+// A stage that fails at run time (here cfd on an imported profile with a malformed row) exits
+// non-zero and leaves manifest.failed.yaml: which stage, the error with its place, the
+// configuration and the input's hash, and no manifest.yaml; a later good run removes it.
+TEST(EndToEnd, FailedStageRecordsWhatItRanWithAndWhy) {
+  const fs::path runs = fresh_runs("failed_stage");
+  const fs::path dir = runs / "case";
+  fs::create_directories(dir);
+  const std::string good = common::read_file("tests/data/pipelines/benchmark_profiles_3_4mm.csv");
+  common::write_file_atomic(dir / "profiles.csv", good.substr(0, good.find("\n3,0.048611111")) + "\n3,0.048611111,abc\n");
+  std::string text = common::read_file("tests/pipelines/tiny/case.yaml");
+  text.replace(text.find("../../data/pipelines/benchmark_profiles_3_4mm.csv"), 50, "profiles.csv");
+  text.replace(text.find("  description:"), 0, "  name: failing\n");
+  common::write_file_atomic(dir / "case.yaml", text);
+  const Outcome o = run_binary("run " + (dir / "case.yaml").string() + " --runs-dir " + runs.string());
+  EXPECT_NE(o.status, 0) << o.output;
+  const fs::path cfd = runs / "failing" / "cfd";
+  EXPECT_FALSE(fs::exists(cfd / "manifest.yaml"));
+  ASSERT_TRUE(fs::exists(cfd / "manifest.failed.yaml")) << o.output;
+  const YAML::Node m = YAML::LoadFile((cfd / "manifest.failed.yaml").string());
+  EXPECT_EQ(m["stage"].as<std::string>(), "cfd");
+  EXPECT_EQ(m["status"].as<std::string>(), "failed");
+  const std::string error = m["notes"]["error"].as<std::string>();
+  EXPECT_NE(error.find("profiles.csv:"), std::string::npos) << error;
+  EXPECT_NE(error.find("abc"), std::string::npos) << error;
+  EXPECT_EQ(m["inputs"]["profiles.csv"].as<std::string>(), common::sha256_file(dir / "profiles.csv"));
+  EXPECT_NE(m["config"].as<std::string>().find("source: import"), std::string::npos);
+  EXPECT_FALSE(fs::exists(runs / "failing" / "coupling"));  // nothing after the failed stage ran
+  common::write_file_atomic(dir / "profiles.csv", good);
+  const Outcome again = run_binary("run " + (dir / "case.yaml").string() + " --only cfd --runs-dir " + runs.string());
+  ASSERT_EQ(again.status, 0) << again.output;
+  EXPECT_TRUE(fs::exists(cfd / "manifest.yaml"));
+  EXPECT_FALSE(fs::exists(cfd / "manifest.failed.yaml"));
+  fs::remove_all(runs);
+}
+
 TEST(EndToEnd, SwappedProfileChangesTheTableWithoutOpenFoam) {
   const fs::path kRuns = fresh_runs("swap");
   const Outcome base = run_binary("run tests/pipelines/tiny --only cfd --runs-dir " + kRuns.string());
