@@ -62,6 +62,14 @@ void expect_report_images(const fs::path& dir) {
   EXPECT_EQ(embedded, images);
 }
 
+// dir/case.yaml: the tiny case named `name`, importing dir/profiles.csv (written by the test).
+void write_tiny_on_own_profiles(const fs::path& dir, const std::string& name) {
+  std::string text = common::read_file("tests/pipelines/tiny/case.yaml");
+  text.replace(text.find("../../data/pipelines/benchmark_profiles_3_4mm.csv"), 50, "profiles.csv");
+  text.replace(text.find("  description:"), 0, "  name: " + name + "\n");
+  common::write_file_atomic(dir / "case.yaml", text);
+}
+
 }  // namespace
 
 TEST(EndToEnd, TinyCaseThroughEveryStageThenSkipsOnRerun) {
@@ -86,10 +94,7 @@ TEST(EndToEnd, FailedStageRecordsWhatItRanWithAndWhy) {
   fs::create_directories(dir);
   const std::string good = common::read_file("tests/data/pipelines/benchmark_profiles_3_4mm.csv");
   common::write_file_atomic(dir / "profiles.csv", good.substr(0, good.find("\n3,0.048611111")) + "\n3,0.048611111,abc\n");
-  std::string text = common::read_file("tests/pipelines/tiny/case.yaml");
-  text.replace(text.find("../../data/pipelines/benchmark_profiles_3_4mm.csv"), 50, "profiles.csv");
-  text.replace(text.find("  description:"), 0, "  name: failing\n");
-  common::write_file_atomic(dir / "case.yaml", text);
+  write_tiny_on_own_profiles(dir, "failing");
   const Outcome o = run_binary("run " + (dir / "case.yaml").string() + " --runs-dir " + runs.string());
   EXPECT_NE(o.status, 0) << o.output;
   const fs::path cfd = runs / "failing" / "cfd";
@@ -133,10 +138,7 @@ TEST(EndToEnd, SwappedProfileChangesTheTableWithoutOpenFoam) {
     out << line.substr(0, c2 + 1) << 20.0 + 0.9 * (p - 20.0) << "\n";
   }
   out.close();
-  std::string text = common::read_file("tests/pipelines/tiny/case.yaml");
-  text.replace(text.find("../../data/pipelines/benchmark_profiles_3_4mm.csv"), 50, "profiles.csv");
-  text.replace(text.find("  description:"), 0, "  name: swap\n");
-  common::write_file_atomic(dir / "case.yaml", text);
+  write_tiny_on_own_profiles(dir, "swap");
   const Outcome o = run_binary("run " + (dir / "case.yaml").string() + " --runs-dir " + kRuns.string());
   ASSERT_EQ(o.status, 0) << o.output;
   EXPECT_EQ(o.output.find("simpleFoam"), std::string::npos);
