@@ -18,6 +18,11 @@ fracturable zone's floor less two elements, where the zone, not the rock, sets t
 whose crater never gets deeper than min-depth is not fitted: it does not drill, and counts as
 depth 0 in the extrapolation. --onset-offset gives a instead of fitting it (for runs without a
 w0 series); --w0 prints every run's extrapolated depth at that aperture.
+--impact-time T (runs with a water-hammer spike, coupling.time.spike_peak): the crater the spike
+blasts by T is mechanical, not filling-limited, so its depth h_s (the deepest row up to T) is kept
+at any w0; the law is fitted on the rows after T deeper than max(min-depth, h_s), and extrapolated
+from h_s at the fitted line's time there, with K scaled by w0^2 and no filling delay before it
+(the spike leaves the cracks around its crater open, wider than w0).
 Each RUN_DIR is a `jetgroove run` directory (fdem/manifest.yaml, fdem/crater.csv and
 coupling/manifest.yaml are read). Reads SI units; prints mm, us, um.
 """
@@ -31,7 +36,7 @@ import numpy as np
 import yaml
 
 
-def read_run(run_dir, min_depth, max_depth):
+def read_run(run_dir, min_depth, max_depth, impact_time=None):
     run = pathlib.Path(run_dir)
     manifest = yaml.safe_load((run / "fdem" / "manifest.yaml").read_text())
     cfg = yaml.safe_load(manifest["config"])  # the resolved case, as a YAML text
@@ -49,20 +54,24 @@ def read_run(run_dir, min_depth, max_depth):
     if not m:
         raise SystemExit(f"{run}/coupling/manifest.yaml: no decay_law line (expected 'p_core = .. Pa, x_c = .. m, n = ..')")
     p_core, x_c, n = map(float, m.groups())
-    t, h, deepest, end = [], [], 0.0, 0.0
+    t, h, deepest, end, h_s = [], [], 0.0, 0.0, 0.0
     with open(run / "fdem" / "crater.csv") as f:
         for row in csv.DictReader(f):
-            deepest, end = max(deepest, float(row["max_depth_m"])), float(row["time_s"])
-            if min_depth <= float(row["max_depth_m"]) <= max_depth:
-                t.append(float(row["time_s"]))
-                h.append(float(row["max_depth_m"]))
+            ti, hi = float(row["time_s"]), float(row["max_depth_m"])
+            deepest, end = max(deepest, hi), ti
+            if impact_time is not None and ti <= impact_time:
+                h_s = max(h_s, hi)  # the spike's crater
+            elif max(min_depth, h_s) <= hi <= max_depth and (impact_time is None or hi > h_s):
+                t.append(ti)
+                h.append(hi)
     drills = deepest >= min_depth
     if drills and len(t) < 3:
         raise SystemExit(f"{run}/fdem/crater.csv: fewer than 3 rows with depth in [{min_depth}, {max_depth}] m")
     granite = cfg["fdem"]["granite"]
     setting = (granite["seed"], granite["defect_intensity"], granite["jet_target"]["location"])
     return dict(name=run.name, w0=w0, mu=mu, S=standoff, p_core=p_core, x_c=x_c, n=n, setting=setting,
-                t=np.array(t), h=np.array(h), drills=drills, deepest=deepest, end=end)
+                t=np.array(t), h=np.array(h), drills=drills, deepest=deepest, end=end,
+                impact=impact_time is not None, h_s=h_s)
 
 
 def F(h, r):
@@ -110,7 +119,10 @@ def onset_law(runs, offset=None):
     the scatter between seeds does not leak into it (0 if no setting has two w0). b per run from
     its own t0, floored at 0 (a slower filling cannot start a crater earlier) [s, m^2 s]. With
     offset, a is that value and not fitted."""
-    drilling = [r for r in runs if r["drills"]]
+    drilling = [r for r in runs if r["drills"] and not r["impact"]]
+    if not drilling:
+        print("onset: not used (every run starts from its spike's crater, --impact-time)")
+        return 0.0
     groups = {}
     for r in drilling:
         groups.setdefault(r["setting"], []).append(r)
@@ -126,7 +138,7 @@ def onset_law(runs, offset=None):
         source = f"b {b:.4g} m^2 s: fit over the {len(series)} runs of seed {seed}, DI {di}, {target}"
     for r in drilling:
         r["b"] = max(0.0, (r["t0"] - a) * r["w0"] ** 2)
-    floored = [r["name"] for r in drilling if r["t0"] < a]
+    floored = [r["name"] for r in drilling if r["t0"] < a and not r["impact"]]
     print(f"onset: t0 = {a * 1e6:.1f} us + b / w0^2 ({source}); b floored at 0 for: {', '.join(floored) or 'none'}")
     return a
 
@@ -136,7 +148,11 @@ def extrapolated_depth(r, a, t_exp, w0):
     does not drill) [m]."""
     if not r["drills"]:
         return 0.0
-    return depth_at(t_exp, r["K"] / r["w0"] ** 2 * w0 ** 2, a + r["b"] / w0 ** 2, r)
+    K = r["K"] / r["w0"] ** 2 * w0 ** 2
+    if r["impact"]:  # from the spike's crater h_s at the fitted time there, no filling delay
+        t_s = r["t0"] + F(r["h_s"], r) / r["K"]
+        return max(r["h_s"], depth_at(t_exp, K, t_s - F(r["h_s"], r) / K, r))
+    return depth_at(t_exp, K, a + r["b"] / w0 ** 2, r)
 
 
 def extrapolate(runs, a, t_exp, depth_range):
@@ -199,8 +215,10 @@ def main():
                     help="onset offset a [s] to use instead of fitting it on a w0 series")
     ap.add_argument("--w0", type=float, default=None, help="print every run's depth after t-exp at this w0 [m]")
     ap.add_argument("--plot", help="write the depth-time figure to this PNG")
+    ap.add_argument("--impact-time", type=float, default=None,
+                    help="runs with a water-hammer spike: the crater by this time [s] is kept at any w0")
     args = ap.parse_args()
-    runs = [read_run(d, args.min_depth, args.max_depth) for d in args.runs]
+    runs = [read_run(d, args.min_depth, args.max_depth, args.impact_time) for d in args.runs]
     if not any(r["drills"] for r in runs):
         raise SystemExit(f"no run drills deeper than {args.min_depth} m: nothing to fit")
     fit(runs)

@@ -26,11 +26,11 @@ def pressure(h):
     return P_CORE * min(1.0, (X_C / (S + h)) ** N)
 
 
-def history(w0, t_end, b, samples=200, steps=4000):
-    """(t, h) rows of dh/dt = K p(h) from h = 0 at t0 = A + b / w0^2, by RK4."""
-    K, t0 = G * w0 ** 2, A + b / w0 ** 2
+def history(w0, t_end, b, samples=200, steps=4000, h0=0.0, t0=None):
+    """(t, h) rows of dh/dt = K p(h) from h = h0 at t0 (default A + b / w0^2), by RK4."""
+    K, t0 = G * w0 ** 2, A + b / w0 ** 2 if t0 is None else t0
     dt = (t_end - t0) / steps
-    rows, h, every = [], 0.0, steps // samples
+    rows, h, every = [], h0, steps // samples
     for i in range(steps + 1):
         if i % every == 0:
             rows.append((t0 + i * dt, h))
@@ -101,6 +101,25 @@ def main():
             failures.append("a run that does not drill moved the onset a")
         if law.extrapolated_depth(still, A, 0.2, 0.05e-6) != 0.0:
             failures.append("a run that does not drill extrapolates to a crater")
+        # A spike run: 2 mm blasted by 3 us (rows up to it are the impact), then the law from
+        # there. Fitted on the later rows only, K / w0^2 comes back; extrapolated to another w0
+        # it starts from 2 mm at 3 us with K scaled by w0^2 and no delay: the RK4 integral of the
+        # same start at that w0 (tolerance as above); after a short time the spike's crater stays.
+        T_S, H_S, W1 = 3e-6, 2e-3, 0.05e-6
+        blast = [(t * 1e-7, H_S * t / 30) for t in range(30)]
+        spiked = law.read_run(make_run(root, "spike", 3e-6, 100e-6, rows=blast + history(3e-6, 100e-6, 0.0, h0=H_S, t0=T_S)),
+                              1e-3, None, impact_time=T_S)
+        law.fit([spiked])
+        if abs(spiked["K"] / spiked["w0"] ** 2 / G - 1) > 1e-6:
+            failures.append(f"spike run: K / w0^2 {spiked['K'] / spiked['w0'] ** 2} against {G}")
+        if spiked["h_s"] != H_S:  # the deepest row up to T_S: the law's first, at T_S
+            failures.append(f"spike run: spike crater {spiked['h_s']} against {H_S}")
+        want = history(W1, 0.2, 0.0, h0=H_S, t0=T_S)[-1][1]
+        got = law.extrapolated_depth(spiked, law.onset_law([spiked]), 0.2, W1)
+        if abs(got / want - 1) > 1e-6:
+            failures.append(f"spike run extrapolated to w0 {W1}: {got} against {want}")
+        if law.extrapolated_depth(spiked, 0.0, 1e-6, W1) != H_S:
+            failures.append("spike run: the spike's crater is not kept before the drilling resumes")
         bad = make_run(root, "instant", 3e-6, 100e-6, stated_w0=0.0)
         try:
             law.read_run(bad, 1e-3, None)
