@@ -13,6 +13,7 @@ a depth in [h_lo, h_hi] after t_exp of jetting.
 
 Usage: docs/analysis/filling_rate_law.py RUN_DIR... [--min-depth 1e-3] [--max-depth M]
        [--t-exp 0.2] [--depth-range 2e-3 6e-3] [--onset-offset A] [--w0 W] [--plot PNG]
+       [--impact-time T]
 Rows are fitted from min-depth (the first removals are single tets) to max-depth (default: the
 fracturable zone's floor less two elements, where the zone, not the rock, sets the depth). A run
 whose crater never gets deeper than min-depth is not fitted: it does not drill, and counts as
