@@ -131,8 +131,9 @@ void face_normal(const double x[12], int k, double n[3]) {
 
 // Faces of S against the potential of P: force = -p * integral of phi_P n_S over S's surface
 // inside P, one traction sample acting on S and (opposite) on P at the same point.
-// corner_lp: each corner of S in P's barycentrics (corners_in), shared by S's three faces.
-void surface_in_potential(const double xs[12], const double corner_lp[4][4],
+// corner_lp: each corner of S in P's barycentrics (corners_in), shared by S's three faces;
+// scale: their lambda_scale.
+void surface_in_potential(const double xs[12], const double corner_lp[4][4], double scale,
                           double penalty, double* fs, double* fp, Acc& acc) {
   Vtx poly[kMaxPoly], tmp[kMaxPoly];
   for (int k = 0; k < 4; ++k) {
@@ -152,12 +153,10 @@ void surface_in_potential(const double xs[12], const double corner_lp[4][4],
     // A sub-tet s the triangle misses by a margin is skipped without clipping: if all three
     // corners have lambda_j - lambda_s < -margin for some j, so does every point the clips
     // could make (convex combinations of the corners, each lerp off by a few ulp of the
-    // largest |lambda|; 1e-12 of it is ~500 times that bound), so the clip by (j, s) would
-    // empty the polygon and nothing would be integrated: the result is bitwise the same.
-    double big = 1.0;
-    for (const Vtx& v : tri)
-      for (double l : v.lp) big = std::max(big, std::abs(l));
-    const double margin = 1e-12 * big;
+    // largest |lambda|; 1e-12 of S's scale is at least ~500 times that bound), so the clip by
+    // (j, s) would empty the polygon and nothing would be integrated: the result is bitwise
+    // the same.
+    const double margin = 1e-12 * scale;
     for (int s = 0; s < 4; ++s) {  // sub-tet s of P: lambda_s >= 0 and lambda_s <= lambda_j
       bool missed = tri[0].lp[s] < 0.0 && tri[1].lp[s] < 0.0 && tri[2].lp[s] < 0.0;
       for (int j = 0; j < 4 && !missed; ++j)
@@ -184,17 +183,22 @@ void corners_in(const double xs[12], const Bary& bp, double lp[4][4]) {
   for (int c = 0; c < 4; ++c) bary(bp, &xs[3 * c], lp[c]);
 }
 
-// True if S lies beyond one face plane of P by a margin: lambda_m < -1e-9 max(1, |lambda|) at
-// all four corners of S for some m. Then neither direction integrates anything: S's faces
+// max(1, largest |lambda| of the corners lp): the scale of the rejection margins.
+double lambda_scale(const double lp[4][4]) {
+  double big = 1.0;
+  for (int c = 0; c < 4; ++c)
+    for (int m = 0; m < 4; ++m) big = std::max(big, std::abs(lp[c][m]));
+  return big;
+}
+
+// True if S lies beyond one face plane of P by a margin: lambda_m < -1e-9 scale at all four
+// corners of S (lp, scale = lambda_scale(lp)) for some m. Then neither direction integrates anything: S's faces
 // fail the face test of surface_in_potential (all corners at lambda_m < 0), and a point the
 // clips make from P's faces is a convex combination of P's corners (lambda_m >= 0, to a few
 // ulp), ~1e-9 of P's height away from S, while the clips' rounding is a few ulp of |lambda|
 // in S: it cannot pass all four. So skipping the pair gives the same forces, bitwise.
-bool beyond_a_face(const double lp[4][4]) {
-  double big = 1.0;
-  for (int c = 0; c < 4; ++c)
-    for (int m = 0; m < 4; ++m) big = std::max(big, std::abs(lp[c][m]));
-  const double margin = 1e-9 * big;
+bool beyond_a_face(const double lp[4][4], double scale) {
+  const double margin = 1e-9 * scale;
   for (int m = 0; m < 4; ++m)
     if (lp[0][m] < -margin && lp[1][m] < -margin && lp[2][m] < -margin && lp[3][m] < -margin) return true;
   return false;
@@ -227,15 +231,17 @@ PotentialContact potential_contact(const double xa[12], const double xb[12], dou
   if (!ba.ok) return r;
   double a_in_b[4][4], b_in_a[4][4];
   corners_in(xb, ba, b_in_a);
-  if (beyond_a_face(b_in_a)) return r;
+  const double b_scale = lambda_scale(b_in_a);
+  if (beyond_a_face(b_in_a, b_scale)) return r;
   const Bary bb = make_bary(xb);
   if (!bb.ok) return r;
   corners_in(xa, bb, a_in_b);
-  if (beyond_a_face(a_in_b)) return r;
+  const double a_scale = lambda_scale(a_in_b);
+  if (beyond_a_face(a_in_b, a_scale)) return r;
   double pa[4] = {0, 0, 0, 0}, pb[4] = {0, 0, 0, 0};
   Acc ab{0.0, 0.0, pa, pb}, ba_acc{0.0, 0.0, pb, pa};
-  surface_in_potential(xa, a_in_b, penalty, f, f + 12, ab);
-  surface_in_potential(xb, b_in_a, penalty, f + 12, f, ba_acc);
+  surface_in_potential(xa, a_in_b, a_scale, penalty, f, f + 12, ab);
+  surface_in_potential(xb, b_in_a, b_scale, penalty, f + 12, f, ba_acc);
   const double w = ab.weight + ba_acc.weight;
   if (!(w > 0.0)) return r;
   r.touching = true;
