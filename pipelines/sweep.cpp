@@ -58,9 +58,6 @@ const KeySpec* leaf_key(const KeySpec& root, const std::string& path) {
   return k->kind != common::KeyKind::Map && k->kind != common::KeyKind::MapList ? k : nullptr;
 }
 
-// Checks that a dotted key path names a declared scalar key of the case schema.
-bool key_declared(const KeySpec& root, const std::string& path) { return leaf_key(root, path) != nullptr; }
-
 // The case schema's key at a swept path (null if undeclared).
 const KeySpec* case_key(const std::string& path) {
   static const KeySpec schema = case_schema();
@@ -138,14 +135,13 @@ Sweep load_sweep(const fs::path& file, const fs::path& runs_dir) {
   s.runs_dir = runs_dir;
   s.base_case = resolve_case_path((file.parent_path() / sw.string("base")).string());
   s.metrics = sw.strings("metrics");
-  const KeySpec schema = case_schema();
   for (const auto& p : sw.maps("parameters")) {
-    if (!key_declared(schema, p.string("key")))
+    if (!case_key(p.string("key")))
       p.fail("key", cat("\"", p.string("key"), "\" is not a key of the case file (see `jetgroove schema`)"));
     SweepParameter axis{p.string("key"), p.strings("values"), {}};
     if (p.has("linked"))
       for (const auto& l : p.maps("linked")) {
-        if (!key_declared(schema, l.string("key")))
+        if (!case_key(l.string("key")))
           l.fail("key", cat("\"", l.string("key"), "\" is not a key of the case file (see `jetgroove schema`)"));
         if (l.strings("values").size() != axis.values.size())
           l.fail("values", cat("expected ", axis.values.size(), " values (one per value of ", axis.key, "), got ",
