@@ -65,15 +65,22 @@ Vtx lerp(const Vtx& a, const Vtx& b, double t) {
 }
 
 // Keeps the part of the polygon where lp[pos] - lp[neg] >= 0 (neg < 0: lp[pos] >= 0).
+// Returns -1 if every vertex keeps (the polygon is its own clip: nothing is written).
 int clip(const Vtx* in, int n, Vtx* out, int pos, int neg) {
+  double g[kMaxPoly];
+  bool all_in = true;
+  for (int i = 0; i < n; ++i) {
+    g[i] = in[i].lp[pos] - (neg >= 0 ? in[i].lp[neg] : 0.0);
+    all_in = all_in && g[i] >= 0.0;
+  }
+  if (all_in) return -1;
   int m = 0;
   for (int i = 0; i < n; ++i) {
+    const int i1 = i + 1 == n ? 0 : i + 1;
     const Vtx& a = in[i];
-    const Vtx& b = in[(i + 1) % n];
-    const double ga = a.lp[pos] - (neg >= 0 ? a.lp[neg] : 0.0);
-    const double gb = b.lp[pos] - (neg >= 0 ? b.lp[neg] : 0.0);
+    const double ga = g[i], gb = g[i1];
     if (ga >= 0.0) out[m++] = a;
-    if ((ga >= 0.0) != (gb >= 0.0) && m < kMaxPoly) out[m++] = lerp(a, b, ga / (ga - gb));
+    if ((ga >= 0.0) != (gb >= 0.0) && m < kMaxPoly) out[m++] = lerp(a, in[i1], ga / (ga - gb));
   }
   return m;
 }
@@ -163,14 +170,23 @@ void surface_in_potential(const double xs[12], const double corner_lp[4][4], dou
         missed = j != s && tri[0].lp[j] - tri[0].lp[s] < -margin && tri[1].lp[j] - tri[1].lp[s] < -margin &&
                  tri[2].lp[j] - tri[2].lp[s] < -margin;
       if (missed) continue;
-      // Each clip writes into the other buffer (no copying back).
-      Vtx* cur = poly;
-      Vtx* next = tmp;
-      int np = clip(tri, 3, cur, s, -1);
-      for (int j = 0; j < 4 && np >= 3; ++j) {
+      // Each clip writes into the other buffer (no copying back); a clip that keeps every
+      // vertex writes nothing and the polygon stays where it is.
+      Vtx* cur = tri;
+      Vtx* next = poly;
+      Vtx* spare = tmp;
+      int np = 3;
+      for (int j = -1; j < 4 && np >= 3; ++j) {
         if (j == s) continue;
-        np = clip(cur, np, next, j, s);
-        std::swap(cur, next);
+        const int m = j < 0 ? clip(cur, np, next, s, -1) : clip(cur, np, next, j, s);
+        if (m < 0) continue;
+        np = m;
+        if (cur == tri) {
+          cur = next;
+          next = spare;
+        } else {
+          std::swap(cur, next);
+        }
       }
       for (int i = 1; i + 1 < np; ++i)
         integrate_triangle(cur[0], cur[i], cur[i + 1], s, penalty, n, fs, fp, acc);
