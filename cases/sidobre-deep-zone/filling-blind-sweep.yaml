@@ -5,6 +5,10 @@
 # (rate / 4 of 2.12 um) starts at 153 us and is 2.10 / 3.53 / 4.22 mm deep at 300 / 400 / 450 us;
 # w0 0.75 um (rate / 8) starts at 287 us and is 1.52 / 2.95 / 3.67 mm deep at 500 / 700 / 800 us.
 # The 3 um run (150 us) repeats the law's middle point on the binary of these runs.
+# At 22:36 (the 0.75 um run at 484 us with nothing removed, the 1.06 um run's first removal at
+# 296 us: both onsets later than predicted) the 0.75 um run was stopped and its end moved from
+# 800 to 1200 us (the same law: 4.91 / 5.84 mm at 1000 / 1200 us); the run is deterministic, so
+# its first 800 us are those of the stopped run.
 sweep:
   name: sidobre-filling-blind
   base: .
@@ -13,5 +17,5 @@ sweep:
       values: [0.75e-6, 1.06e-6, 3e-6]
       linked:
         - key: fdem.time.end_time
-          values: [800e-6, 450e-6, 150e-6]
+          values: [1200e-6, 450e-6, 150e-6]
   metrics: [max_depth_m, width_m, removed_volume_m3, removed_fragments, broken_joints, broken_flaw, end_time_s]
