@@ -8,14 +8,16 @@
 # runs. At 22:29 (the 0.75 um run at 484 us with nothing removed, the 1.06 um run's first removal
 # at 296 us: both onsets later than predicted) the 0.75 um run was stopped and its end moved from
 # 800 to 1200 us (the same law: 4.91 / 5.84 mm at 1000 / 1200 us); the run is deterministic, so
-# its first 800 us are those of the stopped run.
+# its first 800 us are those of the stopped run. The 3 um run gave K / w0^2 7.36e4, not 5.89e4 as
+# on session 7's binary (the wide-gap rule of session 9 came between), so the law's other two
+# apertures, 4.24 and 2.12 um, were added (22:37) to have the whole series on one binary.
 sweep:
   name: sidobre-filling-blind
   base: .
   parameters:
     - key: fdem.fracture.fill_aperture
-      values: [0.75e-6, 1.06e-6, 3e-6]
+      values: [0.75e-6, 1.06e-6, 3e-6, 2.12e-6, 4.24e-6]
       linked:
         - key: fdem.time.end_time
-          values: [1200e-6, 450e-6, 150e-6]
+          values: [1200e-6, 450e-6, 150e-6, 300e-6, 75e-6]
   metrics: [max_depth_m, width_m, removed_volume_m3, removed_fragments, broken_joints, broken_flaw, end_time_s]
