@@ -9,7 +9,7 @@
 # at 296 us: both onsets later than predicted) the 0.75 um run was stopped and its end moved from
 # 800 to 1200 us (the same law: 4.91 / 5.84 mm at 1000 / 1200 us); the run is deterministic, so
 # its first 800 us are those of the stopped run. The 3 um run gave K / w0^2 7.36e4, not 5.89e4 as
-# on session 7's binary (the wide-gap rule of session 9 came between), so the law's other two
+# on session 7's binary (session 9's wide-gap rule came between), so the law's other two
 # apertures, 4.24 and 2.12 um, were added (22:35) to have the whole series on one binary.
 sweep:
   name: sidobre-filling-blind
