@@ -2,7 +2,7 @@
 # filling law below its apertures"). On one binary seed 1's five apertures 4.24-0.75 um fit
 # a 7.5 us, b 2.985e-16 m^2 s (the four runs to 1.06 um) as well as a 21.4 us, b 2.41e-16 (all
 # five), and the 0.2 s extrapolation moves by a factor ~2 between them. Written down before these
-# runs (session 12, 23:07 UTC), with K / w0^2 6.886e4 1/(Pa s m) (the five runs' mean): seed 1 at
+# runs (session 12, 23:05 UTC), with K / w0^2 6.886e4 1/(Pa s m) (the five runs' mean): seed 1 at
 # w0 0.53 um starts at 1070 us and is 0.97 / 1.81 / 2.24 mm deep at 1300 / 1500 / 1600 us under the
 # first split, at 879 us and 1.78 / 2.62 / 3.04 mm under the second. Seed 2 (feldspar centre) at
 # 1.06 and 3 um: its own onset split on this binary, for the seeds-and-targets windows that use
