@@ -105,7 +105,8 @@ std::vector<BenchRow> fdem_benchmarks_fractured(const BenchOptions& o) {
   // Warm-up to the fractured state: the crater starts after ~20 us at DI 0.3 (deep-zone
   // runs); by 30 us the jet has broken joints under the axis and contact is active.
   const double warm = o.quick ? 25e-6 : 30e-6;
-  common::log_info("bench") << "fractured state: " << int64_t(T) << " tets, " << int64_t(J) << " joints; running to "
+  common::log_info("bench") << "fractured state: " << int64_t(T) << " tets (" << sim.fused_tet_count()
+                            << " through the fused tet + node kernel), " << int64_t(J) << " joints; running to "
                             << warm * 1e6 << " us";
   sim.run(warm);
   std::vector<Split> split(o.threads.size());
@@ -123,7 +124,8 @@ std::vector<BenchRow> fdem_benchmarks_fractured(const BenchOptions& o) {
     const double n = q.steps;
     BenchRow r{"fdem_fractured_step",
                {{"threads", std::to_string(o.threads[k])}, {"tets", cat(int64_t(T))}, {"joints", cat(int64_t(J))},
-                {"steps", std::to_string(q.steps)}, {"state", cat("granite crater at ", warm * 1e6, " us")}},
+                {"steps", std::to_string(q.steps)}, {"state", cat("granite crater at ", warm * 1e6, " us")},
+                {"fused_tets", std::to_string(sim.fused_tet_count())}},
                {}};
     r.figures["time_per_step_s"] = q.step / n;
     r.figures["tet_updates_per_s"] = T * n / q.step;
