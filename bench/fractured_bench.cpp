@@ -91,7 +91,6 @@ void time_round(fdem::Simulation& sim, int steps, Split& s) {
 
 std::vector<BenchRow> fdem_benchmarks_fractured(const BenchOptions& o) {
   fdem::FdemSettings s = crater_settings(o.quick);
-  if (const char* e = std::getenv("JG_PMIN")) s.solver.parallel_min = std::atoi(e);  // EXPERIMENT
   const int saved = omp_get_max_threads();
   omp_set_num_threads(o.threads.back());
   fdem::GraniteBuild granite;

@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <utility>
 
 namespace jetgroove::fdem {
 namespace {
@@ -170,23 +169,17 @@ void surface_in_potential(const double xs[12], const double corner_lp[4][4], dou
         missed = j != s && tri[0].lp[j] - tri[0].lp[s] < -margin && tri[1].lp[j] - tri[1].lp[s] < -margin &&
                  tri[2].lp[j] - tri[2].lp[s] < -margin;
       if (missed) continue;
-      // Each clip writes into the other buffer (no copying back); a clip that keeps every
-      // vertex writes nothing and the polygon stays where it is.
+      // Each clip writes into the buffer the polygon is not in (no copying back); a clip that
+      // keeps every vertex writes nothing and the polygon stays where it is.
       Vtx* cur = tri;
-      Vtx* next = poly;
-      Vtx* spare = tmp;
       int np = 3;
       for (int j = -1; j < 4 && np >= 3; ++j) {
         if (j == s) continue;
-        const int m = j < 0 ? clip(cur, np, next, s, -1) : clip(cur, np, next, j, s);
+        Vtx* out = cur == poly ? tmp : poly;
+        const int m = j < 0 ? clip(cur, np, out, s, -1) : clip(cur, np, out, j, s);
         if (m < 0) continue;
+        cur = out;
         np = m;
-        if (cur == tri) {
-          cur = next;
-          next = spare;
-        } else {
-          std::swap(cur, next);
-        }
       }
       for (int i = 1; i + 1 < np; ++i)
         integrate_triangle(cur[0], cur[i], cur[i + 1], s, penalty, n, fs, fp, acc);
