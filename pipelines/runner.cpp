@@ -94,24 +94,39 @@ void publish_to_cache(const fs::path& dir, const fs::path& cached) {
   if (ec) fs::remove_all(tmp);
 }
 
+// A complete result of other inputs (or the same, with --force) that a run is about to replace
+// is moved to <dir>.previous (one generation: an older one there is dropped), so a rerun after
+// a rebuild or an edit never deletes hours of results; anything else in dir is removed.
+void clear_stage_dir(const fs::path& dir) {
+  if (fs::exists(dir / "inputs.sha256")) {
+    const fs::path previous = dir.string() + ".previous";
+    fs::remove_all(previous);
+    fs::rename(dir, previous);
+    common::log_info("run") << dir.string() << ": the complete result it held (other inputs or --force) moved to "
+                            << previous.string();
+  }
+  fs::remove_all(dir);
+}
+
 void restore_from_cache(const fs::path& cached, const fs::path& dir) {
   const fs::path tmp = dir.parent_path() / cat(".tmp-", dir.filename().string(), "-", ::getpid());
   fs::remove_all(tmp);
   fs::create_directories(tmp);
   fs::copy(cached, tmp, fs::copy_options::recursive);
-  fs::remove_all(dir);
+  clear_stage_dir(dir);
   fs::rename(tmp, dir);
 }
 
 // Before running: an interrupted run with the same inputs (inputs.pending holds its key) keeps
 // its directory, so a stage that checkpoints (fdem) continues from there; anything else
-// (changed inputs, --force) starts from an empty directory, so no stale output or checkpoint
-// of other inputs survives. Returns true when resuming.
+// (changed inputs, --force) starts from an empty directory (a complete result moved aside,
+// clear_stage_dir), so no stale output or checkpoint of other inputs survives. Returns true
+// when resuming.
 bool prepare_stage_dir(const fs::path& dir, const std::string& key, bool force) {
   const fs::path pending = dir / "inputs.pending";
   const bool resume = !force && fs::exists(pending) && common::read_file(pending).rfind(key, 0) == 0;
   try {
-    if (!resume) fs::remove_all(dir);
+    if (!resume) clear_stage_dir(dir);
     fs::create_directories(dir);
     fs::remove(dir / "inputs.sha256");  // an interrupted rerun must not look complete
   } catch (const fs::filesystem_error& e) {

@@ -188,6 +188,39 @@ TEST(Runner, InterruptedStageKeepsItsDirectoryChangedInputsDoNot) {
   fs::remove_all(runs);
 }
 
+// A complete stage result that a rerun replaces (other inputs, or --force) is moved to
+// <stage>.previous, one generation deep, instead of being deleted.
+TEST(Runner, ReplacedCompleteResultIsKeptOneGeneration) {
+  const fs::path runs = fresh_dir("previous");
+  ASSERT_EQ(run_binary("run tests/pipelines/tiny --runs-dir " + runs.string()).status, 0);
+  const fs::path fdem = runs / "tiny" / "fdem", previous = runs / "tiny" / "fdem.previous";
+  EXPECT_FALSE(fs::exists(previous));
+  const std::string first = common::read_file(fdem / "crater.yaml");
+  common::write_file_atomic(fdem / "from_the_first_run", "x");
+  const Outcome forced = run_binary("run tests/pipelines/tiny --force --runs-dir " + runs.string());
+  ASSERT_EQ(forced.status, 0) << forced.output;
+  EXPECT_NE(forced.output.find("moved to " + previous.string()), std::string::npos) << forced.output;
+  EXPECT_TRUE(fs::exists(previous / "from_the_first_run"));
+  EXPECT_EQ(common::read_file(previous / "crater.yaml"), first);
+  EXPECT_TRUE(fs::exists(previous / "inputs.sha256"));
+  EXPECT_FALSE(fs::exists(fdem / "from_the_first_run"));
+  EXPECT_TRUE(fs::exists(fdem / "crater.yaml"));
+  // The next replacement drops the older generation.
+  const Outcome again = run_binary("run tests/pipelines/tiny --force --runs-dir " + runs.string());
+  ASSERT_EQ(again.status, 0) << again.output;
+  EXPECT_FALSE(fs::exists(previous / "from_the_first_run"));
+  EXPECT_TRUE(fs::exists(previous / "crater.yaml"));
+  // An interrupted run (no inputs.sha256) of other inputs is not complete: it is removed, and
+  // the kept generation stays as it was.
+  common::write_file_atomic(previous / "kept", "x");
+  fs::remove(fdem / "inputs.sha256");
+  common::write_file_atomic(fdem / "inputs.pending", std::string(64, '0') + "\n");
+  const Outcome other = run_binary("run tests/pipelines/tiny --runs-dir " + runs.string());
+  ASSERT_EQ(other.status, 0) << other.output;
+  EXPECT_TRUE(fs::exists(previous / "kept"));
+  fs::remove_all(runs);
+}
+
 // Every case of the library validates, and every sweep (sweep.yaml, *-sweep.yaml) expands
 // into valid cases.
 TEST(CaseLibrary, EveryCaseChecksAndEverySweepExpands) {
