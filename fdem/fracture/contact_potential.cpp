@@ -201,11 +201,12 @@ double lambda_scale(const double lp[4][4]) {
 }
 
 // True if S lies beyond one face plane of P by a margin: lambda_m < -1e-9 scale at all four
-// corners of S (lp, scale = lambda_scale(lp)) for some m. Then neither direction integrates anything: S's faces
-// fail the face test of surface_in_potential (all corners at lambda_m < 0), and a point the
-// clips make from P's faces is a convex combination of P's corners (lambda_m >= 0, to a few
-// ulp), ~1e-9 of P's height away from S, while the clips' rounding is a few ulp of |lambda|
-// in S: it cannot pass all four. So skipping the pair gives the same forces, bitwise.
+// corners of S (lp, scale = lambda_scale(lp)) for some m. Then neither direction integrates
+// anything: S's faces fail the face test of surface_in_potential (all corners at
+// lambda_m < 0), and a point the clips make from P's faces is a convex combination of P's
+// corners (lambda_m >= 0, to a few ulp), ~1e-9 of P's height away from S, while the clips'
+// rounding is a few ulp of |lambda| in S: it cannot pass all four. So skipping the pair gives
+// the same forces, bitwise.
 bool beyond_a_face(const double lp[4][4], double scale) {
   const double margin = 1e-9 * scale;
   for (int m = 0; m < 4; ++m)
