@@ -104,8 +104,9 @@ void clear_stage_dir(const fs::path& dir) {
     fs::rename(dir, previous);
     common::log_info("run") << dir.string() << ": the complete result it held (other inputs or --force) moved to "
                             << previous.string();
+  } else {
+    fs::remove_all(dir);
   }
-  fs::remove_all(dir);
 }
 
 void restore_from_cache(const fs::path& cached, const fs::path& dir) {
