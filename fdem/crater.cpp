@@ -2,6 +2,7 @@
 #include "fdem/crater.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "common/error.hpp"
@@ -10,6 +11,7 @@
 #include "fdem/granite/joint_roles.hpp"
 #include "fdem/model_builder.hpp"
 #include "fdem/node_kernel.hpp"
+#include "fdem/fracture/parallel.hpp"
 #include "fdem/fracture/removal_policy.hpp"
 
 namespace jetgroove::fdem {
@@ -81,6 +83,13 @@ Crater::Crater(Model& m, const FractureSettings& fs, const CraterSettings& cs,
     fill_x_.reserve(3 * static_cast<size_t>(nj));
     fill_p_.reserve(nj);
     fill_d_.reserve(nj);
+    if (fs_.fill_by_distance) {
+      fill_d2_.assign(2 * static_cast<size_t>(nj), 0.0);
+      fill_range_version_.assign(nj, -1);
+      src_faces_.reserve(nf);
+      src_scratch_.reserve(nf);
+      src_x_.reserve(3 * static_cast<size_t>(nf));
+    }
   }
   if (fs_.removal.policy == RemovalPolicy::Mobile) {
     face_area_ = surface_face_areas(w_.faces(), m.topo.x0);
@@ -232,20 +241,94 @@ void Crater::pressure_forces(const double* x, double t) {
 // Crack faces (a broken joint's side whose partner tet is still there) keep the still pressure
 // plus crack_pressure_factor of the jet's increment: p = scale (Pb + k (p_field - Pb)).
 void Crater::scale_crack_pressures(double scale) {
-  const SurfaceFaces& sf = w_.faces();
   const double pb = fs_.still_pressure * scale, k = fs_.crack_pressure_factor;
   for (size_t i = 0; i < active_.size(); ++i) {
-    const int32_t f = active_[i];
-    if (f < sf.n_boundary) continue;
-    const int32_t side = (f - sf.n_boundary) % 2;
-    if (removed_[sf.tet[side == 0 ? f + 1 : f - 1]]) continue;  // a void wall: crater face
+    if (crater_face(active_[i])) continue;
     for (int q = 0; q < 3; ++q) pq_[3 * i + q] = pb + k * (pq_[3 * i + q] - pb);
   }
 }
 
-// Adds to every filling crack the fraction it filled since the last refresh: dt w^2 dp /
-// (12 mu L^2) (Poiseuille flow through a slot of aperture w over the joint's size L under the
-// jet's increment dp above Pb at its face-A centroid; w at least fs_.fill_aperture).
+bool Crater::crater_face(int32_t f) const {
+  const SurfaceFaces& sf = w_.faces();
+  if (f < sf.n_boundary) return true;
+  const int32_t side = (f - sf.n_boundary) % 2;
+  return removed_[sf.tet[side == 0 ? f + 1 : f - 1]] != 0;  // a void wall
+}
+
+// The water's sources for fill_length `distance`: the active crater faces (wetted boundary
+// faces and void walls; filled cracks are not sources) and their reference centroids. A new
+// source set invalidates every joint's distance.
+void Crater::update_fill_sources(const Model& m) {
+  src_scratch_.clear();
+  for (int32_t f : active_)
+    if (crater_face(f)) src_scratch_.push_back(f);
+  if (src_version_ >= 0 && src_scratch_ == src_faces_) return;
+  src_faces_.swap(src_scratch_);
+  ++src_version_;
+  const SurfaceFaces& sf = w_.faces();
+  src_x_.resize(3 * src_faces_.size());
+  for (size_t i = 0; i < src_faces_.size(); ++i) {
+    const int32_t* nd = &sf.nodes[3 * static_cast<size_t>(src_faces_[i])];
+    for (int c = 0; c < 3; ++c)
+      src_x_[3 * i + c] = (m.topo.x0[3 * nd[0] + c] + m.topo.x0[3 * nd[1] + c] + m.topo.x0[3 * nd[2] + c]) / 3.0;
+  }
+}
+
+// The least and largest squared distance [m^2] of joint j's face-A vertices (reference
+// positions) from the nearest source centroid, into fill_d2_ (infinity without sources).
+void Crater::source_range(const Model& m, int32_t j) {
+  double lo = std::numeric_limits<double>::infinity(), hi = lo;
+  if (!src_faces_.empty()) {
+    hi = 0.0;
+    for (int v = 0; v < 3; ++v) {
+      const double* p = &m.topo.x0[3 * static_cast<size_t>(m.topo.joint_nodes[6 * static_cast<size_t>(j) + v])];
+      double d2 = std::numeric_limits<double>::infinity();
+      for (size_t i = 0; i < src_faces_.size(); ++i) {
+        const double dx = src_x_[3 * i] - p[0], dy = src_x_[3 * i + 1] - p[1], dz = src_x_[3 * i + 2] - p[2];
+        d2 = std::min(d2, dx * dx + dy * dy + dz * dz);
+      }
+      lo = std::min(lo, d2);
+      hi = std::max(hi, d2);
+    }
+  }
+  fill_d2_[2 * static_cast<size_t>(j)] = lo;
+  fill_d2_[2 * static_cast<size_t>(j) + 1] = hi;
+  fill_range_version_[j] = src_version_;
+}
+
+// The span [m^2] of squared distances the front crosses in listed joint j: from where it enters
+// (d_min^2 next to a crater face, else the farthest d_max^2 of the wetted cracks beside it now,
+// as the water comes through them) to its own d_max^2. A face in line behind a wetted one has
+// no span, so along any chain of joints the spans add up to the front's d^2. A function of the
+// current state only (recomputed at every refresh), so a resumed run fills as the whole one.
+double Crater::front_span(const Model& m, int32_t j) {
+  const SurfaceFaces& sf = w_.faces();
+  const double lo = fill_d2_[2 * static_cast<size_t>(j)], hi = fill_d2_[2 * static_cast<size_t>(j) + 1];
+  double entry = -1.0;
+  for (int s = 0; s < 2 && entry != lo; ++s) {
+    const int32_t face = sf.joint_face(j, s);
+    for (int32_t q = sf.adj_off[face]; q < sf.adj_off[face + 1]; ++q) {
+      const int32_t g = sf.adj[q];
+      if (!w_.wetted()[g] || !w_.active(g)) continue;
+      if (crater_face(g)) {
+        entry = lo;
+        break;
+      }
+      const int32_t jn = sf.joint[g];
+      if (fill_range_version_[jn] != src_version_) source_range(m, jn);
+      entry = std::max(entry, fill_d2_[2 * static_cast<size_t>(jn) + 1]);
+    }
+  }
+  if (entry < 0.0) entry = lo;
+  return hi - std::clamp(entry, lo, hi);
+}
+
+// Adds to every filling crack the fraction it filled since the last refresh, dt over its
+// filling time: Poiseuille flow through a slot of aperture w (at least fs_.fill_aperture) under
+// the jet's increment dp above Pb at its face-A centroid. fill_length `hop`: 12 mu L^2 / (w^2
+// dp) over the joint's size L. `distance`: the time a front fed from the crater faces, at
+// distance x moving at w^2 dp / (12 mu x), takes across the joint's span of distances, 6 mu
+// (d_max^2 - d_min^2) / (w^2 dp) (a joint with no span fills at once).
 bool Crater::advance_filling(const Model& m, const CraterSolverArrays& a) {
   if (!w_.filling_enabled()) return false;
   // From the first call on; never negative (the equilibrium's load clock is not the jet's).
@@ -269,13 +352,26 @@ bool Crater::advance_filling(const Model& m, const CraterSolverArrays& a) {
   else
     std::fill(fill_p_.begin(), fill_p_.end(), water_.pressure);
   const double pb = fs_.still_pressure * scale;
+  if (fs_.fill_by_distance) {
+    update_fill_sources(m);
+    const int64_t nn = static_cast<int64_t>(n);
+    // Each item scans every source: worth a thread from a few dozen on.
+#pragma omp parallel for schedule(static) if(nn >= kParallelMinPairs)
+    for (int64_t k = 0; k < nn; ++k)
+      if (fill_range_version_[list[k]] != src_version_) source_range(m, list[k]);
+  }
   for (size_t k = 0; k < n; ++k) {
     const int32_t j = list[k];
     const double open = joint_aperture(&m.topo.joint_nodes[6 * static_cast<size_t>(j)], a.x.data());
     const double w = std::max(fs_.fill_aperture, open), h = m.joint_h[j];
     const double dp = std::max(0.0, fill_p_[k] * scale - pb);
-    const double rate = w * w * dp / (12.0 * fs_.fill_viscosity * h * h);  // [1/s]
-    fill_d_[k] = dt * rate;
+    double rate = w * w * dp / (12.0 * fs_.fill_viscosity * h * h);  // [1/s]
+    if (fs_.fill_by_distance) {
+      const double span = front_span(m, j);  // serial: it may fill in the ranges of wetted neighbours
+      rate = dp <= 0.0 ? 0.0 : span > 0.0 ? w * w * dp / (6.0 * fs_.fill_viscosity * span)
+                                          : std::numeric_limits<double>::infinity();
+    }
+    fill_d_[k] = std::isinf(rate) ? 1.0 : dt * rate;
     const double left = 1.0 - w_.filled(j) - fill_d_[k];
     if (left > 0.0 && rate > 0.0) next_wet_in_ = std::min(next_wet_in_, left / rate);
   }

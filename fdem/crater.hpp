@@ -130,6 +130,10 @@ private:
   void scale_crack_pressures(double scale);  // pq_ of crack faces: Pb + factor x increment
   double apply_removal(Model& m, const CraterSolverArrays& a);
   bool advance_filling(const Model& m, const CraterSolverArrays& a);  // true if faces were wetted
+  bool crater_face(int32_t face) const;  // a boundary face or a void wall (not a crack face)
+  void update_fill_sources(const Model& m);
+  void source_range(const Model& m, int32_t joint);
+  double front_span(const Model& m, int32_t joint);
 
   void refresh_participants(const Model& m);
   bool update_pairing(const Model& m, const CraterSolverArrays& a);
@@ -168,6 +172,13 @@ private:
   // water pressure there [Pa] and the fill increment [-] (scratch, reserved for every joint);
   // the load time of this step and of the last filling advance [s].
   std::vector<double> fill_x_, fill_p_, fill_d_;
+  // fill_length `distance`: per joint the least and largest squared distance of its vertices
+  // from the sources [2J] [m^2] and the source version they were computed for [J]; the
+  // sources (active crater faces) and their reference centroids [3 per source] [m].
+  std::vector<double> fill_d2_;
+  std::vector<int32_t> fill_range_version_, src_faces_, src_scratch_;
+  std::vector<double> src_x_;
+  int32_t src_version_ = -1;
   double t_now_ = 0.0, t_fill_ = -1.0;
   double next_wet_in_ = std::numeric_limits<double>::infinity();
   int32_t events_ = 0, n_broken_ = 0;

@@ -29,6 +29,11 @@ struct FractureSettings {
   // and its opening, dp the jet's increment at it, L its tets' size) and is wetted when full.
   double fill_aperture = 0.0;    // hydraulic aperture of a closed crack [m] (0 = cracks fill at once)
   double fill_viscosity = 1.0e-3;  // mu of the water [Pa s]
+  // fill_length: false = `hop`, each crack joint fills from the one before in 12 mu L^2 / (w^2
+  // dp), so the front moves at w^2 dp / (12 mu L), a mesh-dependent speed; true = `distance`, a
+  // Poiseuille front fed from the crater faces crosses each joint's span of distances, so a
+  // crack X deep fills in 6 mu X^2 / (w^2 dp) at any element size (docs/fdem.md).
+  bool fill_by_distance = false;
   double still_pressure = 0.0;  // Pb [Pa]: set by the fdem stage from the boundary table, not a key
   RemovalSettings removal;                  // policy, region box [m], displacement limit [m]
   int removal_interval = 100;               // steps between fragment refreshes [-]

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -27,8 +28,8 @@ constexpr double kPb = 20e6;    // [Pa]
 // n^3 cells of size kH, fully jointed granite-like rock with joints too strong to break
 // here (1 GPa tension), so only the pre-cut cracks open and the geometry stays exact; base
 // fixed; "water" on zmax (or on every boundary face) with the given field (empty: uniform kPb).
-Model block(int n, bool water_everywhere, const PressureField& field = {}) {
-  TetMesh mesh = testing::structured_box(n, n, n, n * kH, n * kH, n * kH);
+Model block(int n, bool water_everywhere, const PressureField& field = {}, double cell = kH) {
+  TetMesh mesh = testing::structured_box(n, n, n, n * cell, n * cell, n * cell);
   Model m;
   m.topo = build_topology(mesh, {});
   m.laws = {make_tet_law(kRho, 67.3e9, 0.27)};
@@ -41,7 +42,7 @@ Model block(int n, bool water_everywhere, const PressureField& field = {}) {
   if (water_everywhere)
     for (int32_t f = 0; f < m.topo.face_count(); ++f) w.faces.push_back(f);
   else
-    w.faces = faces_on_plane(m.topo, 2, n * kH, 1e-12);
+    w.faces = faces_on_plane(m.topo, 2, n * cell, 1e-12);
   m.loads.push_back(w);
   finish_model(m);
   if (!water_everywhere)
@@ -244,19 +245,22 @@ TEST(CraterPressure, CrackFacesCarryTheFactorOfTheJetIncrement) {
 constexpr double kFillDp = 100e6, kFillW = 1e-5, kFillMu = 1e-3;  // [Pa], [m], [Pa s]
 constexpr int kFillInterval = 10;
 
-// The 4^3 block under Pb + kFillDp with crack filling on; crack: the vertical crack two cells
-// deep from the top on x = 2h (8 joints), precut if asked.
-std::unique_ptr<Simulation> filling_block(std::vector<int32_t>& crack, bool precut) {
+// The 4 x 4 x 4 mm block in n^3 cells under Pb + kFillDp with crack filling on (fill_length
+// `distance` if asked), refreshed every `interval` steps; crack: the vertical crack 2 mm deep and 2 mm wide from the top on
+// x = 2 mm (8 joints at n = 4), precut if asked.
+std::unique_ptr<Simulation> filling_block(std::vector<int32_t>& crack, bool precut, bool by_distance = false,
+                                          int n = 4, int interval = kFillInterval) {
   const PressureField jet = [](const double*, std::size_t n, double, double* out) {
     std::fill_n(out, n, kPb + kFillDp);
   };
-  auto sim = std::make_unique<Simulation>(block(4, false, jet), solver());
-  double lo[2] = {kH * 1.01, 2 * kH}, hi[2] = {3 * kH * 0.99, 4 * kH};  // (y, z) on x = 2h
+  auto sim = std::make_unique<Simulation>(block(n, false, jet, 4 * kH / n), solver());
+  double lo[2] = {kH * 1.01, 2 * kH}, hi[2] = {3 * kH * 0.99, 4 * kH};  // (y, z) on x = 2 mm
   crack = joints_on_plane(sim->model().topo, 0, 2 * kH, lo, hi);
-  FractureSettings fs = settings(RemovalPolicy::Exposed, kFillInterval);
+  FractureSettings fs = settings(RemovalPolicy::Exposed, interval);
   fs.still_pressure = kPb;
   fs.fill_aperture = kFillW;
   fs.fill_viscosity = kFillMu;
+  fs.fill_by_distance = by_distance;
   sim->enable_fracture(fs, CraterSettings{}, "water");
   if (precut) sim->precut_joints(crack);
   return sim;
@@ -316,14 +320,119 @@ TEST(CraterFilling, ReachedCrackIsWettedAfterThePoiseuilleFillingTimePerHop) {
   }
 }
 
-// A run saved while cracks are filling (hop 2 of 4 under way) and resumed ends bitwise where the
-// uninterrupted run does: the filled fractions and the wetted state are in the checkpoint.
-TEST(CraterFilling, CheckpointResumeIsBitwiseIdentical) {
+// Steps the run until every joint of `crack` has both faces wetted (at most max_steps);
+// returns the step at which each was (-1: not by then).
+std::vector<int> crack_wet_steps(Simulation& sim, const std::vector<int32_t>& crack, int max_steps) {
+  const Crater& c = *sim.crater();
+  const SurfaceFaces& sf = c.wetted().faces();
+  std::vector<int> wet_step(crack.size(), -1);
+  size_t left = crack.size();
+  for (int s = 1; s <= max_steps && left > 0; ++s) {
+    sim.step();
+    for (size_t i = 0; i < crack.size(); ++i)
+      if (wet_step[i] < 0 && c.wetted().wetted()[sf.joint_face(crack[i], 0)] &&
+          c.wetted().wetted()[sf.joint_face(crack[i], 1)]) {
+        wet_step[i] = s;
+        --left;
+      }
+  }
+  return wet_step;
+}
+
+// For fill_length `distance`: per crack joint the largest squared distance of its vertices
+// from the nearest top face centroid [m^2] into dmax2; returns e^2 [m^2], the largest excess of
+// a crack vertex's squared distance over its squared depth below the top (the centroids'
+// lateral offset: d^2 = depth^2 + offset^2).
+double front_geometry(const Simulation& sim, const std::vector<int32_t>& crack, std::vector<double>& dmax2) {
+  const Topology& t = sim.model().topo;
+  const SurfaceFaces& sf = sim.crater()->wetted().faces();
+  const double z_top = 4 * kH;
+  std::vector<double> q;  // top face centroids [3 per face]
+  for (int32_t f : sim.crater()->active_faces())
+    for (int k = 0; k < 3; ++k)
+      q.push_back((t.x0[3 * sf.nodes[3 * f] + k] + t.x0[3 * sf.nodes[3 * f + 1] + k] + t.x0[3 * sf.nodes[3 * f + 2] + k]) / 3.0);
+  dmax2.assign(crack.size(), 0.0);
+  double e2 = 0.0;
+  for (size_t i = 0; i < crack.size(); ++i)
+    for (int v = 0; v < 3; ++v) {
+      const double* p = &t.x0[3 * t.joint_nodes[6 * crack[i] + v]];
+      double d2 = 1e300;
+      for (size_t f = 0; f < q.size(); f += 3)
+        d2 = std::min(d2, (p[0] - q[f]) * (p[0] - q[f]) + (p[1] - q[f + 1]) * (p[1] - q[f + 1]) +
+                              (p[2] - q[f + 2]) * (p[2] - q[f + 2]));
+      dmax2[i] = std::max(dmax2[i], d2);
+      e2 = std::max(e2, d2 - (z_top - p[2]) * (z_top - p[2]));
+    }
+  return e2;
+}
+
+constexpr double kFrontTime = 6.0 * kFillMu / (kFillW * kFillW * kFillDp);  // 6 mu / (w^2 dp) [s/m^2]
+
+// fracture.fill_length `distance`: the water fills a reached crack joint as a Poiseuille front
+// fed from the crater faces would (at distance x it moves at w^2 dp / (12 mu x)), from where it
+// enters the joint to the joint's farthest vertex, so a joint is wetted when the continuum front
+// reaches its farthest vertex: at 6 mu d_max^2 / (w^2 dp), d_max that vertex's distance from the
+// nearest top face centroid. Bounds: distances are to centroids, not to the top plane, so the
+// front starts at the top vertices' offset (at most e, front_geometry), and the wetting is seen
+// at the refreshes (one interval per joint of the chain, at most 8, late; the first credited one
+// interval early): 6 mu (d_max^2 - e^2) / (w^2 dp) - interval <= t <= 6 mu (d_max^2 + e^2) /
+// (w^2 dp) + 9 intervals.
+TEST(CraterFilling, DistanceFillingWetsEachJointWhenThePoiseuilleFrontPassesIt) {
   std::vector<int32_t> crack;
-  const std::unique_ptr<Simulation> full = filling_block(crack, true), first = filling_block(crack, true),
-                                    resumed = filling_block(crack, false);
+  const std::unique_ptr<Simulation> sim = filling_block(crack, false, true);
+  ASSERT_EQ(crack.size(), 8u);
+  std::vector<double> dmax2;
+  const double e2 = front_geometry(*sim, crack, dmax2), slack = kFillInterval * sim->dt();
+  sim->precut_joints(crack);
+  const double last = kFrontTime * (*std::max_element(dmax2.begin(), dmax2.end()) + e2) + 9 * slack;
+  const std::vector<int> wet_step = crack_wet_steps(*sim, crack, static_cast<int>(last / sim->dt()) + 1);
+  for (size_t i = 0; i < crack.size(); ++i) {
+    EXPECT_GE(wet_step[i] * sim->dt(), kFrontTime * (dmax2[i] - e2) - slack) << "joint " << crack[i];
+    EXPECT_LE(wet_step[i] * sim->dt(), kFrontTime * (dmax2[i] + e2) + 9 * slack) << "joint " << crack[i];
+  }
+}
+
+// The point of fill_length `distance`: the same vertical crack, 2 mm deep (X) from the top, at
+// n = 4 and 8 cells across the block, refreshed every step. Continuum: a Poiseuille front fed at
+// the top reaches depth X after 6 mu X^2 / (w^2 dp); the last joint is wetted within 6 mu e^2 /
+// (w^2 dp) of it (the centroid offset, front_geometry: 5.6 % at n = 4, 1.4 % at n = 8) plus one
+// step per joint of its chain (the crack has 8 / 32 joints). The hop rule fills hop by hop in
+// 12 mu L^2 / (w^2 dp): at half the element size twice the hops, each a quarter as long, so in
+// about half the time.
+TEST(CraterFilling, DistanceFillingWetsACrackInThePoiseuilleTimeOfItsDepthAtAnyElementSize) {
+  const double continuum = kFrontTime * 4e-6;  // X = 2 mm
+  double last[2][2];                           // [mode hop, distance][n 4, 8] wetting time of the whole crack [s]
+  for (int mode = 0; mode < 2; ++mode)
+    for (int r = 0; r < 2; ++r) {
+      std::vector<int32_t> crack;
+      const std::unique_ptr<Simulation> sim = filling_block(crack, true, mode == 1, 4 << r, 1);
+      std::vector<double> dmax2;
+      const double e2 = front_geometry(*sim, crack, dmax2);
+      const std::vector<int> wet = crack_wet_steps(*sim, crack, 200000);
+      ASSERT_EQ(std::count(wet.begin(), wet.end(), -1), 0);
+      last[mode][r] = *std::max_element(wet.begin(), wet.end()) * sim->dt();
+      if (mode == 0) continue;
+      EXPECT_GE(last[1][r], continuum - kFrontTime * e2 - sim->dt()) << "n = " << (4 << r);
+      EXPECT_LE(last[1][r], continuum + kFrontTime * e2 + static_cast<double>(crack.size()) * sim->dt()) << "n = " << (4 << r);
+    }
+  std::printf("crack of 2 mm wetted at n 4 / 8: hop %.4e / %.4e s, distance %.4e / %.4e s, 6 mu X^2 / (w^2 dp) %.4e s\n",
+              last[0][0], last[0][1], last[1][0], last[1][1], continuum);
+  EXPECT_LT(last[0][1] / last[0][0], 0.6);  // the hop rule's time falls with the element size
+}
+
+// A run saved while cracks are filling (about half way) and resumed ends bitwise where the
+// uninterrupted run does: the filled fractions and the wetted state are in the checkpoint (for
+// fill_length `distance` the distances are recomputed from them).
+class CraterFillingResume : public ::testing::TestWithParam<bool> {};
+
+TEST_P(CraterFillingResume, CheckpointResumeIsBitwiseIdentical) {
+  std::vector<int32_t> crack;
+  const bool by_distance = GetParam();
+  const std::unique_ptr<Simulation> full = filling_block(crack, true, by_distance),
+                                    first = filling_block(crack, true, by_distance),
+                                    resumed = filling_block(crack, false, by_distance);
   for (int i = 0; i < 1200; ++i) full->step();
-  for (int i = 0; i < 405; ++i) first->step();
+  for (int i = 0; i < (by_distance ? 200 : 405); ++i) first->step();  // mid-filling (~350 / ~1100 steps in all)
   ASSERT_FALSE(first->crater()->wetted().filling().empty());
   const std::string file = (std::filesystem::temp_directory_path() / "jetgroove_crater_filling_ckpt.h5").string();
   {
@@ -342,6 +451,9 @@ TEST(CraterFilling, CheckpointResumeIsBitwiseIdentical) {
   EXPECT_EQ(std::memcmp(resumed->x().data(), full->x().data(), 8 * full->x().size()), 0);
   EXPECT_EQ(std::memcmp(resumed->v().data(), full->v().data(), 8 * full->v().size()), 0);
 }
+
+INSTANTIATE_TEST_SUITE_P(FillLength, CraterFillingResume, ::testing::Values(false, true),
+                         [](const ::testing::TestParamInfo<bool>& p) { return p.param ? "Distance" : "Hop"; });
 
 struct RemovalRun {
   CraterRecord record;
