@@ -304,31 +304,28 @@ void Crater::source_range(const Model& m, int32_t j) {
 double Crater::front_span(const Model& m, int32_t j) {
   const SurfaceFaces& sf = w_.faces();
   const double lo = fill_d2_[2 * static_cast<size_t>(j)], hi = fill_d2_[2 * static_cast<size_t>(j) + 1];
-  double entry = -1.0;
-  for (int s = 0; s < 2 && entry != lo; ++s) {
+  if (std::isinf(hi)) return hi;  // no sources: it does not fill
+  double entry = lo;
+  for (int s = 0; s < 2; ++s) {
     const int32_t face = sf.joint_face(j, s);
     for (int32_t q = sf.adj_off[face]; q < sf.adj_off[face + 1]; ++q) {
       const int32_t g = sf.adj[q];
       if (!w_.wetted()[g] || !w_.active(g)) continue;
-      if (crater_face(g)) {
-        entry = lo;
-        break;
-      }
+      if (crater_face(g)) return hi - lo;
       const int32_t jn = sf.joint[g];
       if (fill_range_version_[jn] != src_version_) source_range(m, jn);
       entry = std::max(entry, fill_d2_[2 * static_cast<size_t>(jn) + 1]);
     }
   }
-  if (entry < 0.0) entry = lo;
-  return hi - std::clamp(entry, lo, hi);
+  return hi - std::min(entry, hi);
 }
 
 // Adds to every filling crack the fraction it filled since the last refresh, dt over its
 // filling time: Poiseuille flow through a slot of aperture w (at least fs_.fill_aperture) under
 // the jet's increment dp above Pb at its face-A centroid. fill_length `hop`: 12 mu L^2 / (w^2
 // dp) over the joint's size L. `distance`: the time a front fed from the crater faces, at
-// distance x moving at w^2 dp / (12 mu x), takes across the joint's span of distances, 6 mu
-// (d_max^2 - d_min^2) / (w^2 dp) (a joint with no span fills at once).
+// distance x moving at w^2 dp / (12 mu x), takes across the joint (front_span), 6 mu (d_max^2 -
+// d_entry^2) / (w^2 dp) (a joint with no span fills at once).
 bool Crater::advance_filling(const Model& m, const CraterSolverArrays& a) {
   if (!w_.filling_enabled()) return false;
   // From the first call on; never negative (the equilibrium's load clock is not the jet's).
