@@ -321,11 +321,12 @@ double Crater::front_span(const Model& m, int32_t j) {
 }
 
 // Adds to every filling crack the fraction it filled since the last refresh, dt over its
-// filling time: Poiseuille flow through a slot of aperture w (at least fs_.fill_aperture) under
-// the jet's increment dp above Pb at its face-A centroid. fill_length `hop`: 12 mu L^2 / (w^2
-// dp) over the joint's size L. `distance`: the time a front fed from the crater faces, at
-// distance x moving at w^2 dp / (12 mu x), takes across the joint (front_span), 6 mu (d_max^2 -
-// d_entry^2) / (w^2 dp) (a joint with no span fills at once).
+// filling time: Poiseuille flow through a slot of aperture w (fs_.fill_aperture, or the crack's
+// opening if larger with fill_width `opening`) under the jet's increment dp above Pb at its
+// face-A centroid. fill_length `hop`: 12 mu L^2 / (w^2 dp) over the joint's size L. `distance`:
+// the time a front fed from the crater faces, at distance x moving at w^2 dp / (12 mu x), takes
+// across the joint (front_span), 6 mu (d_max^2 - d_entry^2) / (w^2 dp) (a joint with no span
+// fills at once).
 bool Crater::advance_filling(const Model& m, const CraterSolverArrays& a) {
   if (!w_.filling_enabled()) return false;
   // From the first call on; never negative (the equilibrium's load clock is not the jet's).
@@ -359,8 +360,10 @@ bool Crater::advance_filling(const Model& m, const CraterSolverArrays& a) {
   }
   for (size_t k = 0; k < n; ++k) {
     const int32_t j = list[k];
-    const double open = joint_aperture(&m.topo.joint_nodes[6 * static_cast<size_t>(j)], a.x.data());
-    const double w = std::max(fs_.fill_aperture, open), h = m.joint_h[j];
+    const double w = fs_.fill_width_fixed
+                         ? fs_.fill_aperture
+                         : std::max(fs_.fill_aperture, joint_aperture(&m.topo.joint_nodes[6 * static_cast<size_t>(j)], a.x.data()));
+    const double h = m.joint_h[j];
     const double dp = std::max(0.0, fill_p_[k] * scale - pb);
     double rate = w * w * dp / (12.0 * fs_.fill_viscosity * h * h);  // [1/s]
     if (fs_.fill_by_distance) {

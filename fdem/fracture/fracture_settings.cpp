@@ -21,6 +21,7 @@ common::KeySpec fracture_schema() {
        KeySpec::number("aperture_threshold", "m", "crack opening above which broken joints are wettable (0: any)").non_negative().def("0"),
        KeySpec::number("crack_pressure_factor", "", "share of the jet's increment above Pb on wetted crack faces (1: the full jet enters connected cracks; 0: cracks hold still fluid at Pb, only crater faces see the jet)").fraction().def("1"),
        KeySpec::number("fill_aperture", "m", "hydraulic aperture of a closed broken joint for finite crack filling: a crack the water reaches is wetted once filled at the rate w^2 dp / (12 mu L^2) (0: at once)").non_negative().def("0"),
+       KeySpec::choice("fill_width", {"opening", "fixed"}, "aperture w of the filling rate: opening (the larger of fill_aperture and the crack's current opening) or fixed (fill_aperture, whatever the opening)").def("opening"),
        KeySpec::number("fill_viscosity", "Pa.s", "water viscosity mu of the crack filling rate").positive().def("1.0e-3"),
        KeySpec::choice("fill_length", {"hop", "distance"}, "length in the filling time: hop (L^2, each joint from the one before; the front's speed depends on the element size) or distance (d L, d the joint's distance from the nearest crater face: a crack X deep fills in 6 mu X^2 / (w^2 dp) at any element size)").def("hop"),
        KeySpec::choice("removal_policy", policies, "fragment removal policy"),
@@ -44,6 +45,7 @@ FractureSettings parse_fracture_settings(const common::ConfigView& v) {
   s.fill_aperture = v.number("fill_aperture");
   s.fill_viscosity = v.number("fill_viscosity");
   s.fill_by_distance = v.string("fill_length") == "distance";
+  s.fill_width_fixed = v.string("fill_width") == "fixed";
   s.removal.policy = removal_policy(v.string("removal_policy"));
   s.removal_interval = static_cast<int>(v.integer("removal_interval"));
   s.profile_bins = static_cast<int>(v.integer("profile_bins"));

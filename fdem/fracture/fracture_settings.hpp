@@ -34,6 +34,9 @@ struct FractureSettings {
   // Poiseuille front fed from the crater faces crosses each joint's span of distances, so a
   // crack X deep fills in 6 mu X^2 / (w^2 dp) at any element size (docs/fdem.md).
   bool fill_by_distance = false;
+  // fill_width: false = `opening`, the slot's aperture is the larger of fill_aperture and the
+  // joint's current opening; true = `fixed`, it is fill_aperture whatever the opening.
+  bool fill_width_fixed = false;
   double still_pressure = 0.0;  // Pb [Pa]: set by the fdem stage from the boundary table, not a key
   RemovalSettings removal;                  // policy, region box [m], displacement limit [m]
   int removal_interval = 100;               // steps between fragment refreshes [-]

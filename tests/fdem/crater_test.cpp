@@ -245,31 +245,38 @@ TEST(CraterPressure, CrackFacesCarryTheFactorOfTheJetIncrement) {
 constexpr double kFillDp = 100e6, kFillW = 1e-5, kFillMu = 1e-3;  // [Pa], [m], [Pa s]
 constexpr int kFillInterval = 10;
 
-// The 4 x 4 x 4 mm block in n^3 cells under Pb + kFillDp with crack filling on (fill_length
-// `distance` if asked), refreshed every `interval` steps; crack: the vertical crack 2 mm deep and 2 mm wide from the top on
-// x = 2 mm (8 joints at n = 4), precut if asked.
-std::unique_ptr<Simulation> filling_block(std::vector<int32_t>& crack, bool precut, bool by_distance = false,
-                                          int n = 4, int interval = kFillInterval) {
+// The filling test block: 4 x 4 x 4 mm in n^3 cells under Pb + kFillDp with crack filling on at
+// w0 and viscosity mu (fill_length `distance`, fill_width `fixed` if asked), refreshed every
+// `interval` steps; crack: the vertical crack 2 mm deep and 2 mm wide from the top on x = 2 mm
+// (8 joints at n = 4), precut if asked.
+struct FillBlock {
+  bool precut = false, by_distance = false, width_fixed = false;
+  int n = 4, interval = kFillInterval;
+  double w0 = kFillW, mu = kFillMu;  // [m], [Pa s]
+};
+
+std::unique_ptr<Simulation> filling_block(std::vector<int32_t>& crack, const FillBlock& b = {}) {
   const PressureField jet = [](const double*, std::size_t n, double, double* out) {
     std::fill_n(out, n, kPb + kFillDp);
   };
-  auto sim = std::make_unique<Simulation>(block(n, false, jet, 4 * kH / n), solver());
+  auto sim = std::make_unique<Simulation>(block(b.n, false, jet, 4 * kH / b.n), solver());
   double lo[2] = {kH * 1.01, 2 * kH}, hi[2] = {3 * kH * 0.99, 4 * kH};  // (y, z) on x = 2 mm
   crack = joints_on_plane(sim->model().topo, 0, 2 * kH, lo, hi);
-  FractureSettings fs = settings(RemovalPolicy::Exposed, interval);
+  FractureSettings fs = settings(RemovalPolicy::Exposed, b.interval);
   fs.still_pressure = kPb;
-  fs.fill_aperture = kFillW;
-  fs.fill_viscosity = kFillMu;
-  fs.fill_by_distance = by_distance;
+  fs.fill_aperture = b.w0;
+  fs.fill_viscosity = b.mu;
+  fs.fill_by_distance = b.by_distance;
+  fs.fill_width_fixed = b.width_fixed;
   sim->enable_fracture(fs, CraterSettings{}, "water");
-  if (precut) sim->precut_joints(crack);
+  if (b.precut) sim->precut_joints(crack);
   return sim;
 }
 
 TEST(CraterFilling, ReachedCrackIsWettedAfterThePoiseuilleFillingTimePerHop) {
   const int interval = kFillInterval;
   std::vector<int32_t> crack;
-  const std::unique_ptr<Simulation> owner = filling_block(crack, false);
+  const std::unique_ptr<Simulation> owner = filling_block(crack);
   Simulation& sim = *owner;
   ASSERT_EQ(crack.size(), 8u);
   const Crater& c = *sim.crater();
@@ -379,7 +386,7 @@ constexpr double kFrontTime = 6.0 * kFillMu / (kFillW * kFillW * kFillDp);  // 6
 // (w^2 dp) + 9 intervals.
 TEST(CraterFilling, DistanceFillingWetsEachJointWhenThePoiseuilleFrontPassesIt) {
   std::vector<int32_t> crack;
-  const std::unique_ptr<Simulation> sim = filling_block(crack, false, true);
+  const std::unique_ptr<Simulation> sim = filling_block(crack, {.by_distance = true});
   ASSERT_EQ(crack.size(), 8u);
   std::vector<double> dmax2;
   const double e2 = front_geometry(*sim, crack, dmax2), slack = kFillInterval * sim->dt();
@@ -405,7 +412,7 @@ TEST(CraterFilling, DistanceFillingWetsACrackInThePoiseuilleTimeOfItsDepthAtAnyE
   for (int mode = 0; mode < 2; ++mode)
     for (int r = 0; r < 2; ++r) {
       std::vector<int32_t> crack;
-      const std::unique_ptr<Simulation> sim = filling_block(crack, true, mode == 1, 4 << r, 1);
+      const std::unique_ptr<Simulation> sim = filling_block(crack, {.precut = true, .by_distance = mode == 1, .n = 4 << r, .interval = 1});
       std::vector<double> dmax2;
       const double e2 = front_geometry(*sim, crack, dmax2);
       const std::vector<int> wet = crack_wet_steps(*sim, crack, 200000);
@@ -420,6 +427,42 @@ TEST(CraterFilling, DistanceFillingWetsACrackInThePoiseuilleTimeOfItsDepthAtAnyE
   EXPECT_LT(last[0][1] / last[0][0], 0.6);  // the hop rule's time falls with the element size
 }
 
+// fracture.fill_width: with `opening` a crack whose opening exceeds w0 fills at its opening's
+// rate, with `fixed` at w0's whatever the opening. w0 0.2 um under the crack's opening here
+// (0.5-1.2 um as the block rings; measured below: it must exceed w0): the first joints (next to the top) are wetted
+// after 12 mu L^2 / (w0^2 dp) with `fixed` (within the refresh grid, as in the hop test), in
+// under half of it with `opening`. mu 1e-6 Pa s keeps the run to ~700 steps (the times scale
+// with mu; the openings do not depend on it).
+TEST(CraterFilling, FixedWidthFillsAtTheClosedCrackApertureWhateverTheOpening) {
+  constexpr double w0 = 0.2e-6, mu = 1e-6;
+  double first[2] = {0.0, 0.0}, opening = 0.0, tau = 0.0, dt = 0.0;  // [s], [m], [s], [s]
+  for (int fixed = 1; fixed >= 0; --fixed) {
+    std::vector<int32_t> crack;  // precut: open from the start
+    const std::unique_ptr<Simulation> sim = filling_block(crack, {.precut = true, .width_fixed = fixed == 1, .w0 = w0, .mu = mu});
+    const double L = sim->model().joint_h[crack[0]];
+    tau = 12.0 * mu * L * L / (w0 * w0 * kFillDp);
+    dt = sim->dt();
+    const Crater& c = *sim->crater();
+    const SurfaceFaces& sf = c.wetted().faces();
+    int s = 0;
+    for (bool wet = false; !wet && s < static_cast<int>(tau / dt) + 2 * kFillInterval;) {
+      sim->step();
+      ++s;
+      for (int32_t j : crack) wet = wet || c.wetted().wetted()[sf.joint_face(j, 0)];
+    }
+    first[fixed] = s * dt;
+    if (fixed == 0)
+      for (int32_t j : crack)
+        opening = std::max(opening, joint_aperture(&sim->model().topo.joint_nodes[6 * j], sim->x().data()));
+  }
+  std::printf("first joint wetted: fixed %.4e s (12 mu L^2 / (w0^2 dp) %.4e s), opening %.4e s; largest opening %.3e m\n",
+              first[1], tau, first[0], opening);
+  EXPECT_GT(opening, w0);
+  EXPECT_GE(first[1], tau - kFillInterval * dt);
+  EXPECT_LE(first[1], tau + 2 * kFillInterval * dt);
+  EXPECT_LT(first[0], 0.5 * tau);
+}
+
 // A run saved while cracks are filling (about half way) and resumed ends bitwise where the
 // uninterrupted run does: the filled fractions and the wetted state are in the checkpoint (for
 // fill_length `distance` the distances are recomputed from them).
@@ -428,9 +471,9 @@ class CraterFillingResume : public ::testing::TestWithParam<bool> {};
 TEST_P(CraterFillingResume, CheckpointResumeIsBitwiseIdentical) {
   std::vector<int32_t> crack;
   const bool by_distance = GetParam();
-  const std::unique_ptr<Simulation> full = filling_block(crack, true, by_distance),
-                                    first = filling_block(crack, true, by_distance),
-                                    resumed = filling_block(crack, false, by_distance);
+  const std::unique_ptr<Simulation> full = filling_block(crack, {.precut = true, .by_distance = by_distance}),
+                                    first = filling_block(crack, {.precut = true, .by_distance = by_distance}),
+                                    resumed = filling_block(crack, {.by_distance = by_distance});
   for (int i = 0; i < 1200; ++i) full->step();
   for (int i = 0; i < (by_distance ? 200 : 405); ++i) first->step();  // mid-filling (~350 / ~1100 steps in all)
   ASSERT_FALSE(first->crater()->wetted().filling().empty());
