@@ -1,0 +1,19 @@
+# Issue 11 point 1: is it the cracks' own opening that stops the drilling rate falling with w0
+# below ~0.75 um (docs/validation.md, "Where the onset splits, and the rate below 0.75 um")?
+# Seed 1 (DI 0.3, feldspar centre, h 0.6 mm, fill_length hop) at w0 0.53 um drilled with K 3.92e-8
+# m/(Pa s) (t0 1160 us) under fill_width `opening` (w = max(w0, opening)). Here fill_width `fixed`
+# (w = w0). Written down before the run (session 13, 01:31 UTC): if the opening set that rate,
+# K comes out near the law's 6.886e4 x w0^2 = 1.93e-8 m/(Pa s) (within the law's factor 1.39:
+# 1.6e-8 to 2.7e-8), and the crater starts no earlier than with `opening` (t0 >= 1160 us);
+# if K stays near 3.9e-8, the opening is not the cause.
+sweep:
+  name: sidobre-fill-width
+  base: .
+  parameters:
+    - key: fdem.fracture.fill_width
+      values: [fixed]
+    - key: fdem.fracture.fill_aperture
+      values: [0.53e-6]
+    - key: fdem.time.end_time
+      values: [2000e-6]
+  metrics: [max_depth_m, width_m, removed_volume_m3, removed_fragments, broken_joints, broken_flaw, end_time_s, fdem_wall_s, fdem_steps]
