@@ -26,7 +26,8 @@ struct FractureSettings {
   double crack_pressure_factor = 1.0;
   // Finite crack filling (docs/fdem.md, wetted surface): a broken joint the water reaches
   // fills at the Poiseuille rate w^2 dp / (12 mu L^2) per second (w the larger of fill_aperture
-  // and its opening, dp the jet's increment at it, L its tets' size) and is wetted when full.
+  // and its opening, dp the jet's increment at it, L its tets' size) and is wetted when full
+  // (with the defaults of fill_length and fill_width below).
   double fill_aperture = 0.0;    // hydraulic aperture of a closed crack [m] (0 = cracks fill at once)
   double fill_viscosity = 1.0e-3;  // mu of the water [Pa s]
   // fill_length: false = `hop`, each crack joint fills from the one before in 12 mu L^2 / (w^2

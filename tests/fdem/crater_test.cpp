@@ -412,7 +412,8 @@ TEST(CraterFilling, DistanceFillingWetsACrackInThePoiseuilleTimeOfItsDepthAtAnyE
   for (int mode = 0; mode < 2; ++mode)
     for (int r = 0; r < 2; ++r) {
       std::vector<int32_t> crack;
-      const std::unique_ptr<Simulation> sim = filling_block(crack, {.precut = true, .by_distance = mode == 1, .n = 4 << r, .interval = 1});
+      const std::unique_ptr<Simulation> sim =
+          filling_block(crack, {.precut = true, .by_distance = mode == 1, .n = 4 << r, .interval = 1});
       std::vector<double> dmax2;
       const double e2 = front_geometry(*sim, crack, dmax2);
       const std::vector<int> wet = crack_wet_steps(*sim, crack, 200000);
@@ -429,16 +430,17 @@ TEST(CraterFilling, DistanceFillingWetsACrackInThePoiseuilleTimeOfItsDepthAtAnyE
 
 // fracture.fill_width: with `opening` a crack whose opening exceeds w0 fills at its opening's
 // rate, with `fixed` at w0's whatever the opening. w0 0.2 um under the crack's opening here
-// (0.5-1.2 um as the block rings; measured below: it must exceed w0): the first joints (next to the top) are wetted
-// after 12 mu L^2 / (w0^2 dp) with `fixed` (within the refresh grid, as in the hop test), in
-// under half of it with `opening`. mu 1e-6 Pa s keeps the run to ~700 steps (the times scale
-// with mu; the openings do not depend on it).
+// (0.5-1.2 um as the block rings; measured below: it must exceed w0): the first joints (next
+// to the top) are wetted after 12 mu L^2 / (w0^2 dp) with `fixed` (within the refresh grid, as
+// in the hop test), in under half of it with `opening`. mu 1e-6 Pa s keeps the run to ~700
+// steps (the times scale with mu; the openings do not depend on it).
 TEST(CraterFilling, FixedWidthFillsAtTheClosedCrackApertureWhateverTheOpening) {
   constexpr double w0 = 0.2e-6, mu = 1e-6;
   double first[2] = {0.0, 0.0}, opening = 0.0, tau = 0.0, dt = 0.0;  // [s], [m], [s], [s]
   for (int fixed = 1; fixed >= 0; --fixed) {
     std::vector<int32_t> crack;  // precut: open from the start
-    const std::unique_ptr<Simulation> sim = filling_block(crack, {.precut = true, .width_fixed = fixed == 1, .w0 = w0, .mu = mu});
+    const std::unique_ptr<Simulation> sim =
+        filling_block(crack, {.precut = true, .width_fixed = fixed == 1, .w0 = w0, .mu = mu});
     const double L = sim->model().joint_h[crack[0]];
     tau = 12.0 * mu * L * L / (w0 * w0 * kFillDp);
     dt = sim->dt();
