@@ -12,6 +12,9 @@
 # Added then (02:21 UTC), prediction first: seed 1 at w0 0.375 um (under `opening` K 5.05e-8,
 # first removal 2496 us) gives K 6.886e4 x w0^2 = 9.68e-9 m/(Pa s) (8.3e-9 to 1.36e-8 within
 # the law's factor 1.39) and a first removal near 2496 us again.
+# Result (03:01 UTC, binary 7125369, two threads, 40 min): K 1.027e-8 m/(Pa s), K / w0^2 7.30e4
+# (803 rows, 0.20 mm rms), inside the predicted range; first removal at 2441 us (2 % before
+# 2496 us); 2.49 mm at 3297 us.
 sweep:
   name: sidobre-fill-width
   base: .
