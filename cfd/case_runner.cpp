@@ -142,11 +142,11 @@ public:
     if (!diverged.empty() || stop_sent_) return;
     diverged = divergence();
     if (!diverged.empty()) {
-      ::kill(pid, SIGTERM);
+      stop_process_group(pid);
       return;
     }
     if (check()) {
-      ::kill(pid, SIGTERM);
+      stop_process_group(pid);
       stop_sent_ = true;
     }
     report();

@@ -67,8 +67,14 @@ pid_t spawn(const ProcessSpec& spec) {
   if (!spec.cwd.empty()) posix_spawn_file_actions_addchdir_np(&fa, spec.cwd.c_str());
   std::vector<std::string> args = spec.argv, env = child_environment(spec);
   std::vector<char*> argv = c_strings(args), envp = c_strings(env);
+  // Its own process group, so a stop reaches what it started too (a wrapper script's solver).
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&attr, 0);
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, prog.c_str(), &fa, nullptr, argv.data(), envp.data());
+  const int rc = posix_spawn(&pid, prog.c_str(), &fa, &attr, argv.data(), envp.data());
+  posix_spawnattr_destroy(&attr);
   posix_spawn_file_actions_destroy(&fa);
   if (rc != 0) throw common::ExternalToolError(cat(prog, ": cannot start: ", std::strerror(rc), " (log ", spec.log.string(), ")"));
   return pid;
@@ -102,6 +108,8 @@ private:
 
 }  // namespace
 
+void stop_process_group(int pid) { ::kill(-static_cast<pid_t>(pid), SIGTERM); }
+
 ProcessResult run_process(const ProcessSpec& spec, const PollFn& poll, double poll_interval_s) {
   const auto start = std::chrono::steady_clock::now();
   const common::InterruptScope scope;  // SIGTERM/SIGINT stop the child here, not orphan it
@@ -118,12 +126,17 @@ ProcessResult run_process(const ProcessSpec& spec, const PollFn& poll, double po
       if (poll) poll(pid);
       common::throw_if_interrupted(cat(spec.argv[0], " (log ", spec.log.string(), ")"));
     } catch (...) {  // never leave an orphan solver running behind an exception
-      ::kill(pid, SIGTERM);
+      stop_process_group(pid);
       ::waitpid(pid, &status, 0);
       throw;
     }
     child.wait(interval);
   }
+  // A group stopped by a signal may still hold the leader's children for a moment (a shell
+  // killed mid-command leaves that command): wait, at most 1 s, until they are gone, so the
+  // caller does not race them on the case directory.
+  if (WIFSIGNALED(status))
+    for (int k = 0; k < 100 && ::kill(-pid, 0) == 0; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   ProcessResult res;
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   res.cpu_s = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +

@@ -33,4 +33,7 @@ using PollFn = std::function<void(int pid)>;
 // (program missing or not executable), never for a non-zero exit: the caller decides.
 ProcessResult run_process(const ProcessSpec& spec, const PollFn& poll = {}, double poll_interval_s = 0.25);
 
+// SIGTERM to a child started by run_process and to everything it started (its process group).
+void stop_process_group(int pid);
+
 }  // namespace jetgroove::cfd
