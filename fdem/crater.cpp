@@ -248,6 +248,11 @@ void Crater::scale_crack_pressures(double scale) {
   }
 }
 
+// Centroid c [3] of the triangle of nodes nd [3] at positions x [3N].
+static void triangle_centroid(const double* x, const int32_t* nd, double* c) {
+  for (int k = 0; k < 3; ++k) c[k] = (x[3 * nd[0] + k] + x[3 * nd[1] + k] + x[3 * nd[2] + k]) / 3.0;
+}
+
 bool Crater::crater_face(int32_t f) const {
   const SurfaceFaces& sf = w_.faces();
   if (f < sf.n_boundary) return true;
@@ -267,11 +272,8 @@ void Crater::update_fill_sources(const Model& m) {
   ++src_version_;
   const SurfaceFaces& sf = w_.faces();
   src_x_.resize(3 * src_faces_.size());
-  for (size_t i = 0; i < src_faces_.size(); ++i) {
-    const int32_t* nd = &sf.nodes[3 * static_cast<size_t>(src_faces_[i])];
-    for (int c = 0; c < 3; ++c)
-      src_x_[3 * i + c] = (m.topo.x0[3 * nd[0] + c] + m.topo.x0[3 * nd[1] + c] + m.topo.x0[3 * nd[2] + c]) / 3.0;
-  }
+  for (size_t i = 0; i < src_faces_.size(); ++i)
+    triangle_centroid(m.topo.x0.data(), &sf.nodes[3 * static_cast<size_t>(src_faces_[i])], &src_x_[3 * i]);
 }
 
 // The least and largest squared distance [m^2] of joint j's face-A vertices (reference
@@ -339,11 +341,8 @@ bool Crater::advance_filling(const Model& m, const CraterSolverArrays& a) {
   fill_x_.resize(3 * n);
   fill_p_.resize(n);
   fill_d_.resize(n);
-  for (size_t k = 0; k < n; ++k) {
-    const int32_t* nd = &m.topo.joint_nodes[6 * static_cast<size_t>(list[k])];
-    for (int c = 0; c < 3; ++c)
-      fill_x_[3 * k + c] = (a.x[3 * nd[0] + c] + a.x[3 * nd[1] + c] + a.x[3 * nd[2] + c]) / 3.0;
-  }
+  for (size_t k = 0; k < n; ++k)
+    triangle_centroid(a.x.data(), &m.topo.joint_nodes[6 * static_cast<size_t>(list[k])], &fill_x_[3 * k]);
   const double scale = water_.scale(t_now_) * load_factor_;
   if (water_.field)
     water_.field(fill_x_.data(), n, t_now_, fill_p_.data());
