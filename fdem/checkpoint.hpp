@@ -2,6 +2,7 @@
 // solver and crater state plus what the run driver needs to continue its outputs, written
 // atomically every N steps or T wall seconds, the newest two kept, refused for another case.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -32,10 +33,20 @@ struct CheckpointIdentity {
 
 // The run driver's side of a checkpoint (run_model.cpp): frames written so far and the
 // crater.csv text, so outputs continue as if the run had not been interrupted.
+// fdem.time.fast_forward's quiet test (fdem/run_model.cpp): what it last saw and since when.
+struct FastForwardState {
+  double quiet_since = 0.0;               // [s] time of the last change
+  double damage = -1.0;                   // Simulation::damage_sum then [-] (-1 = none seen)
+  std::array<int64_t, 3> progress{-1, -1, -1};  // broken joints, removals, wetted faces then
+  int64_t jumps = 0;
+  double skipped = 0.0;                   // [s] simulated time jumped over
+};
+
 struct RunnerState {
   std::vector<double> frame_times;  // [s] simulated time of every frame written
   std::string crater_csv;           // crater.csv content so far
   int64_t equilibrium_steps = 0;
+  FastForwardState fast_forward;
 };
 
 // Resume policy: Auto starts afresh (deleting them) when the checkpoints belong to another

@@ -105,6 +105,8 @@ public:
   // Crack filling: simulated time until the next crack is full at the rates of the last
   // refresh [s] (infinity when none is filling or filling is off).
   double next_wetting_in() const { return next_wet_in_; }
+  // The load time at which that crack is full [s] (infinity as above).
+  double next_wetting_at() const { return t_fill_ + next_wet_in_; }
   const FractureSettings& settings() const { return fs_; }
 
   // --- Checkpoint state: definitions in fdem/crater_state.cpp (reliability helper) ---

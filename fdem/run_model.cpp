@@ -155,6 +155,11 @@ public:
 
   // Restores the newest checkpoint or runs the equilibrium phase; opens the outputs.
   void start(const CraterSettings& crater, RunResult& r) {
+    // The loads are steady once every time function is past its last point (and the jet past
+    // its rise): the fast forward's condition.
+    steady_from_ = s_.load_steady_from;
+    for (const PressureLoad& l : sim_.model().loads)
+      if (!l.scale.t.empty()) steady_from_ = std::max(steady_from_, l.scale.t.back());
     if (s_.fracture_enabled) sim_.enable_fracture(s_.fracture, crater, "jet", s_.contact);
     const std::optional<RunnerState> resumed = cp_.resume(sim_);
     if (resumed) r.resumed_from_step = sim_.step_count();
@@ -166,6 +171,7 @@ public:
     }
     if (resumed) {
       clog_.text = resumed->crater_csv;
+      ff_ = resumed->fast_forward;
       if (!out_dir_.empty()) remove_stale_temporaries(out_dir_);
     } else {
       if (out_) out_->write(sim_);
@@ -177,6 +183,10 @@ public:
     };
     every_ = steps_of(s_.output.vtu_interval);
     crater_every_ = steps_of(s_.output.crater_interval);
+    ff_every_ = std::max<int64_t>(1, steps_of(s_.fast_forward.window / 20.0));
+    if (s_.fast_forward.enabled && (!sim_.crater() || !sim_.crater()->wetted().filling_enabled()))
+      common::log_warn("fdem") << "fdem.time.fast_forward without crack filling (fdem.fracture.fill_aperture): "
+                                  "the clock jumps only to end_time, once the rock is quiet";
     events_ = sim_.crater() ? sim_.crater()->removal_events() : 0;
   }
 
@@ -213,6 +223,11 @@ public:
 
   void finish(RunResult& r) {
     r.early_stop_time = early_stop_time_;
+    r.fast_forward_jumps = ff_.jumps;
+    r.fast_forward_skipped = ff_.skipped;
+    if (s_.fast_forward.enabled)
+      common::log_info("fdem") << "fast forward: " << ff_.jumps << " jumps skipped " << ff_.skipped << " s of "
+                               << sim_.time() << " s simulated";
     if (out_) write_final(out_dir_, sim_, *out_, r);
     r.last_checkpoint = cp_.last();
     r.steps = sim_.step_count();
@@ -262,9 +277,42 @@ private:
 
   void crater_row() {
     if (Crater* c = sim_.crater()) clog_.add(c->record(sim_.model(), sim_.x(), sim_.joint_state(), sim_.time()));
+    row_step_ = sim_.step_count();
   }
   RunnerState runner_state() const {
-    return RunnerState{out_ ? out_->times() : std::vector<double>{}, clog_.text, equilibrium_steps_};
+    return RunnerState{out_ ? out_->times() : std::vector<double>{}, clog_.text, equilibrium_steps_, ff_};
+  }
+  // fdem.time.fast_forward (docs/fdem.md "Fast forward"), at every ff_every_-th step (absolute
+  // step numbers, and the test's state is checkpointed, so a resumed run jumps where the
+  // uninterrupted one does): any new broken joint, removal, wetted face or growth of a joint's
+  // damage restarts the quiet clock; once it has run for the window with the loads steady, the
+  // clock jumps to the time the next filling crack is full (or to end_time / the end of the
+  // steady loads, if sooner), a crater row recording the state it leaves.
+  void fast_forward() {
+    const FastForwardSettings& ff = s_.fast_forward;
+    const Crater* c = sim_.crater();
+    if (!ff.enabled || !c || sim_.step_count() % ff_every_ != 0) return;
+    const double t = sim_.time();
+    const std::array<int64_t, 3> now = progress();
+    const double damage = sim_.damage_sum();
+    if (now != ff_.progress || damage != ff_.damage) {
+      ff_.progress = now;
+      ff_.damage = damage;
+      ff_.quiet_since = t;
+      return;
+    }
+    if (t - ff_.quiet_since < ff.window || t < steady_from_) return;
+    const double target = std::min({c->next_wetting_at(), s_.end_time, s_.load_steady_until});
+    if (!(target - t >= ff.min_jump)) return;
+    if (row_step_ != sim_.step_count()) crater_row();
+    const double quiet = ff_.quiet_since;
+    sim_.advance_clock(target);
+    crater_row();  // the same state at the new time: the depth curve is flat over the jump
+    ++ff_.jumps;
+    ff_.skipped += target - t;
+    ff_.quiet_since = target;
+    common::log_info("fdem") << "fast forward: t " << t << " s -> " << target << " s (quiet since " << quiet
+                             << " s; jump " << ff_.jumps << ", " << ff_.skipped << " s skipped so far)";
   }
   // Frames, crater rows, then the checkpoint, so a checkpoint includes this step's outputs.
   void after_step() {
@@ -275,6 +323,7 @@ private:
       if (removal || (crater_every_ > 0 && n % crater_every_ == 0)) crater_row();
       events_ = c->removal_events();
     }
+    fast_forward();
     if (cp_.due(sim_)) cp_.write_now(sim_, runner_state());
     if (common::interrupt_signal() != 0) {
       cp_.write_now(sim_, runner_state());
@@ -289,8 +338,11 @@ private:
   Checkpointer cp_;
   std::unique_ptr<Frames> out_;
   CraterLog clog_;
-  int64_t every_ = 0, crater_every_ = 0, equilibrium_steps_ = 0;
+  int64_t every_ = 0, crater_every_ = 0, equilibrium_steps_ = 0, ff_every_ = 1;
+  int64_t row_step_ = -1;  // step of the last crater row
   double early_stop_time_ = -1.0;  // [s]
+  double steady_from_ = 0.0;       // [s] the loads are steady from here (fast forward)
+  FastForwardState ff_;
   int32_t events_ = 0;
 };
 

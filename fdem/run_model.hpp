@@ -24,6 +24,8 @@ struct RunResult {
   int64_t resumed_from_step = -1;      // step of the checkpoint resumed from (-1 = fresh run)
   std::filesystem::path last_checkpoint;  // newest checkpoint written (empty if none)
   double early_stop_time = -1.0;       // [s] when fdem.time.early_stop ended the run (-1 = ran to end_time)
+  int64_t fast_forward_jumps = 0;      // fdem.time.fast_forward: jumps of the clock
+  double fast_forward_skipped = 0.0;   // [s] simulated time they skipped
 };
 
 // Equilibrium phase (if enabled), loading phase to s.end_time (or until s.early_stop finds no

@@ -69,7 +69,11 @@ KeySpec time_schema() {
        KeySpec::map("early_stop", "end the loading phase once the crater has converged (no new broken joint and no removed fragment for a window of simulated time)",
                     {KeySpec::boolean("enabled", "switch the early stop on").def("false"),
                      KeySpec::number("window", "s", "simulated time without a new broken joint or removed fragment").positive().def("5e-6"),
-                     KeySpec::number("min_time", "s", "never stop before this time (e.g. the end of the jet's rise)").non_negative().def("0")}).def("{}")});
+                     KeySpec::number("min_time", "s", "never stop before this time (e.g. the end of the jet's rise)").non_negative().def("0")}).def("{}"),
+       KeySpec::map("fast_forward", "with crack filling: once the loads are steady and the rock quiet for a window (no new broken joint, removal or wetted face, no joint damage growth), jump the clock to the next crack's filling (docs/fdem.md Fast forward)",
+                    {KeySpec::boolean("enabled", "switch the fast forward on").def("false"),
+                     KeySpec::number("window", "s", "quiet simulated time before a jump").positive().def("5e-6"),
+                     KeySpec::number("min_jump", "s", "jump only when the next crack is full at least this far ahead").positive().def("1e-6")}).def("{}")});
 }
 
 // fdem.checkpoint (reliability helper): checkpoints of the loading phase.
@@ -310,6 +314,8 @@ FdemSettings parse_fdem_settings(const common::ConfigView& v) {
   s.solver.finite_check_interval = static_cast<int>(t.integer("finite_check_interval"));
   const auto es = t.map("early_stop");
   s.early_stop = {es.boolean("enabled"), es.number("window"), es.number("min_time")};
+  const auto ff = t.map("fast_forward");
+  s.fast_forward = {ff.boolean("enabled"), ff.number("window"), ff.number("min_jump")};
   const auto e = v.map("equilibrium");
   s.equilibrium = {e.boolean("enabled"), e.number("damping"), e.number("ke_tolerance"),
                    e.number("max_time"), e.number("min_time")};

@@ -3,6 +3,7 @@
 #pragma once
 #include <array>
 #include <filesystem>
+#include <limits>
 #include <span>
 #include <string>
 #include <string_view>
@@ -101,6 +102,16 @@ struct EarlyStopSettings {
   double min_time = 0.0;  // [s] never stop before (e.g. the end of the jet's rise)
 };
 
+// fdem.time.fast_forward: while the loads are steady and the rock has been quiet for `window`
+// of simulated time (no new broken joint, removal or wetted face, no growth of any joint's
+// damage), the clock jumps to the moment the next filling crack is full (docs/fdem.md, "Fast
+// forward"): a quiet rock under steady loads does nothing until the water arrives.
+struct FastForwardSettings {
+  bool enabled = false;
+  double window = 5e-6;    // [s] quiet simulated time before a jump
+  double min_jump = 1e-6;  // [s] jump only when the next wetting is at least this far off
+};
+
 struct FdemSettings {
   MeshSettings mesh;
   MaterialSettings material;
@@ -108,6 +119,11 @@ struct FdemSettings {
   JointSettings joints;
   double end_time = 0.0;  // [s] simulated time of the loading phase
   EarlyStopSettings early_stop;  // fdem.time.early_stop: end before end_time once converged
+  FastForwardSettings fast_forward;  // fdem.time.fast_forward: skip quiet waits for the water
+  // The jet load is steady (time-independent) from this time on, until load_steady_until [s]:
+  // set by the stage from the boundary table's time history and path (a moving jet: never).
+  double load_steady_from = 0.0;
+  double load_steady_until = std::numeric_limits<double>::infinity();
   // fdem.time.mass_scaling: densities multiplied by this for inertia (>= 1, 1 = physical);
   // the stable step grows by its square root, wave speeds fall by it (issue 9 table e).
   double mass_scaling = 1.0;  // [-]

@@ -78,6 +78,9 @@ void run_stage(const common::StageContext& ctx) {
     if (std::hypot(a1[0] - a0[0], a1[1] - a0[1]) > 0.0)
       s.crater.path_direction = {a1[0] - a0[0], a1[1] - a0[1], 0.0};
     s.fracture.still_pressure = jet->back_pressure();
+    const auto steady = jet->steady_interval();
+    s.load_steady_from = steady[0];
+    s.load_steady_until = steady[1];
     const coupling::JetLoad* jl = jet.get();
     field = [jl](const double* xyz, std::size_t n, double t, double* p) {
       jl->pressure_batch(xyz, n, t, p);
@@ -115,6 +118,10 @@ void run_stage(const common::StageContext& ctx) {
   man.notes["steps"] = std::to_string(r.steps);
   man.notes["equilibrium_steps"] = std::to_string(r.equilibrium_steps);
   if (r.early_stop_time >= 0) man.notes["early_stop_time_s"] = common::cat(r.early_stop_time);
+  if (s.fast_forward.enabled) {
+    man.notes["fast_forward_jumps"] = std::to_string(r.fast_forward_jumps);
+    man.notes["fast_forward_skipped_s"] = common::cat(r.fast_forward_skipped);
+  }
   man.notes["max_relative_energy_residual"] = common::cat(r.max_relative_residual);
   man.notes["broken_joints"] = std::to_string(r.final_audit.broken_joints);
   if (r.resumed_from_step >= 0) man.notes["resumed_from_step"] = std::to_string(r.resumed_from_step);

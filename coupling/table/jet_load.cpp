@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace jetgroove::coupling {
 
@@ -81,6 +82,14 @@ double JetLoad::ramp(double t) const {
   if (th.spike_factor > 0 && tau >= 0 && tau < th.spike_duration)
     f = std::max(f, th.spike_factor * (1.0 - tau / th.spike_duration));
   return f;
+}
+
+std::array<double, 2> JetLoad::steady_interval() const {
+  const TimeHistory& th = table_.time;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  if (table_.path.kind != PathKind::Fixed) return {inf, inf};
+  const double spike = th.spike_factor > 0 ? th.spike_duration : 0.0;
+  return {th.t_start + std::max(th.t_ramp, spike), th.t_stop};
 }
 
 double JetLoad::grid_value(double r, double s) const {

@@ -24,6 +24,10 @@ class JetLoad {
   // Time factor [-] (TimeHistory): rises 0 -> 1 over t_ramp from t_start, falls back after
   // t_stop; above 1 only during a water-hammer spike. Thread-safe like every const member.
   double ramp(double t) const;
+  // The interval [from, until) [s] over which pressure() does not change with time: a fixed
+  // axis after the rise and any spike, until the jet is switched off ({inf, inf} for a moving
+  // jet).
+  std::array<double, 2> steady_interval() const;
   // dp(r, s) [Pa]: bilinear in (r, s) inside the grid; 0 for r > r.back(); r < r[0] uses r[0].
   // s < s[0] holds the s[0] row. s > s.back() extrapolates self-similarly with the tail
   // exponent n: dp(r, s) = q^n dp(r q^(n/2), s_max), q = s_max / s, which keeps the force

@@ -3,9 +3,15 @@
 // and the `mobile` removal policy keeps a large fragment clamped in its pit while it removes a
 // small loose one (where `exposed` removes both). Small structured blocks, ~1 s each.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "fdem/crater.hpp"
 #include "fdem/node_kernel.hpp"
@@ -191,7 +197,30 @@ struct StopRun {
 // the jet and confinement applied at t = 0 (no equilibrium phase; mass damping, pi c / L, so
 // the block settles): most weak joints break within ~0.5 us (8; the rest stay softening under
 // the jet's compression, so the cube stays attached), then nothing changes. end_time 30 us.
-StopRun run_weak_cube(bool early_stop, double window, double fill_aperture = 0.0) {
+struct CubeRun {
+  bool early_stop = false;
+  double window = 1e-6;         // early stop's [s]
+  double fill_aperture = 0.0;   // [m] 0 = instant wetting
+  double end_time = 30e-6;      // [s]
+  FastForwardSettings fast_forward;
+  std::filesystem::path out;    // crater.csv here (every 0.1 us) when set
+};
+
+CubeRun stopping(double window, double fill_aperture = 0.0) {
+  CubeRun o;
+  o.early_stop = true;
+  o.window = window;
+  o.fill_aperture = fill_aperture;
+  return o;
+}
+
+CubeRun filling(double fill_aperture) {
+  CubeRun o;
+  o.fill_aperture = fill_aperture;
+  return o;
+}
+
+StopRun run_weak_cube(const CubeRun& o) {
   const PressureField jet = [](const double* xyz, std::size_t n, double, double* out) {
     for (std::size_t i = 0; i < n; ++i) {
       const double dx = xyz[3 * i] - 1.5 * kH, dy = xyz[3 * i + 1] - 1.5 * kH;
@@ -207,15 +236,17 @@ StopRun run_weak_cube(bool early_stop, double window, double fill_aperture = 0.0
   FdemSettings s;
   s.solver = solver();
   s.solver.mass_damping = M_PI * std::sqrt(kE / kRho) / (4 * kH);  // settles after the sudden load
-  s.end_time = 30e-6;
+  s.end_time = o.end_time;
   s.fracture_enabled = true;
   s.fracture.removal.policy = RemovalPolicy::Mobile;
   s.fracture.removal_interval = 10;
-  s.early_stop = {early_stop, window, 0.0};
+  s.early_stop = {o.early_stop, o.window, 0.0};
+  s.fast_forward = o.fast_forward;
   s.fracture.still_pressure = kPb;
-  s.fracture.fill_aperture = fill_aperture;
+  s.fracture.fill_aperture = o.fill_aperture;
+  s.output.crater_interval = 0.1e-6;
   StopRun r;
-  r.result = run_model(s, std::move(m), {}, [&](const Simulation& sim) {
+  r.result = run_model(s, std::move(m), o.out, [&](const Simulation& sim) {
     r.removed_tets = sim.crater()->removed_books().tets;
     r.broken = sim.crater()->broken_joints();
     r.time = sim.time();
@@ -230,9 +261,9 @@ StopRun run_weak_cube(bool early_stop, double window, double fill_aperture = 0.0
 // nothing changes after the stop in the full run either); a window longer than the quiet
 // time left never stops.
 TEST(EarlyStop, EndsOneWindowAfterTheLastChangeWithTheFullRunsCrater) {
-  const StopRun full = run_weak_cube(false, 1e-6);
-  const StopRun early = run_weak_cube(true, 2e-6);
-  const StopRun never = run_weak_cube(true, 40e-6);
+  const StopRun full = run_weak_cube({});
+  const StopRun early = run_weak_cube(stopping(2e-6));
+  const StopRun never = run_weak_cube(stopping(40e-6));
   std::printf("full: t %.3e s, %lld steps, removed %d tets, %d broken; early: stop %.3e s, %lld steps, removed %d, %d broken\n",
               full.time, static_cast<long long>(full.result.steps), full.removed_tets, full.broken,
               early.result.early_stop_time, static_cast<long long>(early.result.steps), early.removed_tets, early.broken);
@@ -255,8 +286,8 @@ TEST(EarlyStop, EndsOneWindowAfterTheLastChangeWithTheFullRunsCrater) {
 // faces alone ends the run before the water enters them; the run instead stops with the full
 // run's state.
 TEST(EarlyStop, WaitsForWaterStillFillingACrack) {
-  const StopRun full = run_weak_cube(false, 1e-6, 4e-6);
-  const StopRun early = run_weak_cube(true, 2e-6, 4e-6);
+  const StopRun full = run_weak_cube(filling(4e-6));
+  const StopRun early = run_weak_cube(stopping(2e-6, 4e-6));
   std::printf("filling, full: %d removed, %d broken, %zu wetted; early: stop %.3e s, %d removed, %d broken, %zu wetted\n",
               full.removed_tets, full.broken, full.wetted, early.result.early_stop_time, early.removed_tets, early.broken,
               early.wetted);
@@ -264,6 +295,69 @@ TEST(EarlyStop, WaitsForWaterStillFillingACrack) {
   EXPECT_EQ(early.removed_tets, full.removed_tets);
   EXPECT_EQ(early.broken, full.broken);
   EXPECT_EQ(early.wetted, full.wetted);
+}
+
+// The wetted-face count after each change and when it happened, from a run's crater.csv.
+std::vector<std::pair<double, int>> wetting_history(const std::filesystem::path& dir) {
+  std::ifstream in(dir / "crater.csv");
+  std::string line;
+  std::getline(in, line);
+  int col = 0;
+  for (size_t at = 0, next; (next = line.find(',', at)) != std::string::npos && line.substr(at, next - at) != "wetted_faces"; at = next + 1) ++col;
+  std::vector<std::pair<double, int>> h;
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    for (size_t at = 0;;) {
+      const size_t next = line.find(',', at);
+      v.push_back(std::stod(line.substr(at, next - at)));
+      if (next == std::string::npos) break;
+      at = next + 1;
+    }
+    const int w = static_cast<int>(v.at(col));
+    if (h.empty() || w != h.back().second) h.emplace_back(v[0], w);
+  }
+  return h;
+}
+
+// fdem.time.fast_forward: the weak cube's cracks fill slowly (w 2 um: the first wetting comes
+// after ~97 us, the next pair ~96 us later; the cube settles within a few us of each wetting
+// under its mass damping), so most of the 300 us is a quiet wait for the water. Jumping the clock to each crack's filling gives
+// the step-by-step run's crater: the same broken joints, removed tets and wetted faces, each
+// wetting at the same time to within a refresh interval (10 steps) plus the 0.1 us between
+// crater rows (the rates at the jump are those the quiet rock keeps), in a fraction of the
+// steps.
+TEST(FastForward, SameWettingsAsTheStepByStepRunInAFractionOfTheSteps) {
+  const auto dir = std::filesystem::temp_directory_path() / ("jetgroove_fast_forward_test_" + std::to_string(getpid()));
+  CubeRun o = filling(2e-6);
+  o.end_time = 300e-6;
+  o.out = dir / "full";
+  const StopRun full = run_weak_cube(o);
+  o.fast_forward = {true, 3e-6, 1e-6};
+  o.out = dir / "ff";
+  const StopRun ff = run_weak_cube(o);
+  const auto hf = wetting_history(dir / "full"), hj = wetting_history(dir / "ff");
+  std::printf("full: %lld steps, %d removed, %d broken, %zu wetted; fast forward: %lld steps, %lld jumps over %.3e s, "
+              "%d removed, %d broken, %zu wetted\n",
+              static_cast<long long>(full.result.steps), full.removed_tets, full.broken, full.wetted,
+              static_cast<long long>(ff.result.steps), static_cast<long long>(ff.result.fast_forward_jumps),
+              ff.result.fast_forward_skipped, ff.removed_tets, ff.broken, ff.wetted);
+  for (size_t k = 0; k < std::max(hf.size(), hj.size()); ++k)
+    std::printf("  wetting %zu: full %.4e s %d faces, fast forward %.4e s %d faces\n", k, k < hf.size() ? hf[k].first : -1.0,
+                k < hf.size() ? hf[k].second : -1, k < hj.size() ? hj[k].first : -1.0, k < hj.size() ? hj[k].second : -1);
+  EXPECT_EQ(ff.broken, full.broken);
+  EXPECT_EQ(ff.removed_tets, full.removed_tets);
+  EXPECT_EQ(ff.wetted, full.wetted);
+  EXPECT_NEAR(ff.time, full.time, full.result.time_step.dt);
+  ASSERT_GE(hf.size(), 3u);  // at least two wettings after the start
+  ASSERT_EQ(hj.size(), hf.size());
+  const double tol = 10 * full.result.time_step.dt + 0.1e-6;
+  for (size_t k = 0; k < hf.size(); ++k) {
+    EXPECT_EQ(hj[k].second, hf[k].second) << "wetting " << k;
+    EXPECT_NEAR(hj[k].first, hf[k].first, tol) << "wetting " << k;
+  }
+  EXPECT_GT(ff.result.fast_forward_jumps, 0);
+  EXPECT_LT(ff.result.steps, full.result.steps / 3);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <H5Cpp.h>
 #include <gtest/gtest.h>
 #include <omp.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -12,6 +13,7 @@
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <string>
 
 #include "fdem/crater.hpp"
 #include "fdem/node_kernel.hpp"
@@ -479,7 +481,10 @@ TEST_P(CraterFillingResume, CheckpointResumeIsBitwiseIdentical) {
   for (int i = 0; i < 1200; ++i) full->step();
   for (int i = 0; i < (by_distance ? 200 : 405); ++i) first->step();  // mid-filling (~350 / ~1100 steps in all)
   ASSERT_FALSE(first->crater()->wetted().filling().empty());
-  const std::string file = (std::filesystem::temp_directory_path() / "jetgroove_crater_filling_ckpt.h5").string();
+  // One file per parameter and process: ctest runs the two parameters at the same time.
+  const std::string file = (std::filesystem::temp_directory_path() /
+                            ("jetgroove_crater_filling_ckpt_" + std::string(by_distance ? "distance_" : "hop_") +
+                             std::to_string(getpid()) + ".h5")).string();
   {
     H5::H5File f(file, H5F_ACC_TRUNC);
     H5::Group g = f.createGroup("simulation");

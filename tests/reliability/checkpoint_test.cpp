@@ -150,6 +150,7 @@ std::vector<std::string> output_files(const fs::path& dir) {
 struct KillReport {
   long long events_at_kill = 0, pairs_at_kill = 0, paired_at_kill = 0, handed_over_at_kill = 0;
   int32_t events_at_end = 0;
+  int64_t jumps_at_kill = 0, jumps_at_end = 0;  // fdem.time.fast_forward
 };
 
 // Runs s to the end in one go and in a child killed `after` steps past its first checkpoint,
@@ -167,6 +168,7 @@ KillReport kill_and_resume(const FdemSettings& s, const std::string& name, int64
     const H5::H5File f(list_checkpoints(base / "resumed" / "checkpoints").front().string(), H5F_ACC_RDONLY);
     const H5::Group cg = f.openGroup("simulation/crater");
     k.events_at_kill = common::h5::attr_int(cg, "events");
+    k.jumps_at_kill = static_cast<int64_t>(ckpt::read_f64(f.openGroup("runner"), "fast_forward", 7)[5]);
     if (cg.nameExists("contact")) {
       const H5::Group g = cg.openGroup("contact");
       k.pairs_at_kill = static_cast<long long>(common::h5::read_ints(g, "pairs").size() / 2);
@@ -184,6 +186,9 @@ KillReport kill_and_resume(const FdemSettings& s, const std::string& name, int64
               static_cast<long long>(r2.resumed_from_step), k.events_at_kill, ref.removal_events,
               rr.final_audit.broken_joints, k.pairs_at_kill, k.paired_at_kill, k.handed_over_at_kill);
   k.events_at_end = ref.removal_events;
+  k.jumps_at_end = rr.fast_forward_jumps;
+  EXPECT_EQ(r2.fast_forward_jumps, rr.fast_forward_jumps);
+  EXPECT_EQ(r2.fast_forward_skipped, rr.fast_forward_skipped);
   EXPECT_EQ(r2.resumed_from_step, killed_at);
   EXPECT_LT(killed_at, rr.steps) << "the kill must come before the end";
   EXPECT_EQ(rr.steps, r2.steps);
@@ -225,6 +230,22 @@ TEST(CheckpointResume, KilledRunWithContactResumesBitwiseIdentical) {
   EXPECT_GT(k.paired_at_kill + k.handed_over_at_kill, 0) << "broken joints in the hand-over";
   EXPECT_GT(k.events_at_kill, 0) << "fragments removed before the checkpoint";
   EXPECT_GT(k.events_at_end, k.events_at_kill) << "and after it";
+}
+
+// fdem.time.fast_forward with crack filling (w 3 um; the block's cracks fill within ~0.1-3 us
+// of each other, so over 20 us it jumps ~15 times over the quiet waits, ~7 us in all): the
+// quiet test's state is in the checkpoint and tested at absolute step numbers, so a run killed
+// between jumps and resumed jumps where the uninterrupted one does and ends bitwise the same.
+TEST(CheckpointResume, KilledFastForwardRunResumesBitwiseIdentical) {
+  FdemSettings s = block();
+  s.end_time = 20e-6;
+  s.fracture.fill_aperture = 3e-6;
+  s.fracture.still_pressure = jet().back_pressure();
+  s.fast_forward = {true, 0.5e-6, 0.1e-6};
+  s.load_steady_from = jet().steady_interval()[0];
+  const KillReport k = kill_and_resume(s, "jetgroove_checkpoint_fast_forward", 3000);
+  EXPECT_GT(k.jumps_at_kill, 0) << "jumps before the checkpoint";
+  EXPECT_GT(k.jumps_at_end, k.jumps_at_kill) << "and after it";
 }
 
 // SIGTERM (a job scheduler's stop, Ctrl-C is SIGINT alike) is deferred to the end of the step
