@@ -296,7 +296,7 @@ std::string checkpoint_image(const fs::path& file, const CheckpointIdentity& id,
     write_text(rg, "crater_csv", runner.crater_csv);
     h5::set_attr(rg, "equilibrium_steps", static_cast<long long>(runner.equilibrium_steps));
     const FastForwardState& ff = runner.fast_forward;
-    ckpt::write_f64(rg, "fast_forward", {ff.quiet_since, ff.damage, static_cast<double>(ff.progress[0]),
+    ckpt::write_f64(rg, "fast_forward", {ff.quiet_since, static_cast<double>(ff.progress[0]),
                                          static_cast<double>(ff.progress[1]), static_cast<double>(ff.progress[2]),
                                          static_cast<double>(ff.jumps), ff.skipped});
   }
@@ -352,13 +352,12 @@ RunnerState read_checkpoint(const fs::path& file, const CheckpointIdentity& id, 
     r.crater_csv = read_text(rg, "crater_csv");
     r.equilibrium_steps = common::h5::attr_int(rg, "equilibrium_steps");
     if (rg.nameExists("fast_forward")) {  // absent in checkpoints of earlier versions
-      const std::vector<double> ff = ckpt::read_f64(rg, "fast_forward", 7);
+      const std::vector<double> ff = ckpt::read_f64(rg, "fast_forward", 6);
       FastForwardState& st = r.fast_forward;
       st.quiet_since = ff[0];
-      st.damage = ff[1];
-      for (int k = 0; k < 3; ++k) st.progress[k] = static_cast<int64_t>(ff[2 + k]);
-      st.jumps = static_cast<int64_t>(ff[5]);
-      st.skipped = ff[6];
+      for (int k = 0; k < 3; ++k) st.progress[k] = static_cast<int64_t>(ff[1 + k]);
+      st.jumps = static_cast<int64_t>(ff[4]);
+      st.skipped = ff[5];
     }
     return r;
   } catch (const H5::Exception& e) {

@@ -36,7 +36,6 @@ struct CheckpointIdentity {
 // fdem.time.fast_forward's quiet test (fdem/run_model.cpp): what it last saw and since when.
 struct FastForwardState {
   double quiet_since = 0.0;               // [s] time of the last change
-  double damage = -1.0;                   // Simulation::damage_sum then [-] (-1 = none seen)
   std::array<int64_t, 3> progress{-1, -1, -1};  // broken joints, removals, wetted faces then
   int64_t jumps = 0;
   double skipped = 0.0;                   // [s] simulated time jumped over

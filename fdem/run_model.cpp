@@ -184,7 +184,9 @@ public:
     every_ = steps_of(s_.output.vtu_interval);
     crater_every_ = steps_of(s_.output.crater_interval);
     ff_every_ = std::max<int64_t>(1, steps_of(s_.fast_forward.window / 20.0));
-    if (s_.fast_forward.enabled && (!sim_.crater() || !sim_.crater()->wetted().filling_enabled()))
+    if (s_.fast_forward.enabled && !sim_.crater())
+      common::log_warn("fdem") << "fdem.time.fast_forward does nothing without fdem.fracture";
+    else if (s_.fast_forward.enabled && !sim_.crater()->wetted().filling_enabled())
       common::log_warn("fdem") << "fdem.time.fast_forward without crack filling (fdem.fracture.fill_aperture): "
                                   "the clock jumps only to end_time, once the rock is quiet";
     events_ = sim_.crater() ? sim_.crater()->removal_events() : 0;
@@ -284,8 +286,9 @@ private:
   }
   // fdem.time.fast_forward (docs/fdem.md "Fast forward"), at every ff_every_-th step (absolute
   // step numbers, and the test's state is checkpointed, so a resumed run jumps where the
-  // uninterrupted one does): any new broken joint, removal, wetted face or growth of a joint's
-  // damage restarts the quiet clock; once it has run for the window with the loads steady, the
+  // uninterrupted one does): any new broken joint, removal or wetted face restarts the quiet
+  // clock (the early stop's test; softening that breaks nothing is not followed: the undamped
+  // rock rings for ever and keeps nudging a few joints on); once it has run for the window with the loads steady, the
   // clock jumps to the time the next filling crack is full (or to end_time / the end of the
   // steady loads, if sooner), a crater row recording the state it leaves.
   void fast_forward() {
@@ -294,14 +297,12 @@ private:
     if (!ff.enabled || !c || sim_.step_count() % ff_every_ != 0) return;
     const double t = sim_.time();
     const std::array<int64_t, 3> now = progress();
-    const double damage = sim_.damage_sum();
-    if (now != ff_.progress || damage != ff_.damage) {
+    if (now != ff_.progress) {
       ff_.progress = now;
-      ff_.damage = damage;
       ff_.quiet_since = t;
       return;
     }
-    if (t - ff_.quiet_since < ff.window || t < steady_from_) return;
+    if (t - ff_.quiet_since < ff.window || t < steady_from_ || t >= s_.load_steady_until) return;
     const double target = std::min({c->next_wetting_at(), s_.end_time, s_.load_steady_until});
     if (!(target - t >= ff.min_jump)) return;
     if (row_step_ != sim_.step_count()) crater_row();

@@ -70,7 +70,7 @@ KeySpec time_schema() {
                     {KeySpec::boolean("enabled", "switch the early stop on").def("false"),
                      KeySpec::number("window", "s", "simulated time without a new broken joint or removed fragment").positive().def("5e-6"),
                      KeySpec::number("min_time", "s", "never stop before this time (e.g. the end of the jet's rise)").non_negative().def("0")}).def("{}"),
-       KeySpec::map("fast_forward", "with crack filling: once the loads are steady and the rock quiet for a window (no new broken joint, removal or wetted face, no joint damage growth), jump the clock to the next crack's filling (docs/fdem.md Fast forward)",
+       KeySpec::map("fast_forward", "with crack filling: once the loads are steady and the rock quiet for a window (no new broken joint, removal or wetted face), jump the clock to the next crack's filling (docs/fdem.md Fast forward)",
                     {KeySpec::boolean("enabled", "switch the fast forward on").def("false"),
                      KeySpec::number("window", "s", "quiet simulated time before a jump").positive().def("5e-6"),
                      KeySpec::number("min_jump", "s", "jump only when the next crack is full at least this far ahead").positive().def("1e-6")}).def("{}")});

@@ -390,12 +390,6 @@ void Simulation::advance_clock(double t) {
   t_ = t;
 }
 
-double Simulation::damage_sum() const {
-  double sum = 0.0;
-  for (const JointPointState& p : jstate_) sum += p.damage;
-  return sum;
-}
-
 // The audit sits at the integer step n whose forces were just computed: energies at x_n,
 // kinetic energy as the mean of the half steps around n, works up to n (half of step n's
 // increment), so the kinetic terms telescope exactly and the residual measures the

@@ -125,9 +125,6 @@ public:
   // Moves the clock forward to t [s] >= time() without stepping (fdem.time.fast_forward: the
   // state is held; the next crater refresh fills the cracks over the skipped time).
   void advance_clock(double t);
-  // Sum of the softening progress D over every joint point [-] (serial, fixed order): grows
-  // whenever any joint damages (the fast forward's quiet test).
-  double damage_sum() const;
   EnergyAudit audit_now();  // full audit at the current state (between steps)
 
   const Model& model() const { return m_; }

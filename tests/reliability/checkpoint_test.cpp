@@ -168,7 +168,7 @@ KillReport kill_and_resume(const FdemSettings& s, const std::string& name, int64
     const H5::H5File f(list_checkpoints(base / "resumed" / "checkpoints").front().string(), H5F_ACC_RDONLY);
     const H5::Group cg = f.openGroup("simulation/crater");
     k.events_at_kill = common::h5::attr_int(cg, "events");
-    k.jumps_at_kill = static_cast<int64_t>(ckpt::read_f64(f.openGroup("runner"), "fast_forward", 7)[5]);
+    k.jumps_at_kill = static_cast<int64_t>(ckpt::read_f64(f.openGroup("runner"), "fast_forward", 6)[4]);
     if (cg.nameExists("contact")) {
       const H5::Group g = cg.openGroup("contact");
       k.pairs_at_kill = static_cast<long long>(common::h5::read_ints(g, "pairs").size() / 2);
