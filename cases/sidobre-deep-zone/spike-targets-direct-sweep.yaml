@@ -1,0 +1,45 @@
+# Issue 11 point 1 by simulation, not extrapolation: spike-targets-sweep.yaml's fifteen settings
+# (five seeds x three jet targets, DI 0.3, h 0.6 mm, the 1 GPa / 1 us water-hammer spike at first
+# impact) jetted for the experiments' 0.2 s, at the closed-crack aperture w0 0.034 um with
+# fdem.fracture.fill_width fixed (K ~ w0^2 holds there down to 0.375 um, docs/validation.md "What
+# stops the rate falling below 0.75 um"), and fdem.time.fast_forward (docs/fdem.md "Fast
+# forward") skipping the waits for the water (~1 h per drilling run at one thread, so the sweep
+# spans sessions: re-invoke it, finished runs are cached and a cut one resumes from its newest
+# checkpoint).
+# Written down before the runs (session 14, 04:28 UTC), from session 11's extrapolation of the
+# same settings at 3 um and 100 us (docs/validation.md, "The water-hammer spike at first
+# impact", table at w0 0.034 um): every setting cratered, and after 0.2 s lies between a lower
+# bound (the spike's crater dropped, drilling from 18.7 us: 2.60-3.65 mm) and an upper bound (the
+# spike's crater kept, drilling from it at once: 4.36-5.41 mm), so all fifteen inside 2-6 mm.
+# Per setting, lower / upper [mm]: seed 2 feldspar 2.71 / 4.47, quartz 3.05 / 4.69, boundary
+# 3.35 / 5.20; seed 3 3.36 / 4.94, 3.01 / 4.65, 3.13 / 5.09; seed 4 2.70 / 4.36, 2.89 / 4.93,
+# 3.65 / 5.41; seed 6 3.37 / 5.34, 3.09 / 4.68, 2.97 / 4.63; seed 7 2.60 / 4.46, 3.14 / 4.92,
+# 3.44 / 5.13.
+sweep:
+  name: sidobre-spike-targets-direct
+  base: .
+  parameters:
+    - key: fdem.granite.seed
+      values: [4, 6, 7, 7, 3, 3, 4, 6, 6, 7, 2, 2, 2, 3, 4]
+      linked:
+        - key: fdem.granite.jet_target.location
+          values: [quartz_center, quartz_center, feldspar_center, quartz_center,
+                   quartz_center, biotite_quartz_boundary, biotite_quartz_boundary,
+                   feldspar_center, biotite_quartz_boundary, biotite_quartz_boundary,
+                   feldspar_center, quartz_center, biotite_quartz_boundary,
+                   feldspar_center, feldspar_center]
+    - key: coupling.time.spike_peak
+      values: [1 GPa]
+    - key: coupling.time.spike_duration
+      values: [1 us]
+    - key: fdem.fracture.fill_width
+      values: [fixed]
+    - key: fdem.time.fast_forward.enabled
+      values: [true]
+    - key: fdem.fracture.fill_aperture
+      values: [0.034e-6]
+    - key: fdem.time.end_time
+      values: [0.2]
+    - key: fdem.output.vtu_interval
+      values: [200e-6]
+  metrics: [max_depth_m, width_m, removed_volume_m3, removed_fragments, broken_joints, broken_flaw, end_time_s, fdem_wall_s, fdem_steps]
