@@ -288,9 +288,10 @@ private:
   // step numbers, and the test's state is checkpointed, so a resumed run jumps where the
   // uninterrupted one does): any new broken joint, removal or wetted face restarts the quiet
   // clock (the early stop's test; softening that breaks nothing is not followed: the undamped
-  // rock rings for ever and keeps nudging a few joints on); once it has run for the window with the loads steady, the
-  // clock jumps to the time the next filling crack is full (or to end_time / the end of the
-  // steady loads, if sooner), a crater row recording the state it leaves.
+  // rock rings for ever and keeps nudging a few joints on); once it has run for the window
+  // with the loads steady, the clock jumps to the time the next filling crack is full (or to
+  // end_time / the end of the steady loads, if sooner), a crater row recording the state it
+  // leaves and one the same state at the new time.
   void fast_forward() {
     const FastForwardSettings& ff = s_.fast_forward;
     const Crater* c = sim_.crater();
@@ -308,7 +309,7 @@ private:
     if (row_step_ != sim_.step_count()) crater_row();
     const double quiet = ff_.quiet_since;
     sim_.advance_clock(target);
-    crater_row();  // the same state at the new time: the depth curve is flat over the jump
+    crater_row();  // the depth curve is flat over the jump
     ++ff_.jumps;
     ff_.skipped += target - t;
     ff_.quiet_since = target;

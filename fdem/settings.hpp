@@ -103,8 +103,9 @@ struct EarlyStopSettings {
 };
 
 // fdem.time.fast_forward: while the loads are steady and the rock has been quiet for `window`
-// of simulated time (no new broken joint, removal or wetted face), the clock jumps to the moment the next filling crack is full (docs/fdem.md, "Fast
-// forward"): a quiet rock under steady loads does nothing until the water arrives.
+// of simulated time (no new broken joint, removal or wetted face), the clock jumps to the
+// moment the next filling crack is full (docs/fdem.md, "Fast forward"): a quiet rock under
+// steady loads does nothing until the water arrives.
 struct FastForwardSettings {
   bool enabled = false;
   double window = 5e-6;    // [s] quiet simulated time before a jump
