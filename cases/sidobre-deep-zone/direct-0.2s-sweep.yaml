@@ -7,6 +7,10 @@
 # 0.052 um the crater starts at t0 ~ 0.114 s (first removal, scaled as 1 / w0^2 from 987 / 2441
 # us: 0.103 / 0.127 s) and is 3.24 / 3.73 mm deep at 0.2 s (each run's own law; the law's K
 # scatter over seed 1's seven apertures, a factor 1.39, widens that to ~2.5-4.5 mm).
+# Result (05:40 UTC, binary c099c77, 88 min at one thread beside two other runs, 828 126 steps, 253
+# jumps skipping 0.197 s): first removal 0.1029 s (inside the prediction), 4.51 mm deep at 0.2 s
+# (above the two runs' 3.24 / 3.73 mm, at the top of the ~2.5-4.5 mm band), K / w0^2 8.33e4,
+# 8.55 mm3 and 125 fragments removed.
 sweep:
   name: sidobre-direct-0.2s
   base: .

@@ -10,6 +10,12 @@
 # the crater should be the step-by-step run's within its own noise: K within 10 % and the first
 # removal within 5 % (the jump lands on the next wetting to a refresh interval, but the state
 # the rock waits in is not damped further during a jump, so the sequence of breaks can differ).
+# Result (05:26 UTC, binary c099c77, one thread beside two other runs, ~70 min): steps / 2.71
+# (384 306 against 1 040 555) and / 1.64 (386 963 against 634 248), as predicted; the main descent
+# starts at the same microsecond (1.21 mm at 2496 / 1258 us in both); K 1.403e-8 (+37 %, missed:
+# one tet step to 2.91 mm came 265 us earlier) and 1.655e-8 (-7 %); first removal (a lone 3-tet
+# fragment at 0.70 mm) 1959 and 1130 us (-20 % / +14 %, missed); docs/validation.md "The fast
+# forward, and seed 1 jetted for the whole 0.2 s".
 sweep:
   name: sidobre-fast-forward
   base: .
