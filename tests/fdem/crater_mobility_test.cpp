@@ -5,10 +5,12 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -297,35 +299,36 @@ TEST(EarlyStop, WaitsForWaterStillFillingACrack) {
   EXPECT_EQ(early.wetted, full.wetted);
 }
 
+std::vector<std::string> csv_fields(const std::string& line) {
+  std::vector<std::string> f;
+  std::stringstream ss(line);
+  for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
+  return f;
+}
+
 // The wetted-face count after each change and when it happened, from a run's crater.csv.
 std::vector<std::pair<double, int>> wetting_history(const std::filesystem::path& dir) {
   std::ifstream in(dir / "crater.csv");
   std::string line;
   std::getline(in, line);
-  int col = 0;
-  for (size_t at = 0, next; (next = line.find(',', at)) != std::string::npos && line.substr(at, next - at) != "wetted_faces"; at = next + 1) ++col;
+  const std::vector<std::string> names = csv_fields(line);
+  const size_t col = std::find(names.begin(), names.end(), "wetted_faces") - names.begin();
   std::vector<std::pair<double, int>> h;
   while (std::getline(in, line)) {
-    std::vector<double> v;
-    for (size_t at = 0;;) {
-      const size_t next = line.find(',', at);
-      v.push_back(std::stod(line.substr(at, next - at)));
-      if (next == std::string::npos) break;
-      at = next + 1;
-    }
-    const int w = static_cast<int>(v.at(col));
-    if (h.empty() || w != h.back().second) h.emplace_back(v[0], w);
+    const std::vector<std::string> f = csv_fields(line);
+    const int w = std::stoi(f.at(col));
+    if (h.empty() || w != h.back().second) h.emplace_back(std::stod(f.at(0)), w);
   }
   return h;
 }
 
 // fdem.time.fast_forward: the weak cube's cracks fill slowly (w 2 um: the first wetting comes
 // after ~97 us, the next pair ~96 us later; the cube settles within a few us of each wetting
-// under its mass damping), so most of the 300 us is a quiet wait for the water. Jumping the clock to each crack's filling gives
-// the step-by-step run's crater: the same broken joints, removed tets and wetted faces, each
-// wetting at the same time to within a refresh interval (10 steps) plus the 0.1 us between
-// crater rows (the rates at the jump are those the quiet rock keeps), in a fraction of the
-// steps.
+// under its mass damping), so most of the 300 us is a quiet wait for the water. Jumping the
+// clock to each crack's filling gives the step-by-step run's crater: the same broken joints,
+// removed tets and wetted faces, each wetting at the same time to within a refresh interval
+// (10 steps) plus the 0.1 us between crater rows (the rates at the jump are those the quiet
+// rock keeps), in a fraction of the steps.
 TEST(FastForward, SameWettingsAsTheStepByStepRunInAFractionOfTheSteps) {
   const auto dir = std::filesystem::temp_directory_path() / ("jetgroove_fast_forward_test_" + std::to_string(getpid()));
   CubeRun o = filling(2e-6);
