@@ -6,6 +6,10 @@
 # 1.403e-8, +37 %, first removal 1959 us, 2.91 mm at 3300 us; docs/validation.md "Fast forward").
 # Written down before the run (session 14, 04:38 UTC): if the fast forward's +37 % is the
 # model's own noise, this run's K differs from 1.027e-8 by a comparable amount (>= 15 %).
+# Result (06:04 UTC, binary c099c77, 84 min at one thread beside other runs, 1 049 500 steps):
+# the same 1.21 / 1.95 mm steps at 2496 / 2707 us, then 2.40 mm at 2734 us (reference 2923), 3.33
+# mm at the end (reference 2.49): K 1.67e-8, +63 %, so the prediction held: the fast forward's
+# +37 % is inside the model's own noise.
 sweep:
   name: sidobre-fill-width-noise
   base: .
