@@ -3,7 +3,7 @@
 # impact) jetted for the experiments' 0.2 s, at the closed-crack aperture w0 0.034 um with
 # fdem.fracture.fill_width fixed (K ~ w0^2 holds there down to 0.375 um, docs/validation.md "What
 # stops the rate falling below 0.75 um"), and fdem.time.fast_forward (docs/fdem.md "Fast
-# forward") skipping the waits for the water (~1 h per drilling run at one thread, so the sweep
+# forward") skipping the waits for the water (~1.5 h per drilling run at one thread, so the sweep
 # spans sessions: re-invoke it, finished runs are cached and a cut one resumes from its newest
 # checkpoint).
 # Written down before the runs (session 14, 04:28 UTC), from session 11's extrapolation of the
