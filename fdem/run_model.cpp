@@ -206,7 +206,7 @@ public:
       throw common::NumericsError(cat(e.what(), "; last good state: ", cp_.last().string(), " (step ",
                                       cp_.last_step(), ")", kept));
     }
-    crater_row();
+    if (row_step_ != sim_.step_count()) crater_row();  // not twice at the step a jump or stop ended
   }
 
   // A failed run's audits up to the failure, for its diagnosis (the stage stays incomplete:
@@ -272,6 +272,11 @@ private:
         common::log_info("fdem") << "early stop at t = " << sim_.time() << " s (end_time " << s_.end_time
                                  << " s): no new broken joint, removed fragment or wetted face for "
                                  << sim_.time() - quiet_since << " s (window " << es.window << " s)";
+        // Under the fast forward the held state is the state at end_time (nothing is due before
+        // it): the clock goes there, so the run reports the time it was asked for.
+        if (s_.fast_forward.enabled && sim_.crater() && sim_.time() >= steady_from_ &&
+            s_.end_time <= s_.load_steady_until)
+          jump(s_.end_time, quiet_since);
         return;
       }
     }
@@ -290,8 +295,7 @@ private:
   // clock (the early stop's test; softening that breaks nothing is not followed: the undamped
   // rock rings for ever and keeps nudging a few joints on); once it has run for the window
   // with the loads steady, the clock jumps to the time the next filling crack is full (or to
-  // end_time / the end of the steady loads, if sooner), a crater row recording the state it
-  // leaves and one the same state at the new time.
+  // end_time / the end of the steady loads, if sooner).
   void fast_forward() {
     const FastForwardSettings& ff = s_.fast_forward;
     const Crater* c = sim_.crater();
@@ -305,15 +309,20 @@ private:
     }
     if (t - ff_.quiet_since < ff.window || t < steady_from_ || t >= s_.load_steady_until) return;
     const double target = std::min({c->next_wetting_at(), s_.end_time, s_.load_steady_until});
-    if (!(target - t >= ff.min_jump)) return;
+    if (target - t >= ff.min_jump) jump(target, ff_.quiet_since);
+  }
+  // The clock to target with the state held: a crater row recording the state it leaves and one
+  // the same state at the new time (the depth curve is flat over the jump).
+  void jump(double target, double quiet_since) {
+    const double t = sim_.time();
+    if (!(target > t)) return;
     if (row_step_ != sim_.step_count()) crater_row();
-    const double quiet = ff_.quiet_since;
     sim_.advance_clock(target);
-    crater_row();  // the depth curve is flat over the jump
+    crater_row();
     ++ff_.jumps;
     ff_.skipped += target - t;
     ff_.quiet_since = target;
-    common::log_info("fdem") << "fast forward: t " << t << " s -> " << target << " s (quiet since " << quiet
+    common::log_info("fdem") << "fast forward: t " << t << " s -> " << target << " s (quiet since " << quiet_since
                              << " s; jump " << ff_.jumps << ", " << ff_.skipped << " s skipped so far)";
   }
   // Frames, crater rows, then the checkpoint, so a checkpoint includes this step's outputs.

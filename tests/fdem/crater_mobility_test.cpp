@@ -363,5 +363,51 @@ TEST(FastForward, SameWettingsAsTheStepByStepRunInAFractionOfTheSteps) {
   std::filesystem::remove_all(dir);
 }
 
+// crater.csv's time column, in order.
+std::vector<double> crater_times(const std::filesystem::path& dir) {
+  std::ifstream in(dir / "crater.csv");
+  std::string line;
+  std::getline(in, line);
+  std::vector<double> t;
+  while (std::getline(in, line)) t.push_back(std::stod(csv_fields(line).at(0)));
+  return t;
+}
+
+// The early stop beside the fast forward: once nothing is due before end_time the stop jumps the
+// held state to end_time (a 40 us run of the filling cube: its first wetting, ~97 us, is after
+// it, so the quiet rock stops one early-stop window after it settles), with the fast-forward-only
+// run's crater, and crater.csv's times strictly increasing (no row twice at the stop).
+TEST(FastForward, AnEarlyStopJumpsToEndTimeWithTheSameCrater) {
+  const auto dir = std::filesystem::temp_directory_path() / ("jetgroove_ff_stop_test_" + std::to_string(getpid()));
+  CubeRun o = filling(2e-6);
+  o.end_time = 40e-6;
+  o.fast_forward = {true, 3e-6, 1e-6};
+  o.out = dir / "ff";
+  const StopRun ff = run_weak_cube(o);
+  o.early_stop = true;
+  o.window = 2e-6;
+  o.out = dir / "stop";
+  const StopRun stop = run_weak_cube(o);
+  std::printf("fast forward: %lld steps, %lld jumps, end %.4e s; with early stop: stop %.4e s, %lld steps, %lld jumps, "
+              "end %.4e s\n",
+              static_cast<long long>(ff.result.steps), static_cast<long long>(ff.result.fast_forward_jumps), ff.time,
+              stop.result.early_stop_time, static_cast<long long>(stop.result.steps),
+              static_cast<long long>(stop.result.fast_forward_jumps), stop.time);
+  EXPECT_GT(stop.result.early_stop_time, 0.0);
+  EXPECT_LT(stop.result.early_stop_time, 20e-6);
+  EXPECT_EQ(stop.time, 40e-6);
+  EXPECT_EQ(stop.result.fast_forward_jumps, 1);
+  EXPECT_EQ(stop.broken, ff.broken);
+  EXPECT_EQ(stop.removed_tets, ff.removed_tets);
+  EXPECT_EQ(stop.wetted, ff.wetted);
+  for (const auto& d : {dir / "ff", dir / "stop"}) {
+    const std::vector<double> t = crater_times(d);
+    ASSERT_GE(t.size(), 2u);
+    for (size_t k = 1; k < t.size(); ++k) EXPECT_GT(t[k], t[k - 1]) << d << " row " << k;
+    EXPECT_DOUBLE_EQ(t.back(), 40e-6) << d;
+  }
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace jetgroove::fdem
