@@ -1,0 +1,35 @@
+# Issue 11 point 1, second part, by simulation: spike-di-seeds-sweep.yaml's six settings (DI 0.20
+# and 0.25, seeds 2-4, feldspar centre, the 1 GPa / 1 us spike) jetted for the experiments' 0.2 s
+# as spike-targets-direct-sweep.yaml does for DI 0.30 (w0 0.034 um, fdem.fracture.fill_width
+# fixed, fdem.time.fast_forward), so each is paired with the same seed and target at DI 0.30
+# there. ~1.5 h per run at one thread; re-invoke it to resume.
+# Written down before the runs (session 15, 06:42 UTC), from session 11's extrapolation of the
+# same settings at 3 um and 100 us (docs/validation.md, "The water-hammer spike at first
+# impact": at 100 us DI 0.20-0.30 removed the same, 412-529 fragments): every run cratered and
+# after 0.2 s lies inside its bounds, lower / upper [mm]: seed 2 DI 0.20 3.11 / 4.67, DI 0.25
+# 2.78 / 4.86; seed 3 3.07 / 4.94, 2.84 / 4.42; seed 4 2.70 / 4.36, 2.84 / 4.53; and removes a
+# volume within +-30 % of the same seed's DI 0.30 run: no marked difference in removal, so the
+# point's "markedly less or no removal at DI 0.20 and 0.25" is not what this model does.
+sweep:
+  name: sidobre-spike-di-direct
+  base: .
+  parameters:
+    - key: fdem.granite.seed
+      values: [2, 3, 4]
+    - key: fdem.granite.defect_intensity
+      values: [0.2, 0.25]
+    - key: coupling.time.spike_peak
+      values: [1 GPa]
+    - key: coupling.time.spike_duration
+      values: [1 us]
+    - key: fdem.fracture.fill_width
+      values: [fixed]
+    - key: fdem.time.fast_forward.enabled
+      values: [true]
+    - key: fdem.fracture.fill_aperture
+      values: [0.034e-6]
+    - key: fdem.time.end_time
+      values: [0.2]
+    - key: fdem.output.vtu_interval
+      values: [200e-6]
+  metrics: [max_depth_m, width_m, removed_volume_m3, removed_fragments, broken_joints, broken_flaw, end_time_s, fdem_wall_s, fdem_steps]
