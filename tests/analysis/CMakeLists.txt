@@ -9,3 +9,5 @@ add_test(NAME analysis_filling_rate_law COMMAND ${analysis_python} ${CMAKE_CURRE
 set_tests_properties(analysis_filling_rate_law PROPERTIES LABELS analysis)
 add_test(NAME analysis_resolution_table COMMAND ${analysis_python} ${CMAKE_CURRENT_SOURCE_DIR}/resolution_table_test.py)
 set_tests_properties(analysis_resolution_table PROPERTIES LABELS analysis)
+add_test(NAME analysis_direct_runs COMMAND ${analysis_python} ${CMAKE_CURRENT_SOURCE_DIR}/direct_runs_test.py)
+set_tests_properties(analysis_direct_runs PROPERTIES LABELS analysis)

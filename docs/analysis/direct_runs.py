@@ -1,0 +1,123 @@
+#!/usr/bin/python3
+"""Craters jetted for the experiments' whole time (issue 11 points 1 and 2; docs/validation.md,
+"The fast forward, and seed 1 jetted for the whole 0.2 s"): one row per run of a sweep such as
+cases/sidobre-deep-zone/spike-targets-direct-sweep.yaml.
+
+Per run: seed, jet target, DI, the first removal (the first crater.csv row with a removed tet),
+the depth at half the run's end time and at its end (the last doubling of simulated time,
+point 2), width, removed volume and fragments, steps, fast-forward jumps, the fdem wall time
+and the largest energy-audit residual. Then: how many runs end inside [lo, hi] with fragments
+removed (point 1), and, per seed and target run at several DI, each DI's removed volume against
+the reference DI's (point 1's second part).
+
+Usage: docs/analysis/direct_runs.py RUN_OR_SWEEP_DIR... [--range 2e-3 6e-3] [--reference-di 0.3]
+A directory holding fdem/ is a run; any other is a sweep whose subdirectories are runs (those
+without fdem/crater.yaml are listed as unfinished and not counted). Reads SI units; prints ms,
+mm, mm3, min.
+"""
+import argparse
+import csv
+import pathlib
+
+import yaml
+
+
+def run_dirs(paths):
+    for p in map(pathlib.Path, paths):
+        if (p / "fdem").is_dir():
+            yield p
+        else:
+            yield from sorted(d for d in p.iterdir() if (d / "fdem").is_dir())
+
+
+def read_run(run):
+    fdem = run / "fdem"
+    if not (fdem / "crater.yaml").exists() or not (fdem / "manifest.yaml").exists():
+        return None
+    m = yaml.safe_load((fdem / "manifest.yaml").read_text())
+    cfg = yaml.safe_load(m["config"])
+    c = yaml.safe_load((fdem / "crater.yaml").read_text())
+    notes = m.get("notes", {})
+    rows = []
+    with open(fdem / "crater.csv") as f:
+        for row in csv.DictReader(f):
+            rows.append((float(row["time_s"]), float(row["max_depth_m"]), int(row["removed_tets"])))
+    end = float(c["end_time_s"])
+    half = [h for t, h, _ in rows if t <= 0.5 * end]
+    first = next((t for t, _, n in rows if n > 0), None)
+    granite = cfg["fdem"]["granite"]
+    return {
+        "name": run.name,
+        "seed": int(granite["seed"]),
+        "target": granite["jet_target"]["location"],
+        "di": float(granite["defect_intensity"]),
+        "first_removal": first,
+        "depth_half": half[-1] if half else 0.0,
+        "depth": float(c["max_depth_m"]),
+        "end": end,
+        "width": float(c["width_m"]),
+        "volume": float(c["removed_volume_m3"]),
+        "fragments": int(c["removed_fragments"]),
+        "steps": int(float(notes.get("steps", 0))),
+        "jumps": int(float(notes.get("fast_forward_jumps", 0))),
+        "wall": float(m["timings_s"]["total"]),
+        "residual": float(notes.get("max_relative_energy_residual", "nan")),
+    }
+
+
+def table(runs):
+    out = ["| seed | target | DI | first removal [ms] | depth at end / 2 [mm] | depth [mm] | end [s] | width [mm] "
+           "| volume [mm3] | fragments | steps | jumps | wall [min] | max residual |",
+           "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in runs:
+        first = "none" if r["first_removal"] is None else f"{r['first_removal'] * 1e3:.2f}"
+        out.append(f"| {r['seed']} | {r['target']} | {r['di']:.2f} | {first} | {r['depth_half'] * 1e3:.2f} | "
+                   f"{r['depth'] * 1e3:.2f} | {r['end']:.4g} | {r['width'] * 1e3:.2f} | {r['volume'] * 1e9:.2f} | "
+                   f"{r['fragments']} | {r['steps']} | {r['jumps']} | {r['wall'] / 60:.0f} | {r['residual'] * 100:.2f} % |")
+    return "\n".join(out)
+
+
+def inside(runs, lo, hi):
+    """Runs ending inside [lo, hi] with fragments removed."""
+    return [r for r in runs if lo <= r["depth"] <= hi and r["fragments"] > 0]
+
+
+def di_pairs(runs, reference):
+    """(seed, target, DI, volume / the reference DI's volume) for each run with a reference partner."""
+    ref = {(r["seed"], r["target"]): r for r in runs if abs(r["di"] - reference) < 1e-9}
+    return [(r["seed"], r["target"], r["di"], r["volume"] / ref[(r["seed"], r["target"])]["volume"])
+            for r in runs if abs(r["di"] - reference) >= 1e-9 and (r["seed"], r["target"]) in ref
+            and ref[(r["seed"], r["target"])]["volume"] > 0]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("paths", nargs="+")
+    ap.add_argument("--range", nargs=2, type=float, default=[2e-3, 6e-3], metavar=("LO", "HI"))
+    ap.add_argument("--reference-di", type=float, default=0.3)
+    a = ap.parse_args()
+    runs, unfinished = [], []
+    for d in run_dirs(a.paths):
+        r = read_run(d)
+        if r is None:
+            unfinished.append(d.name)
+        else:
+            runs.append(r)
+    runs.sort(key=lambda r: (r["seed"], r["target"], r["di"]))
+    print(table(runs))
+    lo, hi = a.range
+    ok = inside(runs, lo, hi)
+    print(f"\n{len(ok)} of {len(runs)} finished runs end inside [{lo * 1e3:g}, {hi * 1e3:g}] mm with fragments removed")
+    if runs:
+        print(f"depth {min(r['depth'] for r in runs) * 1e3:.2f}-{max(r['depth'] for r in runs) * 1e3:.2f} mm; "
+              f"change over the last doubling of time (end / 2 -> end): "
+              + ", ".join(f"{(r['depth'] / r['depth_half'] - 1) * 100:+.0f} %" if r["depth_half"] > 0 else "from 0"
+                          for r in runs))
+    for seed, target, di, ratio in di_pairs(runs, a.reference_di):
+        print(f"seed {seed} {target}: DI {di:.2f} removes {ratio:.2f}x the volume of DI {a.reference_di:.2f}")
+    if unfinished:
+        print("unfinished (no fdem/crater.yaml): " + ", ".join(unfinished))
+
+
+if __name__ == "__main__":
+    main()

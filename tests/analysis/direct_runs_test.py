@@ -1,0 +1,79 @@
+#!/usr/bin/python3
+"""docs/analysis/direct_runs.py on synthetic run directories: three finished runs (seed 2 at DI
+0.30 and 0.20, seed 3 at DI 0.30 with no removal) and one without crater.yaml (unfinished, not
+counted). Checked: the first removal (the first crater.csv row with a removed tet), the depth at
+half the end time (the last row at or before it), the count inside [2, 6] mm with fragments
+removed (the run without removal is out though its depth is inside), and the DI volume ratio
+against DI 0.30 of the same seed and target. Tolerance 1e-12 relative: the values are decimals
+read back."""
+import importlib.util
+import pathlib
+import sys
+import tempfile
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+spec = importlib.util.spec_from_file_location("direct", ROOT / "docs" / "analysis" / "direct_runs.py")
+direct = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(direct)
+
+
+def make_run(root, name, seed, di, rows, volume, fragments, finished=True):
+    """rows: (time [s], depth [m], removed tets); the last row is the end."""
+    fdem = root / name / "fdem"
+    fdem.mkdir(parents=True)
+    config = (f"fdem:\n  granite:\n    seed: {seed}\n    defect_intensity: {di}\n"
+              "    jet_target: {location: feldspar_center}\n")
+    (fdem / "manifest.yaml").write_text(
+        "stage: fdem\nconfig: |\n" + "".join("  " + l + "\n" for l in config.splitlines())
+        + "timings_s:\n  total: 600\nnotes:\n  steps: 1000\n  fast_forward_jumps: 7\n"
+        "  max_relative_energy_residual: 0.002\n")
+    (fdem / "crater.csv").write_text("time_s,max_depth_m,removed_tets\n"
+                                     + "".join(f"{t},{h},{n}\n" for t, h, n in rows))
+    if finished:
+        t, h, _ = rows[-1]
+        (fdem / "crater.yaml").write_text(f"end_time_s: {t}\nmax_depth_m: {h}\nwidth_m: 0.002\n"
+                                          f"removed_volume_m3: {volume}\nremoved_fragments: {fragments}\n")
+
+
+def close(a, b):
+    return abs(a - b) <= 1e-12 * max(abs(a), abs(b), 1e-30)
+
+
+def main():
+    failures = []
+    with tempfile.TemporaryDirectory() as tmp:
+        root = pathlib.Path(tmp) / "sweep"
+        make_run(root, "a", 2, 0.3, [(0.0, 0.0, 0), (0.05, 0.0, 0), (0.1, 1e-3, 3), (0.15, 3e-3, 9), (0.2, 4e-3, 20)],
+                 8e-9, 100)
+        make_run(root, "b", 2, 0.2, [(0.0, 0.0, 0), (0.08, 0.5e-3, 1), (0.12, 2e-3, 5), (0.2, 2.5e-3, 9)], 2e-9, 30)
+        make_run(root, "c", 3, 0.3, [(0.0, 0.0, 0), (0.2, 3e-3, 0)], 0.0, 0)
+        make_run(root, "d", 4, 0.3, [(0.0, 0.0, 0), (0.01, 0.0, 0)], 0.0, 0, finished=False)
+        runs, unfinished = [], []
+        for d in direct.run_dirs([root]):
+            r = direct.read_run(d)
+            (unfinished.append(d.name) if r is None else runs.append(r))
+        if unfinished != ["d"]:
+            failures.append(f"unfinished {unfinished}")
+        by = {r["name"]: r for r in runs}
+        want = {"a": (0.1, 1e-3, 4e-3), "b": (0.08, 0.5e-3, 2.5e-3), "c": (None, 0.0, 3e-3)}
+        for name, (first, half, depth) in want.items():
+            r = by[name]
+            if (r["first_removal"] is None) != (first is None) or (first is not None and not close(r["first_removal"], first)) \
+                    or not close(r["depth_half"], half) or not close(r["depth"], depth):
+                failures.append(f"{name}: {r}")
+        ok = sorted(r["name"] for r in direct.inside(runs, 2e-3, 6e-3))
+        if ok != ["a", "b"]:
+            failures.append(f"inside [2, 6] mm with removal: {ok}")
+        pairs = direct.di_pairs(runs, 0.3)
+        if len(pairs) != 1 or pairs[0][:3] != (2, "feldspar_center", 0.2) or not close(pairs[0][3], 0.25):
+            failures.append(f"DI pairs {pairs}")
+        if "| 2 | feldspar_center | 0.20 | 80.00 | 0.50 | 2.50 |" not in direct.table(runs):
+            failures.append("table row of run b:\n" + direct.table(runs))
+    if failures:
+        print("\n".join(failures))
+        sys.exit(1)
+    print("direct_runs: all checks passed")
+
+
+if __name__ == "__main__":
+    main()
