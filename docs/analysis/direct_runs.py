@@ -6,7 +6,8 @@ cases/sidobre-deep-zone/spike-targets-direct-sweep.yaml.
 Per run: seed, jet target, DI, the first removal (the first crater.csv row with a removed tet),
 the depth at half the run's end time and at its end (the last doubling of simulated time,
 point 2), width, removed volume and fragments, steps, fast-forward jumps, the fdem wall time
-and the largest energy-audit residual. Then: how many runs end inside [lo, hi] with fragments
+(of the invocation that finished it: a run resumed from a checkpoint reports only its last
+part) and the largest energy-audit residual. Then: how many runs end inside [lo, hi] with fragments
 removed (point 1), and, per seed and target run at several DI, each DI's removed volume against
 the reference DI's (point 1's second part).
 
@@ -67,10 +68,10 @@ def read_run(run):
 
 def table(runs):
     out = ["| seed | target | DI | first removal [ms] | depth at end / 2 [mm] | depth [mm] | end [s] | width [mm] "
-           "| volume [mm3] | fragments | steps | jumps | wall [min] | max residual |",
+           "| volume [mm3] | fragments | steps | jumps | wall, last invocation [min] | max residual |",
            "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in runs:
-        first = "none" if r["first_removal"] is None else f"{r['first_removal'] * 1e3:.2f}"
+        first = "none" if r["first_removal"] is None else f"{r['first_removal'] * 1e3:.4g}"
         out.append(f"| {r['seed']} | {r['target']} | {r['di']:.2f} | {first} | {r['depth_half'] * 1e3:.2f} | "
                    f"{r['depth'] * 1e3:.2f} | {r['end']:.4g} | {r['width'] * 1e3:.2f} | {r['volume'] * 1e9:.2f} | "
                    f"{r['fragments']} | {r['steps']} | {r['jumps']} | {r['wall'] / 60:.0f} | {r['residual'] * 100:.2f} % |")

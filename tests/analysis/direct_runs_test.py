@@ -67,7 +67,7 @@ def main():
         pairs = direct.di_pairs(runs, 0.3)
         if len(pairs) != 1 or pairs[0][:3] != (2, "feldspar_center", 0.2) or not close(pairs[0][3], 0.25):
             failures.append(f"DI pairs {pairs}")
-        if "| 2 | feldspar_center | 0.20 | 80.00 | 0.50 | 2.50 |" not in direct.table(runs):
+        if "| 2 | feldspar_center | 0.20 | 80 | 0.50 | 2.50 |" not in direct.table(runs):
             failures.append("table row of run b:\n" + direct.table(runs))
     if failures:
         print("\n".join(failures))
