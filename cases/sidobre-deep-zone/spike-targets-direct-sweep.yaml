@@ -15,6 +15,9 @@
 # 3.35 / 5.20; seed 3 3.36 / 4.94, 3.01 / 4.65, 3.13 / 5.09; seed 4 2.70 / 4.36, 2.89 / 4.93,
 # 3.65 / 5.41; seed 6 3.37 / 5.34, 3.09 / 4.68, 2.97 / 4.63; seed 7 2.60 / 4.46, 3.14 / 4.92,
 # 3.44 / 5.13.
+# Results (binary c099c77, ~70 min per run at one thread, two at a time;
+# docs/analysis/direct_runs.py runs/sidobre-spike-targets-direct): seed 4 quartz 4.56 mm (inside
+# its bounds), seed 6 quartz 5.05 mm (0.37 mm above; session 15, 07:50 UTC).
 sweep:
   name: sidobre-spike-targets-direct
   base: .
