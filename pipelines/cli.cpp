@@ -80,7 +80,9 @@ int cmd_sweep(const Args& a) {
     emit_snakemake(s, a.get("emit-snakemake"), self);
     return 0;
   }
-  if (a.flag("compare"))
+  if (a.flag("status"))
+    print_status(s, std::cout);
+  else if (a.flag("compare"))
     write_comparison(s);
   else
     run_sweep_local(s, a.get_int("jobs", 1), self);
@@ -211,6 +213,7 @@ const std::vector<Command>& commands() {
        {{"jobs", "N", "concurrent runs (default 1)"},
         {"emit-snakemake", "DIR", "write a Snakemake workflow to DIR instead of running"},
         {"compare", "", "only write the comparison table from the runs already made"},
+        {"status", "", "only say where each run stands (done, started: stage and simulated time, pending)"},
         {"runs-dir", "DIR", "where run directories go (default runs)"}},
        cmd_sweep},
       {"calibrate", "fit one case input so that a crater output hits a target",

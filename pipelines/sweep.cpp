@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <iomanip>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -17,6 +18,7 @@
 #include "common/log.hpp"
 #include "common/plot.hpp"
 #include "common/units.hpp"
+#include "fdem/checkpoint.hpp"
 #include "pipelines/case_file.hpp"
 #include "pipelines/stages.hpp"
 
@@ -356,6 +358,66 @@ void write_seed_summary(const Sweep& s, const std::vector<std::string>& cols,
                           dir / "comparison_by_seed.png", "the sweep's seed scatter plot");
 }
 }  // namespace
+
+namespace {
+// crater.csv's last row: simulated time [s] and depth [m] (nullopt if it has no data row).
+std::optional<std::pair<double, double>> last_crater_row(const fs::path& csv) {
+  if (!fs::exists(csv)) return std::nullopt;
+  std::istringstream in(common::read_file(csv));
+  std::string header, line, last;
+  std::getline(in, header);
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  if (last.empty()) return std::nullopt;
+  const auto fields = [](const std::string& l) {
+    std::vector<std::string> f;
+    std::istringstream ss(l);
+    for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
+    return f;
+  };
+  const std::vector<std::string> names = fields(header), row = fields(last);
+  const auto col = [&](const char* n) { return std::find(names.begin(), names.end(), n) - names.begin(); };
+  const size_t t = col("time_s"), h = col("max_depth_m");
+  if (t >= row.size() || h >= row.size()) return std::nullopt;
+  return std::pair{std::stod(row[t]), std::stod(row[h])};
+}
+}  // namespace
+
+void print_status(const Sweep& s, std::ostream& os) {
+  const std::string last = s.last_stage.empty() ? stages().back().name : s.last_stage;
+  std::ostringstream rows;
+  size_t done = 0, started = 0;
+  for (const auto& v : s.variants) {
+    const fs::path dir = s.runs_dir / s.name / v.name;
+    std::string state = "pending", detail;
+    if (fs::exists(dir / last / "inputs.sha256")) {
+      state = "done", ++done;
+    } else if (fs::exists(dir / "run.log")) {
+      state = "started", ++started;
+      for (const auto& st : stages())  // the first stage not complete is the one it is in
+        if (!fs::exists(dir / st.name / "inputs.sha256")) {
+          detail = st.name;
+          break;
+        }
+      if (const auto row = last_crater_row(dir / "fdem" / "crater.csv")) {
+        std::ostringstream at;
+        at << std::setprecision(4) << ": t " << row->first << " s, depth " << row->second * 1e3 << " mm";
+        detail += at.str();
+      }
+      // fdem/stage.cpp writes them to fdem/checkpoints as checkpoint_<step>.h5.
+      const std::vector<fs::path> cps = fdem::list_checkpoints(dir / "fdem" / "checkpoints");
+      if (!cps.empty()) {
+        const std::string n = cps.front().stem().string();
+        detail += cat(", newest checkpoint step ", std::stoll(n.substr(n.find('_') + 1)));
+      }
+    }
+    rows << "| " << v.name << " | " << state << " | " << (detail.empty() ? "-" : detail) << " |\n";
+  }
+  os << "sweep " << s.name << " (" << (s.runs_dir / s.name).string() << "): " << s.variants.size() << " runs, "
+     << done << " done, " << started << " started (running or cut: the next `jetgroove sweep` resumes them), "
+     << s.variants.size() - done - started << " pending\n\n| variant | state | where |\n|---|---|---|\n"
+     << rows.str();
+}
 
 void write_comparison(const Sweep& s) {
   std::vector<std::string> cols = s.metrics;

@@ -2,6 +2,7 @@
 // as a Snakemake workflow; a comparison table (CSV, Markdown) and plot of the final metrics.
 #pragma once
 #include <filesystem>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -47,5 +48,10 @@ void run_sweep_local(const Sweep& s, int jobs, const std::string& jetgroove_bina
 void emit_snakemake(const Sweep& s, const std::filesystem::path& dir, const std::string& jetgroove_binary);
 // Reads each variant's crater.yaml and writes runs/<sweep>/comparison.{csv,md} and a plot.
 void write_comparison(const Sweep& s);
+// jetgroove sweep --status: where each variant stands, read from its run directory (no run is
+// started): done (its last stage complete), started (the stage it is in; for fdem the
+// simulated time and depth of crater.csv's last row and the newest checkpoint's step), or
+// pending. A started run may be running or cut: the next `jetgroove sweep` resumes it.
+void print_status(const Sweep& s, std::ostream& os);
 
 }  // namespace jetgroove::pipelines

@@ -5,10 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <sstream>
 #include <string>
 
 #include "common/error.hpp"
 #include "common/files.hpp"
+#include "pipelines/stages.hpp"
 #include "pipelines/sweep.hpp"
 
 namespace fs = std::filesystem;
@@ -152,5 +154,32 @@ TEST(SweepNames, TheSameRunTwiceIsRefusedNamingTheFileAndTheValues) {
     EXPECT_NE(m.find("sweep.yaml"), std::string::npos) << m;
     EXPECT_NE(m.find("values 1 and 3 (1)"), std::string::npos) << m;
   }
+  fs::remove_all(runs);
+}
+
+// jetgroove sweep --status on run directories made by hand: a run whose last stage is complete
+// (inputs.sha256), one cut in fdem (cfd and coupling complete, crater.csv rows up to t 0.05 s at
+// 2.5 mm, two checkpoints, the newest step 250) and one never started.
+TEST(SweepStatus, DoneStartedAndPendingRunsWithTheCutRunsTimeDepthAndCheckpoint) {
+  namespace jc = jetgroove::common;
+  const fs::path runs = fs::temp_directory_path() / "jetgroove_sweep_status";
+  jp::Sweep s = depth_sweep("st", runs);
+  for (const char* n : {"a", "b", "c"}) s.variants.push_back({n, {}, {}, {}});
+  const fs::path a = runs / "st" / "a", b = runs / "st" / "b";
+  jc::write_file_atomic(a / "run.log", "");
+  jc::write_file_atomic(a / jp::stages().back().name / "inputs.sha256", "key\n");
+  jc::write_file_atomic(b / "run.log", "");
+  for (const char* st : {"cfd", "coupling"}) jc::write_file_atomic(b / st / "inputs.sha256", "key\n");
+  jc::write_file_atomic(b / "fdem" / "crater.csv", "time_s,max_depth_m,width_m\n0,0,0\n0.05,0.0025,0.001\n");
+  for (const char* cp : {"checkpoint_000000000100.h5", "checkpoint_000000000250.h5"})
+    jc::write_file_atomic(b / "fdem" / "checkpoints" / cp, "");
+  std::ostringstream os;
+  jp::print_status(s, os);
+  const std::string out = os.str();
+  EXPECT_NE(out.find("3 runs, 1 done, 1 started"), std::string::npos) << out;
+  EXPECT_NE(out.find("1 pending"), std::string::npos) << out;
+  EXPECT_NE(out.find("| a | done | - |"), std::string::npos) << out;
+  EXPECT_NE(out.find("| b | started | fdem: t 0.05 s, depth 2.5 mm, newest checkpoint step 250 |"), std::string::npos) << out;
+  EXPECT_NE(out.find("| c | pending | - |"), std::string::npos) << out;
   fs::remove_all(runs);
 }
