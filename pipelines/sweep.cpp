@@ -21,6 +21,7 @@
 #include "fdem/checkpoint.hpp"
 #include "pipelines/case_file.hpp"
 #include "pipelines/stages.hpp"
+#include "pipelines/threshold_model.hpp"
 
 namespace jetgroove::pipelines {
 
@@ -359,30 +360,6 @@ void write_seed_summary(const Sweep& s, const std::vector<std::string>& cols,
 }
 }  // namespace
 
-namespace {
-// crater.csv's last row: simulated time [s] and depth [m] (nullopt if it has no data row).
-std::optional<std::pair<double, double>> last_crater_row(const fs::path& csv) {
-  if (!fs::exists(csv)) return std::nullopt;
-  std::istringstream in(common::read_file(csv));
-  std::string header, line, last;
-  std::getline(in, header);
-  while (std::getline(in, line))
-    if (!line.empty()) last = line;
-  if (last.empty()) return std::nullopt;
-  const auto fields = [](const std::string& l) {
-    std::vector<std::string> f;
-    std::istringstream ss(l);
-    for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
-    return f;
-  };
-  const std::vector<std::string> names = fields(header), row = fields(last);
-  const auto col = [&](const char* n) { return std::find(names.begin(), names.end(), n) - names.begin(); };
-  const size_t t = col("time_s"), h = col("max_depth_m");
-  if (t >= row.size() || h >= row.size()) return std::nullopt;
-  return std::pair{std::stod(row[t]), std::stod(row[h])};
-}
-}  // namespace
-
 void print_status(const Sweep& s, std::ostream& os) {
   const std::string last = s.last_stage.empty() ? stages().back().name : s.last_stage;
   std::ostringstream rows;
@@ -399,10 +376,14 @@ void print_status(const Sweep& s, std::ostream& os) {
           detail = st.name;
           break;
         }
-      if (const auto row = last_crater_row(dir / "fdem" / "crater.csv")) {
-        std::ostringstream at;
-        at << std::setprecision(4) << ": t " << row->first << " s, depth " << row->second * 1e3 << " mm";
-        detail += at.str();
+      try {
+        const DepthSeries d = read_depth_series(dir / "fdem" / "crater.csv");
+        if (!d.t.empty()) {
+          std::ostringstream at;
+          at << std::setprecision(4) << ": t " << d.t.back() << " s, depth " << d.h.back() * 1e3 << " mm";
+          detail += at.str();
+        }
+      } catch (const common::IoError&) {  // none yet, or unreadable: the status says nothing of it
       }
       // fdem/stage.cpp writes them to fdem/checkpoints as checkpoint_<step>.h5.
       const std::vector<fs::path> cps = fdem::list_checkpoints(dir / "fdem" / "checkpoints");
