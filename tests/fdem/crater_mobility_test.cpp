@@ -306,19 +306,26 @@ std::vector<std::string> csv_fields(const std::string& line) {
   return f;
 }
 
-// The wetted-face count after each change and when it happened, from a run's crater.csv.
-std::vector<std::pair<double, int>> wetting_history(const std::filesystem::path& dir) {
+// A run's crater.csv: each row's time and the named column.
+std::vector<std::pair<double, double>> crater_column(const std::filesystem::path& dir, const std::string& name) {
   std::ifstream in(dir / "crater.csv");
   std::string line;
   std::getline(in, line);
   const std::vector<std::string> names = csv_fields(line);
-  const size_t col = std::find(names.begin(), names.end(), "wetted_faces") - names.begin();
-  std::vector<std::pair<double, int>> h;
+  const size_t col = std::find(names.begin(), names.end(), name) - names.begin();
+  std::vector<std::pair<double, double>> rows;
   while (std::getline(in, line)) {
     const std::vector<std::string> f = csv_fields(line);
-    const int w = std::stoi(f.at(col));
-    if (h.empty() || w != h.back().second) h.emplace_back(std::stod(f.at(0)), w);
+    rows.emplace_back(std::stod(f.at(0)), std::stod(f.at(col)));
   }
+  return rows;
+}
+
+// The wetted-face count after each change and when it happened, from a run's crater.csv.
+std::vector<std::pair<double, int>> wetting_history(const std::filesystem::path& dir) {
+  std::vector<std::pair<double, int>> h;
+  for (const auto& [t, w] : crater_column(dir, "wetted_faces"))
+    if (h.empty() || int(w) != h.back().second) h.emplace_back(t, int(w));
   return h;
 }
 
@@ -363,16 +370,6 @@ TEST(FastForward, SameWettingsAsTheStepByStepRunInAFractionOfTheSteps) {
   std::filesystem::remove_all(dir);
 }
 
-// crater.csv's time column, in order.
-std::vector<double> crater_times(const std::filesystem::path& dir) {
-  std::ifstream in(dir / "crater.csv");
-  std::string line;
-  std::getline(in, line);
-  std::vector<double> t;
-  while (std::getline(in, line)) t.push_back(std::stod(csv_fields(line).at(0)));
-  return t;
-}
-
 // The early stop beside the fast forward: once nothing is due before end_time the stop jumps the
 // held state to end_time (a 40 us run of the filling cube: its first wetting, ~97 us, is after
 // it, so the quiet rock stops one early-stop window after it settles), with the fast-forward-only
@@ -401,7 +398,8 @@ TEST(FastForward, AnEarlyStopJumpsToEndTimeWithTheSameCrater) {
   EXPECT_EQ(stop.removed_tets, ff.removed_tets);
   EXPECT_EQ(stop.wetted, ff.wetted);
   for (const auto& d : {dir / "ff", dir / "stop"}) {
-    const std::vector<double> t = crater_times(d);
+    std::vector<double> t;
+    for (const auto& row : crater_column(d, "time_s")) t.push_back(row.first);
     ASSERT_GE(t.size(), 2u);
     for (size_t k = 1; k < t.size(); ++k) EXPECT_GT(t[k], t[k - 1]) << d << " row " << k;
     EXPECT_DOUBLE_EQ(t.back(), 40e-6) << d;
