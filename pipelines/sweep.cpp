@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <iomanip>
 #include <map>
 #include <optional>
@@ -15,6 +16,7 @@
 
 #include "common/error.hpp"
 #include "common/files.hpp"
+#include "common/interrupt.hpp"
 #include "common/log.hpp"
 #include "common/plot.hpp"
 #include "common/units.hpp"
@@ -215,19 +217,42 @@ void run_sweep_local(const Sweep& s, int jobs, const std::string& bin) {
   const std::string threads = threads_per_run(jobs);
   common::log_info("sweep") << jobs << " run(s) at a time, " << threads << " thread(s) each"
                             << (std::getenv("OMP_NUM_THREADS") ? " (OMP_NUM_THREADS)" : " (cores / jobs)");
+  // SIGINT / SIGTERM / SIGHUP stop the sweep cleanly, whether sent to the group (the runs got it
+  // too) or to this process alone: it is passed on to the running runs (an fdem run checkpoints
+  // the step it is in), no further run starts, and the sweep ends after them with
+  // InterruptedError; the next `jetgroove sweep` resumes the cut runs and caches the done ones.
+  common::InterruptScope interruptible;
   std::map<pid_t, std::string> running;
-  size_t next = 0, failed = 0;
-  auto wait_one = [&]() {
-    int status = 0;
-    const pid_t pid = ::wait(&status);
-    if (pid <= 0) return;
+  size_t next = 0, failed = 0, stopped = 0;
+  int passed_on = 0;  // the signal already sent to the running runs
+  auto reap = [&](pid_t pid, int status) {
     const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-    common::log_info("sweep") << running[pid] << (ok ? ": done" : ": FAILED (see its log)");
-    failed += !ok;
+    const bool cut = passed_on != 0 && ((WIFEXITED(status) && WEXITSTATUS(status) == 128 + passed_on) ||
+                                        (WIFSIGNALED(status) && WTERMSIG(status) == passed_on));  // resumable
+    common::log_info("sweep") << running[pid] << (ok ? ": done" : cut ? ": stopped (resumes when the sweep is run again)"
+                                                                       : ": FAILED (see its log)");
+    failed += !ok && !cut;
+    stopped += cut;
     running.erase(pid);
   };
-  while (next < s.variants.size() || !running.empty()) {
-    if (next < s.variants.size() && int(running.size()) < jobs) {
+  auto wait_one = [&]() {  // polls, so that a signal to this process alone is seen at once
+    for (;;) {
+      const int sig = common::interrupt_signal();
+      if (sig != 0 && passed_on == 0) {
+        passed_on = sig;
+        common::log_info("sweep") << "signal " << sig << " (" << strsignal(sig) << "): stopping " << running.size()
+                                  << " running run(s), starting no more";
+        for (const auto& [child, name] : running) ::kill(child, sig);
+      }
+      int status = 0;
+      const pid_t pid = ::waitpid(-1, &status, WNOHANG);
+      if (pid > 0) return reap(pid, status);
+      if (pid < 0) return;  // no child left
+      ::usleep(100000);
+    }
+  };
+  while ((next < s.variants.size() && passed_on == 0) || !running.empty()) {
+    if (next < s.variants.size() && int(running.size()) < jobs && common::interrupt_signal() == 0) {
       const SweepVariant& v = s.variants[next++];
       const fs::path log = s.runs_dir / s.name / v.name / "run.log";
       fs::create_directories(log.parent_path());
@@ -247,6 +272,12 @@ void run_sweep_local(const Sweep& s, int jobs, const std::string& bin) {
       wait_one();
     }
   }
+  if (const int sig = passed_on ? passed_on : common::interrupt_signal())
+    throw common::InterruptedError(cat("sweep ", s.name, ": stopped by signal ", sig, " (", strsignal(sig), "): ",
+                                       s.variants.size() - next + stopped, " of ", s.variants.size(),
+                                       " runs not finished (", stopped, " cut, they resume; ", s.variants.size() - next,
+                                       " not started); run the same command again to go on"),
+                                   sig);
   write_comparison(s);  // with failed runs too: their rows are empty
   if (failed) throw common::NumericsError(cat("sweep ", s.name, ": ", failed, " of ", s.variants.size(), " runs failed"));
 }

@@ -42,7 +42,8 @@ Sweep load_sweep(const std::filesystem::path& file, const std::filesystem::path&
 void expand_sweep(Sweep& s);
 // Runs every variant with `jetgroove run` in at most `jobs` concurrent processes, then writes
 // the comparison (write_comparison); if runs failed, after the table of the others, throws
-// common::NumericsError naming how many.
+// common::NumericsError naming how many. A SIGINT / SIGTERM / SIGHUP is passed on to the
+// running runs, no further run starts, and it throws common::InterruptedError (no comparison).
 void run_sweep_local(const Sweep& s, int jobs, const std::string& jetgroove_binary);
 // Emits DIR/Snakefile whose rules call the stage commands; `snakemake --cores N` runs it.
 void emit_snakemake(const Sweep& s, const std::filesystem::path& dir, const std::string& jetgroove_binary);

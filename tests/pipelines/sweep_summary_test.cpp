@@ -1,15 +1,24 @@
 // The sweep's seed summary (comparison_by_seed.*): mean, sample standard deviation, min and max
 // over the seeds of each metric, per point of the other axis, computed from crater.yaml files
 // written by hand (values chosen so the statistics are exact in decimal). Also the names of
-// the runs of an axis whose value repeats with different linked values.
+// the runs of an axis whose value repeats with different linked values, `--status`, and a sweep
+// stopped by a signal.
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include "common/error.hpp"
 #include "common/files.hpp"
+#include "common/interrupt.hpp"
 #include "pipelines/stages.hpp"
 #include "pipelines/sweep.hpp"
 
@@ -181,5 +190,55 @@ TEST(SweepStatus, DoneStartedAndPendingRunsWithTheCutRunsTimeDepthAndCheckpoint)
   EXPECT_NE(out.find("| a | done | - |"), std::string::npos) << out;
   EXPECT_NE(out.find("| b | started | fdem: t 0.05 s, depth 2.5 mm, newest checkpoint step 250 |"), std::string::npos) << out;
   EXPECT_NE(out.find("| c | pending | - |"), std::string::npos) << out;
+  fs::remove_all(runs);
+}
+
+namespace {
+std::string file_text(const fs::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+}  // namespace
+
+// SIGTERM to the sweep process alone (not its group) while two of three runs are running: the
+// sweep passes it on to both, starts no third run, writes no comparison and throws
+// InterruptedError (exit code 143). The runs are a shell script standing in for `jetgroove run`
+// that, like an fdem run, exits 143 on SIGTERM. Last in the file: the signal flag stays set for
+// the rest of the process (ctest runs each test in its own).
+TEST(SweepSignal, SigtermToTheSweepAloneStopsItsRunsAndStartsNoMore) {
+  namespace jc = jetgroove::common;
+  jc::install_interrupt_handlers();
+  const fs::path runs = fs::temp_directory_path() / "jetgroove_sweep_signal";
+  jp::Sweep s = depth_sweep("sig", runs);
+  for (const char* n : {"a", "b", "c"}) s.variants.push_back({n, {}, {}, runs / "unused.yaml"});
+  const fs::path fake = runs / "fake-jetgroove";
+  jc::write_file_atomic(fake, "#!/bin/sh\ntrap 'echo stopped by TERM; kill $!; exit 143' TERM\n"
+                              "echo started\nsleep 30 &\nwait $!\necho ran to the end\n");
+  fs::permissions(fake, fs::perms::owner_all);
+  std::thread signaller([&] {
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    auto started = [&](const char* n) { return file_text(runs / "sig" / n / "run.log").find("started") != std::string::npos; };
+    while (!(started("a") && started("b")) && std::chrono::steady_clock::now() < give_up)
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    ::kill(::getpid(), SIGTERM);  // the process survives: the sweep holds an InterruptScope
+  });
+  int signal_seen = 0;
+  std::string what;
+  try {
+    jp::run_sweep_local(s, 2, fake.string());
+  } catch (const jc::InterruptedError& e) {
+    signal_seen = e.signal();
+    what = e.what();
+  }
+  signaller.join();
+  EXPECT_EQ(signal_seen, SIGTERM) << what;
+  EXPECT_NE(what.find("3 of 3 runs not finished (2 cut, they resume; 1 not started)"), std::string::npos) << what;
+  for (const char* n : {"a", "b"}) {
+    const std::string log = file_text(runs / "sig" / n / "run.log");
+    EXPECT_NE(log.find("stopped by TERM"), std::string::npos) << n << ": the signal was not passed on:\n" << log;
+    EXPECT_EQ(log.find("ran to the end"), std::string::npos) << n << ":\n" << log;
+  }
+  EXPECT_FALSE(fs::exists(runs / "sig" / "c")) << "a run started after the signal";
+  EXPECT_FALSE(fs::exists(runs / "sig" / "comparison.csv"));
   fs::remove_all(runs);
 }
