@@ -299,6 +299,7 @@ std::string checkpoint_image(const fs::path& file, const CheckpointIdentity& id,
     ckpt::write_f64(rg, "fast_forward", {ff.quiet_since, static_cast<double>(ff.progress[0]),
                                          static_cast<double>(ff.progress[1]), static_cast<double>(ff.progress[2]),
                                          static_cast<double>(ff.jumps), ff.skipped});
+    h5::set_attr(rg, "wall_s", runner.wall_s);
   }
   f.flush(H5F_SCOPE_GLOBAL);
   const ssize_t n = H5Fget_file_image(f.getId(), nullptr, 0);
@@ -359,6 +360,7 @@ RunnerState read_checkpoint(const fs::path& file, const CheckpointIdentity& id, 
       st.jumps = static_cast<int64_t>(ff[4]);
       st.skipped = ff[5];
     }
+    if (rg.attrExists("wall_s")) r.wall_s = common::h5::attr_double(rg, "wall_s");  // absent before session 16
     return r;
   } catch (const H5::Exception& e) {
     throw common::IoError(cat(file.string(), ": cannot read the checkpoint: ", e.getDetailMsg()));

@@ -46,6 +46,7 @@ struct RunnerState {
   std::string crater_csv;           // crater.csv content so far
   int64_t equilibrium_steps = 0;
   FastForwardState fast_forward;
+  double wall_s = 0.0;              // [s] wall time of the run's loading and equilibrium up to here, over all invocations
 };
 
 // Resume policy: Auto starts afresh (deleting them) when the checkpoints belong to another

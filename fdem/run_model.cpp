@@ -163,6 +163,7 @@ public:
     if (s_.fracture_enabled) sim_.enable_fracture(s_.fracture, crater, "jet", s_.contact);
     const std::optional<RunnerState> resumed = cp_.resume(sim_);
     if (resumed) r.resumed_from_step = sim_.step_count();
+    if (resumed) r.wall_earlier_s = wall_earlier_ = resumed->wall_s;
     equilibrium_steps_ = r.equilibrium_steps = resumed ? resumed->equilibrium_steps : sim_.equilibrate(s_.equilibrium);
     r.time_step = sim_.time_step();
     if (!out_dir_.empty()) {
@@ -287,7 +288,8 @@ private:
     row_step_ = sim_.step_count();
   }
   RunnerState runner_state() const {
-    return RunnerState{out_ ? out_->times() : std::vector<double>{}, clog_.text, equilibrium_steps_, ff_};
+    return RunnerState{out_ ? out_->times() : std::vector<double>{}, clog_.text, equilibrium_steps_, ff_,
+                       wall_earlier_ + omp_get_wtime() - wall_start_};
   }
   // fdem.time.fast_forward (docs/fdem.md "Fast forward"), at every ff_every_-th step (absolute
   // step numbers, and the test's state is checkpointed, so a resumed run jumps where the
@@ -355,6 +357,8 @@ private:
   double steady_from_ = 0.0;       // [s] the loads are steady from here (fast forward)
   FastForwardState ff_;
   int32_t events_ = 0;
+  const double wall_start_ = omp_get_wtime();  // [s] of this invocation
+  double wall_earlier_ = 0.0;                  // [s] earlier invocations, from the checkpoint
 };
 
 }  // namespace

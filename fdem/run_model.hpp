@@ -20,7 +20,8 @@ struct RunResult {
   TimeStepEstimate time_step;
   std::vector<std::string> outputs;    // files written, relative to out_dir
   std::string timing_table;
-  double wall_s = 0.0;
+  double wall_s = 0.0;                 // [s] this invocation
+  double wall_earlier_s = 0.0;         // [s] earlier invocations of a resumed run, up to its checkpoint
   int64_t resumed_from_step = -1;      // step of the checkpoint resumed from (-1 = fresh run)
   std::filesystem::path last_checkpoint;  // newest checkpoint written (empty if none)
   double early_stop_time = -1.0;       // [s] when fdem.time.early_stop ended the run (-1 = ran to end_time)

@@ -108,7 +108,8 @@ void run_stage(const common::StageContext& ctx) {
     throw;
   }
   std::filesystem::remove(failed);
-  man.timings_s["total"] = r.wall_s;
+  man.timings_s["total"] = r.wall_earlier_s + r.wall_s;  // a resumed run: all its invocations
+  if (r.resumed_from_step >= 0) man.timings_s["this_invocation"] = r.wall_s;
   for (const auto& f : r.outputs) man.outputs[f] = f;
   if (!granite_yaml.empty()) {
     man.outputs[granite_yaml] = granite_yaml;

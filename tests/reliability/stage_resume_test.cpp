@@ -11,6 +11,7 @@
 #include <filesystem>
 
 #include "common/files.hpp"
+#include "common/h5.hpp"
 #include "common/manifest.hpp"
 #include "coupling/table/boundary_table.hpp"
 #include "fdem/checkpoint.hpp"
@@ -104,6 +105,8 @@ TEST(FdemStageResume, InterruptedStageContinuesFromItsCheckpoint) {
   ASSERT_TRUE(WIFSIGNALED(status)) << "the child must be killed mid-way";
   ASSERT_FALSE(fs::exists(b / "fdem" / "manifest.yaml")) << "an interrupted stage claims no success";
   const int64_t at = step_of(list_checkpoints(ck).front());
+  // The wall time the killed invocation had spent up to that checkpoint, stored in it.
+  const double earlier = common::h5::attr_double(common::h5::open_read(list_checkpoints(ck).front().string()).openGroup("runner"), "wall_s");
   run(a, cfg, false);
   run(b, cfg, true);
   const auto man = common::Manifest::read(b / "fdem");
@@ -111,6 +114,12 @@ TEST(FdemStageResume, InterruptedStageContinuesFromItsCheckpoint) {
   EXPECT_EQ(man->notes.at("resumed_from_step"), std::to_string(at));
   EXPECT_EQ(common::Manifest::read(a / "fdem")->notes.count("resumed_from_step"), 0u);
   EXPECT_EQ(man->notes.at("steps"), common::Manifest::read(a / "fdem")->notes.at("steps"));
+  // The manifest's total wall time covers both invocations: the resumed one's own plus the
+  // earlier one's up to the checkpoint (manifest doubles round-trip: 1e-9 relative).
+  EXPECT_GT(earlier, 0.0);
+  const double total = man->timings_s.at("total"), own = man->timings_s.at("this_invocation");
+  EXPECT_NEAR(total, own + earlier, 1e-9 * total);
+  EXPECT_EQ(common::Manifest::read(a / "fdem")->timings_s.count("this_invocation"), 0u);
   EXPECT_FALSE(fs::exists(ck)) << "a complete stage removes its checkpoints";
   for (const char* f : {"energy.csv", "crater.csv", "crater.yaml", "crater_profile.csv", "fdem.pvd", "fdem_00002.vtu"})
     EXPECT_EQ(common::read_file(a / "fdem" / f), common::read_file(b / "fdem" / f)) << f;
