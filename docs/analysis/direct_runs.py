@@ -6,12 +6,14 @@ cases/sidobre-deep-zone/spike-targets-direct-sweep.yaml.
 Per run: seed, jet target, DI, the first removal (the first crater.csv row with a removed tet),
 the depth at half the run's end time and at its end (the last doubling of simulated time,
 point 2), width, removed volume and fragments, steps, fast-forward jumps, the fdem wall time
-(of the invocation that finished it: a run resumed from a checkpoint reports only its last
-part) and the largest energy-audit residual. Then: how many runs end inside [lo, hi] with fragments
+(the manifest's total; a resumed run's manifest written before 3517386 counts only its last
+invocation, marked *) and the largest energy-audit residual. Then: how many runs end inside [lo, hi] with fragments
 removed (point 1), and, per seed and target run at several DI, each DI's removed volume against
 the reference DI's (point 1's second part).
 
-Usage: docs/analysis/direct_runs.py RUN_OR_SWEEP_DIR... [--range 2e-3 6e-3] [--reference-di 0.3]
+With --plot PNG: depth against time of every finished run, the range shaded.
+
+Usage: docs/analysis/direct_runs.py RUN_OR_SWEEP_DIR... [--range 2e-3 6e-3] [--reference-di 0.3] [--plot PNG]
 A directory holding fdem/ is a run; any other is a sweep whose subdirectories are runs (those
 without fdem/crater.yaml are listed as unfinished and not counted). Reads SI units; prints ms,
 mm, mm3, min.
@@ -62,19 +64,24 @@ def read_run(run):
         "steps": int(float(notes.get("steps", 0))),
         "jumps": int(float(notes.get("fast_forward_jumps", 0))),
         "wall": float(m["timings_s"]["total"]),
+        "wall_last_only": "resumed_from_step" in notes and "this_invocation" not in m["timings_s"],
+        "rows": rows,
         "residual": float(notes.get("max_relative_energy_residual", "nan")),
     }
 
 
 def table(runs):
     out = ["| seed | target | DI | first removal [ms] | depth at end / 2 [mm] | depth [mm] | end [s] | width [mm] "
-           "| volume [mm3] | fragments | steps | jumps | wall, last invocation [min] | max residual |",
+           "| volume [mm3] | fragments | steps | jumps | fdem wall [min] | max residual |",
            "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in runs:
         first = "none" if r["first_removal"] is None else f"{r['first_removal'] * 1e3:.4g}"
         out.append(f"| {r['seed']} | {r['target']} | {r['di']:.2f} | {first} | {r['depth_half'] * 1e3:.2f} | "
                    f"{r['depth'] * 1e3:.2f} | {r['end']:.4g} | {r['width'] * 1e3:.2f} | {r['volume'] * 1e9:.2f} | "
-                   f"{r['fragments']} | {r['steps']} | {r['jumps']} | {r['wall'] / 60:.0f} | {r['residual'] * 100:.2f} % |")
+                   f"{r['fragments']} | {r['steps']} | {r['jumps']} | {r['wall'] / 60:.0f}{'*' if r['wall_last_only'] else ''} | "
+                   f"{r['residual'] * 100:.2f} % |")
+    if any(r["wall_last_only"] for r in runs):
+        out.append("\n\\* the last invocation of a resumed run only (manifest written before 3517386)")
     return "\n".join(out)
 
 
@@ -91,11 +98,36 @@ def di_pairs(runs, reference):
             and ref[(r["seed"], r["target"])]["volume"] > 0]
 
 
+def plot(runs, lo, hi, path):
+    """Depth against time of every run, one panel per DI, colour by seed, line style by target,
+    the target range shaded."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    dis = sorted({r["di"] for r in runs}, reverse=True)
+    seeds = sorted({r["seed"] for r in runs})
+    styles = dict(zip(sorted({r["target"] for r in runs}), ["-", "--", ":", "-."] * 4))
+    fig, axes = plt.subplots(1, len(dis), figsize=(6.5 * len(dis), 4.5), sharey=True, squeeze=False)
+    for ax, di in zip(axes[0], dis):
+        ax.axhspan(lo * 1e3, hi * 1e3, color="0.9", label=f"target {lo * 1e3:g}-{hi * 1e3:g} mm")
+        for r in (r for r in runs if r["di"] == di):
+            ax.step([t for t, _, _ in r["rows"]], [h * 1e3 for _, h, _ in r["rows"]], where="post", lw=1,
+                    color=f"C{seeds.index(r['seed']) % 10}", ls=styles[r["target"]],
+                    label=f"seed {r['seed']} {r['target'].replace('_', ' ')}")
+        ax.set(xlabel="jet time [s]", title=f"DI {di:.2f}")
+        ax.legend(fontsize=6, loc="upper left", ncol=2)
+    axes[0][0].set_ylabel("max crater depth [mm]")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    print(f"plot written to {path}")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("paths", nargs="+")
     ap.add_argument("--range", nargs=2, type=float, default=[2e-3, 6e-3], metavar=("LO", "HI"))
     ap.add_argument("--reference-di", type=float, default=0.3)
+    ap.add_argument("--plot", help="write depth against time of every finished run to this PNG")
     a = ap.parse_args()
     runs, unfinished = [], []
     for d in run_dirs(a.paths):
@@ -116,6 +148,8 @@ def main():
                           for r in runs))
     for seed, target, di, ratio in di_pairs(runs, a.reference_di):
         print(f"seed {seed} {target}: DI {di:.2f} removes {ratio:.2f}x the volume of DI {a.reference_di:.2f}")
+    if a.plot and runs:
+        plot(runs, lo, hi, a.plot)
     if unfinished:
         print("unfinished (no fdem/crater.yaml): " + ", ".join(unfinished))
 

@@ -4,8 +4,9 @@
 counted). Checked: the first removal (the first crater.csv row with a removed tet), the depth at
 half the end time (the last row at or before it), the count inside [2, 6] mm with fragments
 removed (the run without removal is out though its depth is inside), and the DI volume ratio
-against DI 0.30 of the same seed and target. Tolerance 1e-12 relative: the values are decimals
-read back."""
+against DI 0.30 of the same seed and target, the wall time's mark for a resumed run whose
+manifest counts only its last invocation, and that the plot is written. Tolerance 1e-12
+relative: the values are decimals read back."""
 import importlib.util
 import pathlib
 import sys
@@ -17,7 +18,7 @@ direct = importlib.util.module_from_spec(spec)
 spec.loader.exec_module(direct)
 
 
-def make_run(root, name, seed, di, rows, volume, fragments, finished=True):
+def make_run(root, name, seed, di, rows, volume, fragments, finished=True, resumed_old=False):
     """rows: (time [s], depth [m], removed tets); the last row is the end."""
     fdem = root / name / "fdem"
     fdem.mkdir(parents=True)
@@ -26,7 +27,7 @@ def make_run(root, name, seed, di, rows, volume, fragments, finished=True):
     (fdem / "manifest.yaml").write_text(
         "stage: fdem\nconfig: |\n" + "".join("  " + l + "\n" for l in config.splitlines())
         + "timings_s:\n  total: 600\nnotes:\n  steps: 1000\n  fast_forward_jumps: 7\n"
-        "  max_relative_energy_residual: 0.002\n")
+        "  max_relative_energy_residual: 0.002\n" + ("  resumed_from_step: 400\n" if resumed_old else ""))
     (fdem / "crater.csv").write_text("time_s,max_depth_m,removed_tets\n"
                                      + "".join(f"{t},{h},{n}\n" for t, h, n in rows))
     if finished:
@@ -46,7 +47,7 @@ def main():
         make_run(root, "a", 2, 0.3, [(0.0, 0.0, 0), (0.05, 0.0, 0), (0.1, 1e-3, 3), (0.15, 3e-3, 9), (0.2, 4e-3, 20)],
                  8e-9, 100)
         make_run(root, "b", 2, 0.2, [(0.0, 0.0, 0), (0.08, 0.5e-3, 1), (0.12, 2e-3, 5), (0.2, 2.5e-3, 9)], 2e-9, 30)
-        make_run(root, "c", 3, 0.3, [(0.0, 0.0, 0), (0.2, 3e-3, 0)], 0.0, 0)
+        make_run(root, "c", 3, 0.3, [(0.0, 0.0, 0), (0.2, 3e-3, 0)], 0.0, 0, resumed_old=True)
         make_run(root, "d", 4, 0.3, [(0.0, 0.0, 0), (0.01, 0.0, 0)], 0.0, 0, finished=False)
         runs, unfinished = [], []
         for d in direct.run_dirs([root]):
@@ -69,6 +70,13 @@ def main():
             failures.append(f"DI pairs {pairs}")
         if "| 2 | feldspar_center | 0.20 | 80 | 0.50 | 2.50 |" not in direct.table(runs):
             failures.append("table row of run b:\n" + direct.table(runs))
+        marked = [r["name"] for r in runs if r["wall_last_only"]]
+        if marked != ["c"] or "| 10* |" not in direct.table(runs):
+            failures.append(f"last-invocation wall marks {marked}:\n" + direct.table(runs))
+        png = pathlib.Path(tmp) / "direct.png"
+        direct.plot(runs, 2e-3, 6e-3, png)
+        if not png.exists() or png.read_bytes()[:8] != b"\x89PNG\r\n\x1a\n":
+            failures.append("no PNG written by plot()")
     if failures:
         print("\n".join(failures))
         sys.exit(1)
