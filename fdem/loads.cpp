@@ -2,6 +2,7 @@
 #include "fdem/loads.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "fdem/prefetch.hpp"
 
@@ -119,6 +120,47 @@ void pressure_forces(const Topology& topo, const double* x, double t,
       uniform_weights(l.pressure, wu);
 #pragma omp for schedule(static)
       for (int64_t i = 0; i < nf; ++i) load_face(fnodes, x, l.faces.data(), i, nf, s, wu, qp, f_face);
+    }
+  }
+}
+
+AbsorbingFaces make_absorbing_faces(const Topology& topo, const std::vector<TetLaw>& laws,
+                                    const std::vector<int32_t>& tet_material, std::vector<int32_t> faces) {
+  std::sort(faces.begin(), faces.end());
+  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+  AbsorbingFaces a;
+  a.faces = std::move(faces);
+  for (int32_t f : a.faces) {
+    const TetLaw& law = laws[static_cast<size_t>(tet_material[static_cast<size_t>(topo.face_tet[static_cast<size_t>(f)])])];
+    a.zp.push_back(std::sqrt(law.rho * (law.lambda + 2.0 * law.mu)));  // rho c_p
+    a.zs.push_back(std::sqrt(law.rho * law.mu));                       // rho c_s
+  }
+  return a;
+}
+
+void zero_faces(const std::vector<int32_t>& faces, double* f_face) {
+  for (int32_t f : faces)
+    for (int c = 0; c < 9; ++c) f_face[9 * static_cast<int64_t>(f) + c] = 0.0;
+}
+
+// Each face writes only its own nine slots: the result does not depend on the threads.
+void absorbing_forces(const Topology& topo, const double* x, const double* v, const AbsorbingFaces& a,
+                      double* f_face, int64_t pmin) {
+  const int64_t nf = static_cast<int64_t>(a.faces.size());
+  const int32_t* fnodes = topo.face_nodes.data();
+#pragma omp parallel for schedule(static) if (nf >= pmin)
+  for (int64_t i = 0; i < nf; ++i) {
+    const int64_t f = a.faces[i];
+    double an[3];
+    area_normal(x, fnodes + 3 * f, an);
+    const double area = std::sqrt(an[0] * an[0] + an[1] * an[1] + an[2] * an[2]);
+    if (!(area > 0.0)) continue;
+    const double n[3] = {an[0] / area, an[1] / area, an[2] / area};
+    for (int c = 0; c < 3; ++c) {
+      const double* vc = v + 3 * static_cast<int64_t>(fnodes[3 * f + c]);
+      const double vn = vc[0] * n[0] + vc[1] * n[1] + vc[2] * n[2];
+      for (int k = 0; k < 3; ++k)
+        f_face[9 * f + 3 * c + k] -= area / 3.0 * (a.zp[i] * vn * n[k] + a.zs[i] * (vc[k] - vn * n[k]));
     }
   }
 }

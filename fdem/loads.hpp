@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "fdem/tet_kernel.hpp"
 #include "fdem/topology.hpp"
 
 namespace jetgroove::fdem {
@@ -33,6 +34,27 @@ struct PressureLoad {
   std::vector<double> qp_p;    // [3 faces] pressures [Pa]
   void prepare();
 };
+
+// Viscous absorbing boundary (Lysmer and Kuhlemeyer 1969): dashpots on boundary faces with
+// traction t = -(z_p (v.n) n + z_s (v - (v.n) n)), impedances z = rho c of the face's own tet
+// (c_p, c_s its P and S wave speeds), so a plane wave meeting the face at normal incidence
+// leaves instead of reflecting. Lumped: each corner gets A / 3 of the traction at its own
+// velocity. Its work enters the audit as (negative) external work, like any face force.
+struct AbsorbingFaces {
+  std::vector<int32_t> faces;  // boundary face ids (Topology::face_nodes rows), each once
+  std::vector<double> zp, zs;  // [faces] rho c_p, rho c_s [Pa s/m]
+  bool empty() const { return faces.empty(); }
+};
+
+// The impedances of each face's tet from its law (rho as the model holds it, i.e. mass-scaled).
+AbsorbingFaces make_absorbing_faces(const Topology& topo, const std::vector<TetLaw>& laws,
+                                    const std::vector<int32_t>& tet_material, std::vector<int32_t> faces);
+
+// Adds the dashpot forces at positions x [3N] [m] and velocities v [3N] [m/s] to f_face [9F]
+// (zero_faces first clears them: other face forces are written by pressure_forces in between).
+void zero_faces(const std::vector<int32_t>& faces, double* f_face);
+void absorbing_forces(const Topology& topo, const double* x, const double* v, const AbsorbingFaces& a,
+                      double* f_face, int64_t parallel_min = 0);
 
 // Barycentric coordinates of the 3-point (degree-2) triangle rule, weights 1/3.
 constexpr double kFaceQuadBary[3][3] = {

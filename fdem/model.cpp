@@ -57,6 +57,7 @@ double model_memory_bytes(const Model& m) {
        bytes_of(m.joint_h) + bytes_of(m.mass) + bytes_of(m.fixed);
   for (const auto& l : m.loads)
     b += bytes_of(l.faces) + bytes_of(l.qp_xyz) + bytes_of(l.qp_p);
+  b += bytes_of(m.absorbing.faces) + bytes_of(m.absorbing.zp) + bytes_of(m.absorbing.zs);
   return b;
 }
 

@@ -26,6 +26,7 @@ struct Model {
   std::vector<double> mass;             // [N] lumped mass, rho V / 4 per tet corner [kg]
   std::vector<uint8_t> fixed;           // [N] kFix* flags
   std::vector<PressureLoad> loads;      // boundary pressures (confinement, Pb, jet, ...)
+  AbsorbingFaces absorbing;             // viscous absorbing boundary (fdem.loads.absorbing)
   double gravity[3] = {0, 0, 0};        // [m/s2]
 };
 

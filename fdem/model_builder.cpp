@@ -306,6 +306,12 @@ Model build_model(const FdemSettings& s, const TetMesh& mesh, const PressureFiel
     for (char ch : c.components) mask |= static_cast<uint8_t>(1u << (ch - 'x'));
     for (int32_t n : nodes_of_faces(m.topo, named_face_set(m.topo, c.faces))) m.fixed[n] |= mask;
   }
+  std::vector<int32_t> absorbing;
+  for (const auto& f : s.loads.absorbing) {
+    const std::vector<int32_t> set = named_face_set(m.topo, f);
+    absorbing.insert(absorbing.end(), set.begin(), set.end());
+  }
+  if (!absorbing.empty()) m.absorbing = make_absorbing_faces(m.topo, m.laws, m.tet_material, std::move(absorbing));
   return m;
 }
 

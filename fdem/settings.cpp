@@ -112,7 +112,8 @@ KeySpec loads_schema() {
                           KeySpec::number("pressure", "Pa", "pressure, compression positive"),
                           KeySpec::number_list("times", "s", "time function abscissae").optional(),
                           KeySpec::number_list("factors", "", "time function values").optional()})
-           .optional()});
+           .optional(),
+       KeySpec::string_list("absorbing", "face sets with a viscous absorbing boundary (dashpots rho c_p normal, rho c_s tangential, of each face's tet: waves leave instead of reflecting; docs/fdem.md Loads)").def("[]")});
 }
 
 constexpr std::string_view kTetOutputFields[] = {"displacement", "velocity", "stress", "von_mises",
@@ -229,6 +230,11 @@ LoadSettings parse_loads(const common::ConfigView& v) {
       }
       l.pressures.push_back(ps);
     }
+  l.absorbing = v.strings("absorbing");
+  const auto& names = face_set_names();
+  for (const auto& f : l.absorbing)
+    if (std::find(names.begin(), names.end(), f) == names.end())
+      v.fail("absorbing", "unknown face set \"" + f + "\": expected some of xmin, xmax, ymin, ymax, zmin, zmax");
   return l;
 }
 

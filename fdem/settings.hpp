@@ -75,6 +75,7 @@ struct LoadSettings {
   std::array<double, 3> confinement{0, 0, 0};  // sigma_x, sigma_y, sigma_z [Pa], compression +
   bool jet = false;             // Pb + jet increment from the boundary table on zmax
   std::vector<PressureSettings> pressures;
+  std::vector<std::string> absorbing;  // face sets with the viscous absorbing boundary
 };
 
 // Which arrays the .vtu frames carry (output cost is paid only for what a study looks at).

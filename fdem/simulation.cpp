@@ -226,8 +226,12 @@ void Simulation::compute_forces(bool energies, bool fused, bool compact, bool sw
   const double t_load = frozen_time_ ? kEquilibriumClock : t_;
   // Faces parallel from parallel_min / 4 per load (a box face set of the 1e5 block has ~1800):
   // measured ~40 ns per face, as much as a joint, so 4 x parallel_min left them serial.
+  if (!m_.absorbing.empty()) zero_faces(m_.absorbing.faces, f_face_.data());
   pressure_forces(m_.topo, x_.data(), t_load, m_.loads, f_face_.data(),
                   std::max<int64_t>(1, s_.parallel_min / 4));
+  // The dashpots at the velocities of the half step before (the explicit scheme's).
+  if (!m_.absorbing.empty())
+    absorbing_forces(m_.topo, x_.data(), v_.data(), m_.absorbing, f_face_.data(), std::max<int64_t>(1, s_.parallel_min / 4));
   if (crater_) crater_->pressure_forces(x_.data(), t_load);
   const double t3 = omp_get_wtime();
   times_.loads += t3 - t2;

@@ -29,3 +29,4 @@ jetgroove_add_test(NAME fdem_surround_counts_test SOURCES surround_counts_test.c
 jetgroove_add_test(NAME fdem_node_kernel_test SOURCES node_kernel_test.cpp LIBS fdem LABELS fdem)
 # fdem.contact.candidates is refused with contact off (a key that cannot act).
 jetgroove_add_test(NAME fdem_contact_settings_test SOURCES contact_settings_test.cpp LIBS fdem LABELS fdem)
+jetgroove_add_test(NAME fdem_absorbing_settings_test SOURCES absorbing_settings_test.cpp LIBS fdem LABELS fdem)

@@ -127,6 +127,77 @@ TEST(Simulation, BarWaveSpeedWithoutJoints) {
   EXPECT_NEAR(c / c0, 1.0, 0.02) << "measured " << c << " m/s, expected " << c0;
 }
 
+// Energy in the bar (kinetic + elastic) at the last audit, over the most it held; the largest
+// audit residual over that energy.
+double energy_left(const Simulation& sim, double* worst_residual) {
+  double held = 0.0;
+  for (const auto& a : sim.audits()) held = std::max(held, a.kinetic + a.elastic);
+  *worst_residual = 0.0;
+  for (const auto& a : sim.audits()) *worst_residual = std::max(*worst_residual, std::abs(a.residual) / held);
+  return (sim.audits().back().kinetic + sim.audits().back().elastic) / held;
+}
+
+// P wave: a triangular pressure pulse (40 us, ~18 elements long) enters the bar at x = 0 and
+// meets the far end x = L, free or absorbing (nu = 0: the bar is one-dimensional, c = c_p).
+double p_pulse_energy_left(bool absorbing, double* worst_residual) {
+  const double len = 0.4, c0 = std::sqrt(kE / kRho), tau = 40e-6;
+  Model m = bar(40, len, 0.02, false, kStrong);
+  m.loads.push_back(end_load(m, 0.0, 1e6, TimeFunction{{0.0, 0.5 * tau, tau}, {0.0, 1.0, 0.0}}));
+  finish_model(m);
+  if (absorbing) m.absorbing = make_absorbing_faces(m.topo, m.laws, m.tet_material, faces_on_plane(m.topo, 0, len, 1e-9));
+  SolverSettings ss;
+  ss.audit_interval = 10;
+  Simulation sim(std::move(m), ss);
+  sim.run(len / c0 + tau + 0.2 * len / c0);
+  return energy_left(sim, worst_residual);
+}
+
+// S wave: a Hann pulse of transverse velocity v_y(x) (100 mm, 10 elements) in the middle of the
+// bar, its lateral faces held in x (so the motion is a plane shear wave, c_s = sqrt(mu / rho)),
+// splits into two pulses that meet both ends, free or absorbing.
+double s_pulse_energy_left(bool absorbing, double* worst_residual) {
+  const double len = 0.4, w = 0.02, cs = std::sqrt(0.5 * kE / kRho), x0 = 0.15, lp = 0.1;
+  Model m = bar(40, len, w, false, kStrong);
+  finish_model(m);
+  std::vector<double> v(3 * static_cast<size_t>(m.topo.n_nodes), 0.0);
+  for (int32_t i = 0; i < m.topo.n_nodes; ++i) {
+    const double x = m.topo.x0[3 * i], y = m.topo.x0[3 * i + 1];
+    if (std::abs(y) < 1e-9 || std::abs(y - w) < 1e-9) m.fixed[i] |= kFixX;
+    if (x > x0 && x < x0 + lp) v[3 * i + 1] = 0.05 * (1.0 - std::cos(2.0 * M_PI * (x - x0) / lp));
+  }
+  if (absorbing) {
+    std::vector<int32_t> ends = faces_on_plane(m.topo, 0, 0.0, 1e-9), far = faces_on_plane(m.topo, 0, len, 1e-9);
+    ends.insert(ends.end(), far.begin(), far.end());
+    m.absorbing = make_absorbing_faces(m.topo, m.laws, m.tet_material, ends);
+  }
+  SolverSettings ss;
+  ss.audit_interval = 10;
+  Simulation sim(std::move(m), ss);
+  sim.set_velocities(v);
+  sim.run((len - x0) / cs + 0.2 * len / cs);
+  return energy_left(sim, worst_residual);
+}
+
+// The absorbing boundary (fdem.loads.absorbing): a pulse that meets a free end stays in the
+// bar; at an absorbing end it leaves. Tolerances: the Lysmer dashpot is exact for the continuum
+// at normal incidence; on the lumped-mass chain the end's half mass and the dispersion give an
+// amplitude reflection of about omega h / (4 c) (~0.09 for the P pulse's 25 kHz, h 10 mm, c
+// 4472 m/s; ~0.1 for the S pulse): ~1 % of the energy, bounded by 2 % (an impedance off by a
+// factor 1.5 reflects 4 %, by 2 some 11 %); a free end keeps more than 95 %. The audit closes
+// as for any load (the dashpots' work is external work): 1e-3 of the energy held.
+TEST(Simulation, AbsorbingEndsLetPAndSPulsesLeave) {
+  double r[4];
+  const double p_free = p_pulse_energy_left(false, &r[0]), p_abs = p_pulse_energy_left(true, &r[1]);
+  const double s_free = s_pulse_energy_left(false, &r[2]), s_abs = s_pulse_energy_left(true, &r[3]);
+  std::printf("energy left in the bar: P pulse free end %.4f, absorbing %.4f; S pulse free ends %.4f, absorbing %.4f "
+              "(audit residuals %.1e %.1e %.1e %.1e)\n", p_free, p_abs, s_free, s_abs, r[0], r[1], r[2], r[3]);
+  EXPECT_GT(p_free, 0.95);
+  EXPECT_LT(p_abs, 0.02);
+  EXPECT_GT(s_free, 0.95);
+  EXPECT_LT(s_abs, 0.02);
+  for (double x : r) EXPECT_LT(x, 1e-3);
+}
+
 TEST(Simulation, BarWaveSlowDownWithJointsMatchesPenaltyCompliance) {
   const double len = 0.4, c0 = std::sqrt(kE / kRho);
   Model m = bar(40, len, 0.02, true, kStrong);

@@ -54,6 +54,10 @@ TEST(StepLoop, AllocatesNothing) {
   m.gravity[2] = -9.81;
   finish_model(m);
   for (int32_t n : nodes_of_faces(m.topo, faces_on_plane(m.topo, 0, 0.0, 1e-9))) m.fixed[n] = kFixAll;
+  // The absorbing dashpots on a loaded face set (x = 0.06) and an unloaded one (y = 0).
+  std::vector<int32_t> absorbing = faces_on_plane(m.topo, 0, 0.06, 1e-9), side = faces_on_plane(m.topo, 1, 0.0, 1e-9);
+  absorbing.insert(absorbing.end(), side.begin(), side.end());
+  m.absorbing = make_absorbing_faces(m.topo, m.laws, m.tet_material, absorbing);
   SolverSettings ss;
   ss.audit_interval = 10;
   ss.thermo_interval = 1e9;  // the thermo line formats a string; it is not part of a step
