@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <iomanip>
 #include <map>
 #include <optional>
@@ -258,8 +259,14 @@ void run_sweep_local(const Sweep& s, int jobs, const std::string& bin) {
       fs::create_directories(log.parent_path());
       const pid_t pid = ::fork();
       if (pid == 0) {
-        std::freopen(log.c_str(), "w", stderr);
+        // Appended: a run cut and resumed over several invocations keeps the log of each.
+        std::freopen(log.c_str(), "a", stderr);
         std::freopen(log.c_str(), "a", stdout);
+        const std::time_t now = std::time(nullptr);
+        char date[32];
+        std::strftime(date, sizeof date, "%Y-%m-%d %H:%M:%S UTC", std::gmtime(&now));
+        std::fprintf(stderr, "=== %s: jetgroove sweep %s starts this run ===\n", date, s.name.c_str());
+        std::fflush(stderr);  // exec drops unwritten buffers
         ::setenv("OMP_NUM_THREADS", threads.c_str(), 1);
         const std::string to = s.last_stage.empty() ? stages().back().name : s.last_stage;
         ::execl(bin.c_str(), bin.c_str(), "run", v.case_file.c_str(), "--jobs", "1", "--runs-dir",

@@ -202,7 +202,8 @@ std::string file_text(const fs::path& p) {
 
 // SIGTERM to the sweep process alone (not its group) while two of three runs are running: the
 // sweep passes it on to both, starts no third run, writes no comparison and throws
-// InterruptedError (exit code 143). The runs are a shell script standing in for `jetgroove run`
+// InterruptedError (exit code 143); a run's log is appended to, each invocation under a header.
+// The runs are a shell script standing in for `jetgroove run`
 // that, like an fdem run, exits 143 on SIGTERM. Last in the file: the signal flag stays set for
 // the rest of the process (ctest runs each test in its own).
 TEST(SweepSignal, SigtermToTheSweepAloneStopsItsRunsAndStartsNoMore) {
@@ -215,6 +216,7 @@ TEST(SweepSignal, SigtermToTheSweepAloneStopsItsRunsAndStartsNoMore) {
   jc::write_file_atomic(fake, "#!/bin/sh\ntrap 'echo stopped by TERM; kill $!; exit 143' TERM\n"
                               "echo started\nsleep 30 &\nwait $!\necho ran to the end\n");
   fs::permissions(fake, fs::perms::owner_all);
+  jc::write_file_atomic(runs / "sig" / "a" / "run.log", "log of an earlier invocation\n");  // kept: appended to
   std::thread signaller([&] {
     const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);
     auto started = [&](const char* n) { return file_text(runs / "sig" / n / "run.log").find("started") != std::string::npos; };
@@ -237,7 +239,9 @@ TEST(SweepSignal, SigtermToTheSweepAloneStopsItsRunsAndStartsNoMore) {
     const std::string log = file_text(runs / "sig" / n / "run.log");
     EXPECT_NE(log.find("stopped by TERM"), std::string::npos) << n << ": the signal was not passed on:\n" << log;
     EXPECT_EQ(log.find("ran to the end"), std::string::npos) << n << ":\n" << log;
+    EXPECT_NE(log.find("jetgroove sweep sig starts this run ===\nstarted"), std::string::npos) << n << ":\n" << log;
   }
+  EXPECT_EQ(file_text(runs / "sig" / "a" / "run.log").rfind("log of an earlier invocation\n=== ", 0), 0u);
   EXPECT_FALSE(fs::exists(runs / "sig" / "c")) << "a run started after the signal";
   EXPECT_FALSE(fs::exists(runs / "sig" / "comparison.csv"));
   fs::remove_all(runs);
