@@ -8,6 +8,9 @@
 # kinetic energy left ringing at 60-100 us (energy.csv) is at least 10x lower with the absorbing
 # sides, since the waves the spike sends down and out reach the sides (10 mm away, ~2 us at c_p)
 # many times over by then.
+# Result (binary 0e967ee + the sweep log fix, 7 min per run): KE at 60-100 us 7.9e-5 J absorbing
+# against 1.10e-3 J reflecting (13.9x lower: held); depth 1.72 against 2.01 mm (0.29 mm: held,
+# just), 119 against 140 fragments, 2994 against 3226 broken joints; residual 0.29 / 0.23 %.
 sweep:
   name: sidobre-absorbing-probe
   base: .
