@@ -12,24 +12,14 @@
 #include "common/error.hpp"
 #include "fdem/model_builder.hpp"
 #include "fdem/settings.hpp"
+#include "fdem_test_util.hpp"
 
 namespace jetgroove::fdem {
 namespace {
 
-// A small block; LOADS is replaced by the test's loads line.
-const char* kBase = R"(fdem:
-  mesh: {source: box, domain: [-2e-3, -2e-3, -2e-3, 2e-3, 2e-3, 0], h_coarse: 1 mm}
-  material: {density: 2630, youngs_modulus: 67.3 GPa, poisson_ratio: 0.27}
-  joints: {tensile_strength: 8.9 MPa, cohesion: 22.9 MPa, tan_phi: 1.08, g_ic: 0.1, g_iic: 1}
-  time: {end_time: 2e-7, mass_scaling: MASS}
-LOADS)";
-
+// A small block with the given mass scaling; `loads` is the test's loads line (line 6).
 FdemSettings parse(const std::string& loads, const std::string& mass = "1") {
-  std::string text = kBase;
-  text.replace(text.find("MASS"), 4, mass);
-  text.replace(text.find("LOADS"), 5, loads);
-  const common::KeySpec root = common::KeySpec::map("case", "test case", {fdem_schema()});
-  return parse_fdem_settings(common::Config::parse(text, "case.yaml", root).root().map("fdem"));
+  return testing::parse_small_block("  time: {end_time: 2e-7, mass_scaling: " + mass + "}\n" + loads);
 }
 
 TEST(AbsorbingSettings, FaceSetsBecomeAbsorbingFacesWithTheirTetsImpedances) {

@@ -7,24 +7,14 @@
 #include "common/config.hpp"
 #include "common/error.hpp"
 #include "fdem/settings.hpp"
+#include "fdem_test_util.hpp"
 
 namespace jetgroove::fdem {
 namespace {
 
-// A valid jetted block; CONTACT is replaced by the test's lines (from line 7 on).
-const char* kBase = R"(fdem:
-  mesh: {source: box, domain: [-2e-3, -2e-3, -2e-3, 2e-3, 2e-3, 0], h_coarse: 1 mm}
-  material: {density: 2630, youngs_modulus: 67.3 GPa, poisson_ratio: 0.27}
-  joints: {tensile_strength: 8.9 MPa, cohesion: 22.9 MPa, tan_phi: 1.08, g_ic: 0.1, g_iic: 1}
-  time: {end_time: 2e-7}
-  loads: {constraints: [{faces: zmin}], jet: true}
-CONTACT)";
-
+// A valid jetted block; `contact` is the test's lines (from line 7 on).
 FdemSettings parse(const std::string& contact) {
-  std::string text = kBase;
-  text.replace(text.find("CONTACT"), 7, contact);
-  const common::KeySpec root = common::KeySpec::map("case", "test case", {fdem_schema()});
-  return parse_fdem_settings(common::Config::parse(text, "case.yaml", root).root().map("fdem"));
+  return testing::parse_small_block("  time: {end_time: 2e-7}\n  loads: {constraints: [{faces: zmin}], jet: true}\n" + contact);
 }
 
 // The message of the ConfigError parse(contact) throws ("" if it parses).

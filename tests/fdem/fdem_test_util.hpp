@@ -6,6 +6,9 @@
 #include <vector>
 
 #include <cstdlib>
+#include <string>
+
+#include "common/config.hpp"
 
 #include "fdem/loads.hpp"
 #include "fdem/mesh.hpp"
@@ -108,6 +111,18 @@ inline Model cracking_bar() {
   m.loads.push_back(std::move(l));
   m.loads.back().prepare();
   return m;
+}
+
+// A small valid `fdem:` block (a 4 mm box at h 1 mm, Macro granite and joints: lines 1-4 of
+// case.yaml) followed by `tail`, its own lines from line 5 on (time, loads, ...), parsed.
+inline FdemSettings parse_small_block(const std::string& tail) {
+  const std::string text = std::string(R"(fdem:
+  mesh: {source: box, domain: [-2e-3, -2e-3, -2e-3, 2e-3, 2e-3, 0], h_coarse: 1 mm}
+  material: {density: 2630, youngs_modulus: 67.3 GPa, poisson_ratio: 0.27}
+  joints: {tensile_strength: 8.9 MPa, cohesion: 22.9 MPa, tan_phi: 1.08, g_ic: 0.1, g_iic: 1}
+)") + tail;
+  const common::KeySpec root = common::KeySpec::map("case", "test case", {fdem_schema()});
+  return parse_fdem_settings(common::Config::parse(text, "case.yaml", root).root().map("fdem"));
 }
 
 }  // namespace jetgroove::fdem::testing
