@@ -7,6 +7,9 @@
 # seeds ran to the zone floor: 9.61 / 9.83 mm, 127.5 / 180.1 mm3, 1032 / 1340 fragments): every
 # run at DI 0.50-0.95 ignites and runs to the zone floor (depth 9.4-9.9 mm), and the removed
 # volume and fragment count grow with DI (seed means at 0.95 above those at 0.50).
+# Results (session 16, 38 min at one thread): held. Depth 9.56-9.67 mm everywhere; volume seed
+# means 148 / 487 / 464 mm3 at 0.50 / 0.70 / 0.95 (414-514 mm3 from 0.70 on: most of the 576 mm3
+# zone), fragments 974-1361 / 3352-3653 / 3686-5457 (docs/validation.md, "DI study").
 sweep:
   name: sidobre-di-high
   base: .
