@@ -18,7 +18,8 @@
 # Results (binary c099c77, ~70 min per run at one thread, two at a time;
 # docs/analysis/direct_runs.py runs/sidobre-spike-targets-direct): seed 4 quartz 4.56 mm (inside
 # its bounds), seed 6 quartz 5.05 mm (0.37 mm above; session 15, 07:50 UTC), seed 7 feldspar
-# 4.19 mm (inside; 09:05 UTC), seed 7 quartz 3.82 mm (inside; 09:17 UTC).
+# 4.19 mm (inside; 09:05 UTC), seed 7 quartz 3.82 mm (inside; 09:17 UTC); session 16: seed 3
+# boundary 4.17 mm (inside; 11:27 UTC), seed 3 quartz 4.90 mm (0.25 mm above; 11:34 UTC).
 sweep:
   name: sidobre-spike-targets-direct
   base: .
