@@ -10,8 +10,6 @@
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -193,13 +191,6 @@ TEST(SweepStatus, DoneStartedAndPendingRunsWithTheCutRunsTimeDepthAndCheckpoint)
   fs::remove_all(runs);
 }
 
-namespace {
-std::string file_text(const fs::path& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-}  // namespace
-
 // SIGTERM to the sweep process alone (not its group) while two of three runs are running: the
 // sweep passes it on to both, starts no third run, writes no comparison and throws
 // InterruptedError (exit code 143); a run's log is appended to, each invocation under a header.
@@ -209,6 +200,7 @@ std::string file_text(const fs::path& p) {
 TEST(SweepSignal, SigtermToTheSweepAloneStopsItsRunsAndStartsNoMore) {
   namespace jc = jetgroove::common;
   jc::install_interrupt_handlers();
+  auto file_text = [](const fs::path& p) { return fs::exists(p) ? jc::read_file(p) : std::string(); };
   const fs::path runs = fs::temp_directory_path() / "jetgroove_sweep_signal";
   jp::Sweep s = depth_sweep("sig", runs);
   for (const char* n : {"a", "b", "c"}) s.variants.push_back({n, {}, {}, runs / "unused.yaml"});
