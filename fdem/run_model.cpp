@@ -162,8 +162,10 @@ public:
       if (!l.scale.t.empty()) steady_from_ = std::max(steady_from_, l.scale.t.back());
     if (s_.fracture_enabled) sim_.enable_fracture(s_.fracture, crater, "jet", s_.contact);
     const std::optional<RunnerState> resumed = cp_.resume(sim_);
-    if (resumed) r.resumed_from_step = sim_.step_count();
-    if (resumed) r.wall_earlier_s = wall_earlier_ = resumed->wall_s;
+    if (resumed) {
+      r.resumed_from_step = sim_.step_count();
+      r.wall_earlier_s = wall_earlier_ = resumed->wall_s;
+    }
     equilibrium_steps_ = r.equilibrium_steps = resumed ? resumed->equilibrium_steps : sim_.equilibrate(s_.equilibrium);
     r.time_step = sim_.time_step();
     if (!out_dir_.empty()) {

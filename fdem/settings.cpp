@@ -233,8 +233,11 @@ LoadSettings parse_loads(const common::ConfigView& v) {
   l.absorbing = v.strings("absorbing");
   const auto& names = face_set_names();
   for (const auto& f : l.absorbing)
-    if (std::find(names.begin(), names.end(), f) == names.end())
-      v.fail("absorbing", "unknown face set \"" + f + "\": expected some of xmin, xmax, ymin, ymax, zmin, zmax");
+    if (std::find(names.begin(), names.end(), f) == names.end()) {
+      std::string expected;
+      for (const auto& n : names) expected += (expected.empty() ? "" : ", ") + n;
+      v.fail("absorbing", "unknown face set \"" + f + "\": expected some of " + expected);
+    }
   return l;
 }
 
