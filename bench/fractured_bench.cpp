@@ -65,7 +65,7 @@ void jet_field(const double* xyz, std::size_t n, double t, double* p) {
 
 struct Split {  // kernel times summed over timed steps [s]
   double step = 0, tets = 0, joints = 0, nodes = 0, tets_nodes = 0, loads = 0, contact = 0, fracture = 0, audit = 0;
-  double pairs = 0, touching = 0, bonded = 0;  // summed over the steps [-]
+  double pairs = 0, touching = 0, bonded = 0, skipped = 0;  // summed over the steps [-]
   int steps = 0;
 };
 
@@ -78,6 +78,7 @@ void time_round(fdem::Simulation& sim, int steps, Split& s) {
     s.pairs += cf.pair_count();
     s.bonded += cf.bonded_count();
     s.touching += sim.crater()->last_contact_totals().touching;
+    s.skipped += sim.crater()->last_contact_totals().skipped;
   }
   s.step += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const fdem::KernelTimes& b = sim.kernel_times();
@@ -130,11 +131,13 @@ std::vector<BenchRow> fdem_benchmarks_fractured(const BenchOptions& o) {
     r.figures["tet_updates_per_s"] = T * n / q.step;
     r.figures["joint_point_updates_per_s"] = fdem::kJointPoints * J * n / q.step;
     r.figures["node_updates_per_s"] = N * n / q.step;
-    // Pairs the contact kernel evaluates per second of its own time (candidate pairs from the
-    // detector plus bonded broken joints; detection and the audit's power included).
+    // Pairs the contact kernel handles per second of its own time (candidate pairs from the
+    // detector, those the apart skip leaves out included, plus bonded broken joints; detection
+    // and the audit's power included).
     r.figures["contact_pairs_per_s"] = (q.pairs + q.bonded) / q.contact;
     r.figures["contact_candidate_pairs"] = q.pairs / n;
     r.figures["contact_touching_pairs"] = q.touching / n;
+    r.figures["contact_skipped_pairs"] = q.skipped / n;  // left out: boxes provably still apart
     r.figures["contact_bonded_joints"] = q.bonded / n;
     const std::pair<const char*, double> kernels[] = {{"tets", q.tets},       {"joints", q.joints},   {"nodes", q.nodes},
                                                       {"tets_nodes", q.tets_nodes}, {"loads", q.loads}, {"contact", q.contact},
@@ -148,7 +151,7 @@ std::vector<BenchRow> fdem_benchmarks_fractured(const BenchOptions& o) {
     if (k > 0 && o.threads[0] == 1) r.figures["speedup_over_1_thread"] = split[0].step / q.step;
     common::log_info("bench") << "fractured " << o.threads[k] << " thread(s): " << q.step / n * 1e3 << " ms/step, contact "
                               << q.contact / q.step * 100 << " %, " << r.figures["contact_pairs_per_s"] << " pairs/s ("
-                              << q.pairs / n << " candidates, " << q.touching / n << " touching, " << q.bonded / n
+                              << q.pairs / n << " candidates, " << q.touching / n << " touching, " << q.skipped / n << " skipped, " << q.bonded / n
                               << " bonded)";
     rows.push_back(r);
   }

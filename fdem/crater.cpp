@@ -112,6 +112,7 @@ Crater::Crater(Model& m, const FractureSettings& fs, const CraterSettings& cs,
     cf_.emplace(m.topo.tet_nodes, m.topo.n_nodes,
                 ContactLaw{fs_.normal_penalty_factor * young, fs_.tangential_penalty_factor * young, mu,
                            fs_.normal_damping});
+    cf_->set_skip_apart(fs_.skip_apart_contacts);
     tet_vertex_.resize(m.topo.tet_nodes.size());
     for (size_t k = 0; k < tet_vertex_.size(); ++k)
       tet_vertex_[k] = m.topo.node_origin[m.topo.tet_nodes[k]];
@@ -121,7 +122,8 @@ Crater::Crater(Model& m, const FractureSettings& fs, const CraterSettings& cs,
     common::log_info("fdem") << "contact: candidates "
                              << (fs_.all_contact_candidates ? "all" : "free_faces") << ", "
                              << std::count(participant_.begin(), participant_.end(), uint8_t{1}) << " of " << nt
-                             << " tets take part in the detection";
+                             << " tets take part in the detection"
+                             << (fs_.skip_apart_contacts ? "" : "; every candidate pair evaluated at every step");
   }
   common::log_info("fdem") << "fracture: " << active_.size() << " wetted faces from load \""
                            << water_load << "\", removal policy "
@@ -142,7 +144,8 @@ void Crater::refresh_participants(const Model& m) {
 
 void Crater::contact_forces(const std::vector<double>& x, const std::vector<double>& v, double dt) {
   if (det_->update(x, participant_, excluded_)) cf_->set_pairs(det_->pairs());
-  const ContactTotals& t = last_totals_ = cf_->compute(x, v, dt);
+  // The detector's displacement since its last detection bounds every node's since set_pairs.
+  const ContactTotals& t = last_totals_ = cf_->compute(x, v, dt, det_->max_displacement());
   contact_diss_ += t.dissipated + t.damping_dissipated;
   contact_damp_ += t.damping_dissipated;
   p_minus_ = cf_->power(v);

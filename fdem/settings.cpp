@@ -293,7 +293,8 @@ KeySpec fdem_schema() {
                        granite_schema().optional(),
                        KeySpec::map("contact", "contact between tets with free faces (penalties and friction from fdem.fracture)",
                                     {KeySpec::boolean("enabled", "switch contact on (needs fdem.fracture)").def("false"),
-                                     KeySpec::choice("candidates", {"free_faces", "all"}, "tets in the detection: free_faces (with a free face) or all (every fracturable tet not removed; for measuring the free-face skip); only with enabled: true").def("free_faces")})
+                                     KeySpec::choice("candidates", {"free_faces", "all"}, "tets in the detection: free_faces (with a free face) or all (every fracturable tet not removed; for measuring the free-face skip); only with enabled: true").def("free_faces"),
+                                     KeySpec::boolean("skip_apart", "skip the pairs whose boxes are provably still apart since they were last evaluated (bitwise the same forces; false only to measure what it saves); only with enabled: true").def("true")})
                            .def("{}")});
 }
 
@@ -350,10 +351,12 @@ FdemSettings parse_fdem_settings(const common::ConfigView& v) {
   }
   // A key that cannot act is refused, as granite's jet_target x, y without location: explicit.
   const auto contact = v.map("contact");
-  if (!s.contact && !contact.value("candidates").defaulted)
-    contact.fail("candidates", "has no effect with contact off (fdem.contact.enabled is false): "
-                               "remove it or set enabled: true");
+  for (const char* key : {"candidates", "skip_apart"})
+    if (!s.contact && !contact.value(key).defaulted)
+      contact.fail(key, "has no effect with contact off (fdem.contact.enabled is false): "
+                        "remove it or set enabled: true");
   s.fracture.all_contact_candidates = contact.string("candidates") == "all";
+  s.fracture.skip_apart_contacts = contact.boolean("skip_apart");
   if (v.has("granite")) parse_granite_block(v, s);
   return s;
 }

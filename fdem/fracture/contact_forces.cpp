@@ -44,6 +44,7 @@ void ContactForces::set_pairs(std::span<const int32_t> pairs) {
   diss_.assign(np, 0.0);
   ddiss_.assign(np, 0.0);
   state_.assign(np, 0);
+  apart_limit_.assign(np, -1.0);  // the displacement bound restarts with the list
   size_slots();
   build_incidence();
 }
@@ -130,13 +131,32 @@ void ContactForces::build_incidence() {
     inc_slot_[cursor_[slot_node(s)]++] = static_cast<int32_t>(s);
 }
 
+namespace {
+
+// The limit of compute's `moved` below which the boxes of tets xa, xb stay apart, given the
+// bound m0 at which they were measured: every box side moves by at most m0 + moved, so a gap g
+// along an axis survives while 2 (m0 + moved) < g. The relative 1e-9 covers the rounding of g,
+// of the bound and of this subtraction (each a few ulp). -1 if the boxes overlap.
+double apart_limit(const double xa[12], const double xb[12], double m0) {
+  const double gap = box_gap(xa, xb);
+  return gap > 0.0 ? 0.5 * gap * (1.0 - 1e-9) - m0 : -1.0;
+}
+
+}  // namespace
+
 ContactTotals ContactForces::compute(std::span<const double> x, std::span<const double> v,
-                                     double dt) {
+                                     double dt, double moved) {
   if (x.size() != 3 * static_cast<size_t>(n_nodes_) || v.size() != x.size())
     throw common::InternalError("ContactForces::compute: x and v must be 3N long");
   const int32_t np = pair_count();
-#pragma omp parallel for schedule(dynamic, 64) if(np >= kParallelMinPairs)
+  const bool skip = skip_apart_ && moved >= 0.0;
+  int32_t skipped = 0;
+#pragma omp parallel for schedule(dynamic, 64) reduction(+ : skipped) if(np >= kParallelMinPairs)
   for (int32_t p = 0; p < np; ++p) {
+    if (skip && moved < apart_limit_[p]) {
+      ++skipped;
+      continue;
+    }
     double xa[12], xb[12], va[12], vb[12];
     const int32_t* na = &tet_nodes_[4 * pairs_[2 * p]];
     const int32_t* nb = &tet_nodes_[4 * pairs_[2 * p + 1]];
@@ -152,6 +172,7 @@ ContactTotals ContactForces::compute(std::span<const double> x, std::span<const 
     diss_[p] = ev.dissipated;
     ddiss_[p] = ev.damping_dissipated;
     state_[p] = static_cast<uint8_t>((ev.touching ? 1 : 0) | (ev.slipping ? 2 : 0));
+    if (skip) apart_limit_[p] = ev.touching ? -1.0 : apart_limit(xa, xb, moved);
   }
   const int32_t nq = bonded_count();
   double* bslots = slots_.data() + 24 * static_cast<size_t>(np);
@@ -165,6 +186,7 @@ ContactTotals ContactForces::compute(std::span<const double> x, std::span<const 
     bstate_[q] = static_cast<uint8_t>((ev.touching ? 1 : 0) | (ev.slipping ? 2 : 0));
   }
   ContactTotals t;  // serial sums in pair order: independent of the thread count
+  t.skipped = skipped;
   for (int32_t p = 0; p < np; ++p) {
     t.dissipated += diss_[p];
     t.damping_dissipated += ddiss_[p];

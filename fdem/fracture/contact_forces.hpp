@@ -18,6 +18,7 @@ struct ContactTotals {
   double damping_dissipated = 0.0;  // normal damping work of this evaluation [J]
   int32_t bonded_touching = 0;  // paired broken joints in compression
   int32_t bonded_slipping = 0;  // ... at the Coulomb limit somewhere
+  int32_t skipped = 0;  // pairs not evaluated: their boxes provably still apart (compute's `moved`)
 };
 
 class ContactForces {
@@ -35,6 +36,11 @@ public:
   void set_bonded(std::span<const BondedFace> faces, std::span<const double> x);
   // Evaluates every pair and every bonded joint at positions x [3N] [m] and velocities v
   // [3N] [m/s] over the step dt [s] into the slots. Parallel over pairs, no allocation.
+  // moved: a bound on every node's displacement since the last set_pairs [m] (the detector's
+  // max_displacement(); negative: none known). With it, a pair whose boxes were apart by g at
+  // its last evaluation, when the bound was m0, is skipped while moved < g/2 - m0 (less a
+  // relative 1e-9): its boxes are still apart, so it would give zero force again, and its
+  // slots, history and state already hold exactly that. Bitwise the same as evaluating it.
   // Checkpoint restore (fdem/crater_state.cpp): adopts a saved pair list [2P] with its
   // friction history [3P] [N], bonded entries [Q] with their slip anchors [9Q] [m] and the
   // slots [24P + 18Q] [N], exactly as pairs(), friction_history(), bonded(), bonded_anchors()
@@ -42,7 +48,10 @@ public:
   void restore(std::span<const int32_t> pairs, std::span<const double> ft,
                std::span<const BondedFace> bonded, std::span<const double> anchors,
                std::span<const double> slots);
-  ContactTotals compute(std::span<const double> x, std::span<const double> v, double dt);
+  ContactTotals compute(std::span<const double> x, std::span<const double> v, double dt,
+                        double moved = -1.0);
+  // Off: every pair is evaluated at every compute (for measuring the skip; on by default).
+  void set_skip_apart(bool on) { skip_apart_ = on; }
   // f [3N] += contact force of every node [N], summed over its slots in increasing slot order
   // (independent of the thread count).
   void gather(std::span<double> f) const;
@@ -80,6 +89,8 @@ private:
   std::vector<double> ddiss_;        // [P] damping work per pair [J]
   std::vector<double> power_;        // [P] scratch of power() [W]
   std::vector<uint8_t> state_;       // [P] bit 0 touching, bit 1 slipping
+  std::vector<double> apart_limit_;  // [P] skip while compute's moved is below this [m] (-1: evaluate)
+  bool skip_apart_ = true;
   std::vector<BondedFace> bonded_, old_bonded_;  // [Q]
   std::vector<double> anchor_, old_anchor_;      // [9Q] slip anchors [m]
   std::vector<double> bdiss_;                    // [Q] friction work per entry [J]

@@ -214,27 +214,13 @@ bool beyond_a_face(const double lp[4][4], double scale) {
   return false;
 }
 
-bool boxes_apart(const double xa[12], const double xb[12]) {
-  for (int d = 0; d < 3; ++d) {
-    double alo = xa[d], ahi = xa[d], blo = xb[d], bhi = xb[d];
-    for (int c = 1; c < 4; ++c) {
-      alo = std::min(alo, xa[3 * c + d]);
-      ahi = std::max(ahi, xa[3 * c + d]);
-      blo = std::min(blo, xb[3 * c + d]);
-      bhi = std::max(bhi, xb[3 * c + d]);
-    }
-    if (ahi < blo || bhi < alo) return true;
-  }
-  return false;
-}
-
 }  // namespace
 
 PotentialContact potential_contact(const double xa[12], const double xb[12], double penalty,
                                    double f[24]) {
   PotentialContact r;
   std::fill(f, f + 24, 0.0);
-  if (boxes_apart(xa, xb)) return r;
+  if (box_gap(xa, xb) > 0.0) return r;
   // A collapsed tet has no potential; tets separated by a face plane have no overlap (each
   // test before the next map is made: most candidate pairs stop at the first).
   const Bary ba = make_bary(xa);
@@ -284,6 +270,21 @@ double coulomb_friction(const double n[3], double normal_force, const double du[
   for (int d = 0; d < 3; ++d) ft[d] *= s;
   // The trial force exceeded the cap by (mag - cap): that part of the increment was slip.
   return kt > 0.0 ? cap * (mag - cap) / kt : 0.0;
+}
+
+double box_gap(const double xa[12], const double xb[12]) {
+  double gap = 0.0;
+  for (int d = 0; d < 3; ++d) {
+    double alo = xa[d], ahi = xa[d], blo = xb[d], bhi = xb[d];
+    for (int c = 1; c < 4; ++c) {
+      alo = std::min(alo, xa[3 * c + d]);
+      ahi = std::max(ahi, xa[3 * c + d]);
+      blo = std::min(blo, xb[3 * c + d]);
+      bhi = std::max(bhi, xb[3 * c + d]);
+    }
+    gap = std::max({gap, blo - ahi, alo - bhi});
+  }
+  return gap;
 }
 
 double tet_edge_mean(const double xt[12]) {

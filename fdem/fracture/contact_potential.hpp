@@ -55,6 +55,10 @@ struct PairEval {
 // Mean edge length of a tet from its corner coordinates xt [12] [m].
 double tet_edge_mean(const double xt[12]);
 
+// Largest separation of the axis-aligned boxes of tets xa, xb [12] along an axis [m]; <= 0
+// when they overlap (potential_contact gives zero force when it is > 0).
+double box_gap(const double xa[12], const double xb[12]);
+
 // Full pair: potential normal force plus friction, at positions xa, xb [12] [m] with corner
 // velocities va, vb [12] [m/s] over the step dt [s]. k_t = p_t * area / h, h the mean edge
 // length of the two tets; the Coulomb cap uses the potential normal force (damping excluded). ft: [3] the pair's friction history (reset to 0 when apart). f:

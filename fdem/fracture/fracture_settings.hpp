@@ -45,6 +45,8 @@ struct FractureSettings {
   // fdem.contact.candidates (set by parse_fdem_settings): false = `free_faces` (tets with a
   // free face take part in contact detection), true = `all` (every fracturable tet not removed).
   bool all_contact_candidates = false;
+  // fdem.contact.skip_apart (set by parse_fdem_settings): ContactForces::set_skip_apart.
+  bool skip_apart_contacts = true;
 };
 
 common::KeySpec fracture_schema();

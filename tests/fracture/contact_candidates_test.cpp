@@ -2,6 +2,8 @@
 // detection instead of the tets with a free face. The detector finds more candidate pairs;
 // a fracturing run changes only through the few extra pairs that touch (an enclosed tet's
 // edge or vertex against a tet of another fragment), by a small, bounded force.
+// fdem.contact.skip_apart: skipping the pairs whose boxes are provably still apart leaves a
+// fracturing run bitwise the same.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -56,7 +58,7 @@ constexpr double kContactP = kE;    // contact penalty p_c (FractureSettings def
 // Fully jointed kN^3 block, base fixed, weak brittle joints (T = 10 MPa) and a sudden 20 MPa
 // of "water" on the top: joints break, the water enters the cracks, pieces open and come into
 // contact (nothing is removed, so the pieces stay in the model).
-std::unique_ptr<Simulation> fracture_sim(bool all_candidates) {
+std::unique_ptr<Simulation> fracture_sim(bool all_candidates, bool skip_apart = true) {
   TetMesh mesh = testing::structured_box(kN, kN, kN, kN * kH, kN * kH, kN * kH);
   Model m;
   m.topo = build_topology(mesh, {});
@@ -81,6 +83,7 @@ std::unique_ptr<Simulation> fracture_sim(bool all_candidates) {
   }
   fs.removal_interval = 10;
   fs.all_contact_candidates = all_candidates;
+  fs.skip_apart_contacts = skip_apart;
   sim->enable_fracture(fs, CraterSettings{}, "water", true);
   return sim;
 }
@@ -159,6 +162,35 @@ TEST(ContactCandidates, AllCandidatesChangeTheRunOnlyThroughEdgeContactsOfEnclos
     EXPECT_GE(first_diff, first_extra) << "positions differ before any extra-pair force";
   }
   EXPECT_LE(max_extra, 10 * kWater / kContactP * max_force);
+}
+
+TEST(ContactSkipApart, FracturingRunIsBitwiseTheSameWithTheSkip) {
+  // The same run as above, stepped in lockstep with and without the skip: positions, contact
+  // slots and friction histories bitwise equal at every step, while the skip leaves out a
+  // share of the evaluations (it must act, or the comparison says nothing).
+  const int steps = 300;
+  const auto on = fracture_sim(false, true), off = fracture_sim(false, false);
+  int64_t skipped = 0, evaluated = 0, skipped_off = 0;
+  int first_diff = -1;
+  for (int s = 0; s < steps; ++s) {
+    on->step();
+    off->step();
+    const ContactForces& a = *on->crater()->contact_forces_state();
+    const ContactForces& b = *off->crater()->contact_forces_state();
+    skipped += on->crater()->last_contact_totals().skipped;
+    skipped_off += off->crater()->last_contact_totals().skipped;
+    evaluated += a.pair_count();
+    if (first_diff < 0 && (on->x() != off->x() || a.slots() != b.slots() ||
+                           a.friction_history() != b.friction_history()))
+      first_diff = s;
+  }
+  std::printf("broken joints %d, candidate pair evaluations %lld, skipped %lld (%.1f %%); first difference at step %d\n",
+              on->crater()->broken_joints(), static_cast<long long>(evaluated), static_cast<long long>(skipped),
+              100.0 * static_cast<double>(skipped) / static_cast<double>(evaluated), first_diff);
+  ASSERT_GT(on->crater()->broken_joints(), 0) << "the case must fracture";
+  EXPECT_EQ(first_diff, -1) << "the skip changed the run";
+  EXPECT_GT(skipped, 0) << "the skip never acted";
+  EXPECT_EQ(skipped_off, 0);
 }
 
 }  // namespace

@@ -50,6 +50,45 @@ TEST(ContactForces, GatherConservesMomentumAndIsThreadIndependent) {
   for (double s : sum) EXPECT_LT(std::abs(s), 1e-11 * fmax * nn);
 }
 
+TEST(ContactForces, ApartPairIsSkippedOnlyWhileItsBoxesCannotMeet) {
+  // Two tets face to face 1e-3 apart, each moving 1e-5 per step towards the other: the boxes
+  // meet after 50 steps. With the bound `moved` (each node's displacement since set_pairs, here
+  // exact), the skip may leave the pair out only while 2 x moved < the gap at its last
+  // evaluation; evaluating every step (skip off) must give the same slots at every step, and the
+  // same first touching step. A bound that forgot the other tet's motion (moved < gap) would
+  // skip to step 100 and miss the contact.
+  const std::vector<int32_t> tets = {0, 1, 2, 3, 4, 5, 6, 7};
+  const double gap0 = 1e-3, step = 1e-5;
+  const std::vector<double> x0 = {-1, -1, 0, 2, -1, 0, -1, 2, 0, 0, 0, -1,
+                                  0.05, 0.0, gap0, -0.025, 0.0433, gap0, -0.025, -0.0433, gap0, 0.0, 0.0, 0.08 + gap0};
+  const std::vector<double> v(24, 0.0);
+  ContactForces on(tets, 8, ContactLaw{1e9, 1e11, 0.6}), off(tets, 8, ContactLaw{1e9, 1e11, 0.6});
+  off.set_skip_apart(false);
+  const std::vector<int32_t> pair = {0, 1};
+  on.set_pairs(pair);
+  off.set_pairs(pair);
+  int skipped = 0, first_touch_on = -1, first_touch_off = -1;
+  for (int k = 0; k < 80; ++k) {
+    std::vector<double> x = x0;
+    for (int c = 0; c < 8; ++c) x[3 * c + 2] += (c < 4 ? 1.0 : -1.0) * step * k;
+    const double moved = step * k;
+    const ContactTotals a = on.compute(x, v, 1e-6, moved), b = off.compute(x, v, 1e-6, moved);
+    skipped += a.skipped;
+    EXPECT_EQ(b.skipped, 0);
+    if (a.touching > 0 && first_touch_on < 0) first_touch_on = k;
+    if (b.touching > 0 && first_touch_off < 0) first_touch_off = k;
+    ASSERT_EQ(on.slots(), off.slots()) << "step " << k;
+  }
+  std::printf("skipped %d of 80 evaluations; first touching step %d (skip) / %d (no skip)\n", skipped,
+              first_touch_on, first_touch_off);
+  EXPECT_GT(first_touch_off, 50);  // the boxes meet at step 50, the tets overlap after it
+  EXPECT_EQ(first_touch_on, first_touch_off);
+  EXPECT_GT(skipped, 40);  // about half the approach: the gap halves the allowance each time
+  // Without a bound nothing is skipped.
+  on.set_pairs(pair);
+  EXPECT_EQ(on.compute(x0, v, 1e-6).skipped, 0);
+}
+
 TEST(ContactForces, FrictionHistoryFollowsThePair) {
   // Two tets overlapping face to face, the upper one sliding along x.
   const std::vector<int32_t> tets = {0, 1, 2, 3, 4, 5, 6, 7};
