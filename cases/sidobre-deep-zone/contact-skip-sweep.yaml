@@ -9,8 +9,9 @@
 # evaluations skipped in the test crater of ContactSkipApart; the touching pairs, which are
 # never skipped, cost the most), the fdem stage's wall time 10-20 % lower (contact is ~40-48 % of a
 # step in the campaign's profile).
-# Result (binary cef476a, both runs at once beside the two campaign runs, 9.5 min each): the
-# craters bitwise the same (crater.yaml, crater.csv and energy.csv identical, and crater.yaml
+# Result (a binary of cef476a's code built before the commit, so its manifests say
+# a2a2c55-dirty; both runs at once beside the two campaign runs, 9.5 min each): the craters
+# bitwise the same (crater.yaml, crater.csv and energy.csv identical, and crater.yaml
 # identical to the probe's: held); the contact kernel 247.0 s against 268.7 s (8.1 % lower:
 # missed, below 20 %), the fdem stage 554.9 s against 570.4 s (2.7 % lower: missed). Most of the
 # candidate pairs' boxes overlap: their rejection comes at the face-plane test after the
