@@ -19,7 +19,9 @@
 # docs/analysis/direct_runs.py runs/sidobre-spike-targets-direct): seed 4 quartz 4.56 mm (inside
 # its bounds), seed 6 quartz 5.05 mm (0.37 mm above; session 15, 07:50 UTC), seed 7 feldspar
 # 4.19 mm (inside; 09:05 UTC), seed 7 quartz 3.82 mm (inside; 09:17 UTC); session 16: seed 3
-# boundary 4.17 mm (inside; 11:27 UTC), seed 3 quartz 4.90 mm (0.25 mm above; 11:34 UTC).
+# boundary 4.17 mm (inside; 11:27 UTC), seed 3 quartz 4.90 mm (0.25 mm above; 11:34 UTC);
+# session 17: seed 4 boundary 4.11 mm (inside; 13:21 UTC), seed 6 feldspar 4.88 mm (inside;
+# 13:33 UTC).
 sweep:
   name: sidobre-spike-targets-direct
   base: .
