@@ -1,5 +1,6 @@
-// The fdem.contact block: fdem.contact.candidates acts only with contact on, so with contact
-// off it is refused at its place (file:line:col, the key and why) instead of being ignored.
+// The fdem.contact block: fdem.contact.candidates and skip_apart act only with contact on, so
+// with contact off they are refused at their place (file:line:col, the key and why) instead of
+// being ignored.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -46,8 +47,17 @@ TEST(ContactSettings, ContactOffWithoutCandidatesAndContactOnWithThemParse) {
   const FdemSettings on = parse("  fracture: {removal_policy: isolated}\n  contact: {enabled: true, candidates: all}\n");
   EXPECT_TRUE(on.contact);
   EXPECT_TRUE(on.fracture.all_contact_candidates);
-  EXPECT_FALSE(parse("  fracture: {removal_policy: isolated}\n  contact: {enabled: true}\n")
-                   .fracture.all_contact_candidates);
+  const FdemSettings d = parse("  fracture: {removal_policy: isolated}\n  contact: {enabled: true}\n");
+  EXPECT_FALSE(d.fracture.all_contact_candidates);
+  EXPECT_TRUE(d.fracture.skip_apart_contacts);  // the skip is the default
+  EXPECT_FALSE(parse("  fracture: {removal_policy: isolated}\n  contact: {enabled: true, skip_apart: false}\n")
+                   .fracture.skip_apart_contacts);
+}
+
+TEST(ContactSettings, SkipApartWithContactOffIsRefusedAtItsPlace) {
+  const std::string e = error_of("  contact:\n    skip_apart: false\n");
+  EXPECT_NE(e.find("case.yaml:8:17: fdem.contact.skip_apart: has no effect with contact off"), std::string::npos)
+      << e;
 }
 
 }  // namespace
