@@ -146,6 +146,9 @@ void Crater::contact_forces(const std::vector<double>& x, const std::vector<doub
   if (det_->update(x, participant_, excluded_)) cf_->set_pairs(det_->pairs());
   // The detector's displacement since its last detection bounds every node's since set_pairs.
   const ContactTotals& t = last_totals_ = cf_->compute(x, v, dt, det_->max_displacement());
+  pair_counts_.candidates += cf_->pair_count();
+  pair_counts_.skipped += t.skipped;
+  pair_counts_.touching += t.touching;
   contact_diss_ += t.dissipated + t.damping_dissipated;
   contact_damp_ += t.damping_dissipated;
   p_minus_ = cf_->power(v);

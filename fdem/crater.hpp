@@ -71,6 +71,12 @@ public:
   const ContactDetector* contact_detector() const { return det_ ? &*det_ : nullptr; }
   // Counts of the last contact evaluation (touching and slipping pairs, bonded joints).
   const ContactTotals& last_contact_totals() const { return last_totals_; }
+  // Candidate pairs summed over the contact evaluations of this invocation (not checkpointed):
+  // all of them, those left out as apart, those touching [-].
+  struct PairCounts {
+    int64_t candidates = 0, skipped = 0, touching = 0;
+  };
+  const PairCounts& contact_pair_counts() const { return pair_counts_; }
   // Work done against the contact forces up to step n (half of step n's increment) [J] =
   // stored contact energy + friction and damping dissipation.
   double contact_work_at_audit() const { return contact_work_ - 0.5 * last_contact_dw_; }
@@ -155,6 +161,7 @@ private:
   int32_t handed_over_ = 0;
   double contact_diss_ = 0.0, contact_damp_ = 0.0;  // [J]
   ContactTotals last_totals_;
+  PairCounts pair_counts_;
   double contact_work_ = 0.0, last_contact_dw_ = 0.0, p_minus_ = 0.0;  // [J], [J], [W]
   PressureLoad water_;           // the water load (field or uniform x scale)
   WettedSurface w_;

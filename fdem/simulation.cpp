@@ -675,6 +675,14 @@ std::string Simulation::timing_table() const {
                 total, static_cast<long long>(step_),
                 total > 0 ? static_cast<double>(step_) * m_.topo.tet_count() / total : 0.0);
   out += buf;
+  if (crater_ && crater_->contact()) {
+    const Crater::PairCounts& c = crater_->contact_pair_counts();
+    const double n = c.candidates > 0 ? static_cast<double>(c.candidates) : 1.0;
+    std::snprintf(buf, sizeof buf, "contact pairs: %lld candidate evaluations, %.1f %% skipped as apart, %.1f %% touching\n",
+                  static_cast<long long>(c.candidates), 100.0 * static_cast<double>(c.skipped) / n,
+                  100.0 * static_cast<double>(c.touching) / n);
+    out += buf;
+  }
   return out;
 }
 

@@ -191,6 +191,10 @@ TEST(ContactSkipApart, FracturingRunIsBitwiseTheSameWithTheSkip) {
   EXPECT_EQ(first_diff, -1) << "the skip changed the run";
   EXPECT_GT(skipped, 0) << "the skip never acted";
   EXPECT_EQ(skipped_off, 0);
+  // The crater's running counts (the run log's "contact pairs" line) add up the same.
+  EXPECT_EQ(on->crater()->contact_pair_counts().candidates, evaluated);
+  EXPECT_EQ(on->crater()->contact_pair_counts().skipped, skipped);
+  EXPECT_EQ(off->crater()->contact_pair_counts().skipped, 0);
 }
 
 }  // namespace
