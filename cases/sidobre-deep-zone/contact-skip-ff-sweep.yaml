@@ -1,0 +1,35 @@
+# fdem.contact.skip_apart in the regime of the 0.2 s campaign (spike-targets-direct-sweep.yaml),
+# where ~78 % of the steps are the fast forward's quiet windows: seed 4 on the quartz centre,
+# DI 0.3, the 1 GPa / 1 us spike, w0 0.034 um, fill_width fixed, the fast forward on, 10 ms of
+# jetting (the spike's crater and ~5 jumps), the skip on and off, the two runs at once.
+# contact-skip-sweep.yaml measured the first 100 us step by step, where joints break every few
+# steps and each break forces a detection that restarts the skip's limits: -8.1 % on contact.
+# A probe of that run's first 40 us (session 17, counters in potential_contact, not committed):
+# of 362 M pair evaluations 62.6 % stop at the box test, 32.8 % and 2.5 % at the two face-plane
+# tests, 2.0 % reach the clipping.
+# Written down before the runs (session 17, 14:05 UTC): craters bitwise the same; in the quiet
+# windows few joints break, so the limits live longer: more than half of the evaluations
+# skipped (run.log "contact pairs" line) and the contact kernel 15-35 % lower.
+sweep:
+  name: sidobre-contact-skip-ff
+  base: .
+  parameters:
+    - key: fdem.contact.skip_apart
+      values: [true, false]
+    - key: fdem.granite.seed
+      values: [4]
+    - key: fdem.granite.jet_target.location
+      values: [quartz_center]
+    - key: coupling.time.spike_peak
+      values: [1 GPa]
+    - key: coupling.time.spike_duration
+      values: [1 us]
+    - key: fdem.fracture.fill_width
+      values: [fixed]
+    - key: fdem.time.fast_forward.enabled
+      values: [true]
+    - key: fdem.fracture.fill_aperture
+      values: [0.034e-6]
+    - key: fdem.time.end_time
+      values: [10e-3]
+  metrics: [max_depth_m, width_m, removed_volume_m3, removed_fragments, broken_joints, end_time_s, fdem_wall_s, fdem_steps]
