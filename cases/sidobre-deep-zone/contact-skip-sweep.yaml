@@ -13,9 +13,12 @@
 # a2a2c55-dirty; both runs at once beside the two campaign runs, 9.5 min each): the craters
 # bitwise the same (crater.yaml, crater.csv and energy.csv identical, and crater.yaml
 # identical to the probe's: held); the contact kernel 247.0 s against 268.7 s (8.1 % lower:
-# missed, below 20 %), the fdem stage 554.9 s against 570.4 s (2.7 % lower: missed). Most of the
-# candidate pairs' boxes overlap: their rejection comes at the face-plane test after the
-# barycentric maps, which the skip does not cover.
+# missed, below 20 %), the fdem stage 554.9 s against 570.4 s (2.7 % lower: missed). Not
+# because few pairs are apart: a probe of the first 40 us (counters in potential_contact, not
+# committed) has 62.6 % of 362 M evaluations stop at the box test. In this phase joints break
+# every few steps and each break forces a detection, which restarts every pair's limit, and a
+# pair stopped at the box test costs only its gather and the test (contact-skip-ff-sweep.yaml
+# measures the fast forward's quiet regime).
 sweep:
   name: sidobre-contact-skip
   base: .
