@@ -137,7 +137,7 @@ std::vector<BenchRow> fdem_benchmarks_fractured(const BenchOptions& o) {
     r.figures["contact_pairs_per_s"] = (q.pairs + q.bonded) / q.contact;
     r.figures["contact_candidate_pairs"] = q.pairs / n;
     r.figures["contact_touching_pairs"] = q.touching / n;
-    r.figures["contact_skipped_pairs"] = q.skipped / n;  // left out: boxes provably still apart
+    r.figures["contact_skipped_pairs"] = q.skipped / n;  // left out: provably still apart
     r.figures["contact_bonded_joints"] = q.bonded / n;
     const std::pair<const char*, double> kernels[] = {{"tets", q.tets},       {"joints", q.joints},   {"nodes", q.nodes},
                                                       {"tets_nodes", q.tets_nodes}, {"loads", q.loads}, {"contact", q.contact},

@@ -294,7 +294,7 @@ KeySpec fdem_schema() {
                        KeySpec::map("contact", "contact between tets with free faces (penalties and friction from fdem.fracture)",
                                     {KeySpec::boolean("enabled", "switch contact on (needs fdem.fracture)").def("false"),
                                      KeySpec::choice("candidates", {"free_faces", "all"}, "tets in the detection: free_faces (with a free face) or all (every fracturable tet not removed; for measuring the free-face skip); only with enabled: true").def("free_faces"),
-                                     KeySpec::boolean("skip_apart", "skip the pairs whose boxes are provably still apart since they were last evaluated (bitwise the same forces; false only to measure what it saves); only with enabled: true").def("true")})
+                                     KeySpec::boolean("skip_apart", "skip the pairs provably still apart since they were last evaluated (a plane separated them by more than their nodes can have moved since; the same forces; false only to measure what it saves); only with enabled: true").def("true")})
                            .def("{}")});
 }
 

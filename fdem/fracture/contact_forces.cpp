@@ -2,6 +2,7 @@
 #include "fdem/fracture/contact_forces.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "common/error.hpp"
@@ -133,13 +134,19 @@ void ContactForces::build_incidence() {
 
 namespace {
 
-// The limit of compute's `moved` below which the boxes of tets xa, xb stay apart, given the
-// bound m0 at which they were measured: every box side moves by at most m0 + moved, so a gap g
-// along an axis survives while 2 (m0 + moved) < g. The relative 1e-9 covers the rounding of g,
-// of the bound and of this subtraction (each a few ulp). -1 if the boxes overlap.
-double apart_limit(const double xa[12], const double xb[12], double m0) {
-  const double gap = box_gap(xa, xb);
-  return gap > 0.0 ? 0.5 * gap * (1.0 - 1e-9) - m0 : -1.0;
+// The limit of compute's `moved` below which tets xa, xb stay apart, from the clearance g of
+// the plane that separated them (PotentialContact::clearance) and the bound m0 at which it was
+// measured: every point of either tet moves by at most m0 + moved, so the same fixed plane
+// still separates them, by g - 2 (m0 + moved), while that is positive. The limit keeps
+// 1e-12 of the pair's largest coordinate of it (~1e4 times the rounding of the barycentric
+// coordinates in the face tests and the clipping, so a pair separated by that much gives
+// zero force whichever test rejects it), and a relative 1e-9 for the rounding of g, of the
+// bound and of this subtraction. -1 if no separating plane was found.
+double apart_limit(double clearance, const double xa[12], const double xb[12], double m0) {
+  double big = 0.0;
+  for (int k = 0; k < 12; ++k) big = std::max({big, std::abs(xa[k]), std::abs(xb[k])});
+  const double g = clearance - 1e-12 * big;
+  return g > 0.0 ? 0.5 * g * (1.0 - 1e-9) - m0 : -1.0;
 }
 
 }  // namespace
@@ -172,7 +179,7 @@ ContactTotals ContactForces::compute(std::span<const double> x, std::span<const 
     diss_[p] = ev.dissipated;
     ddiss_[p] = ev.damping_dissipated;
     state_[p] = static_cast<uint8_t>((ev.touching ? 1 : 0) | (ev.slipping ? 2 : 0));
-    if (skip) apart_limit_[p] = ev.touching ? -1.0 : apart_limit(xa, xb, moved);
+    if (skip) apart_limit_[p] = ev.touching ? -1.0 : apart_limit(ev.clearance, xa, xb, moved);
   }
   const int32_t nq = bonded_count();
   double* bslots = slots_.data() + 24 * static_cast<size_t>(np);

@@ -18,7 +18,7 @@ struct ContactTotals {
   double damping_dissipated = 0.0;  // normal damping work of this evaluation [J]
   int32_t bonded_touching = 0;  // paired broken joints in compression
   int32_t bonded_slipping = 0;  // ... at the Coulomb limit somewhere
-  int32_t skipped = 0;  // pairs not evaluated: their boxes provably still apart (compute's `moved`)
+  int32_t skipped = 0;  // pairs not evaluated: provably still apart (compute's `moved`)
 };
 
 class ContactForces {
@@ -37,10 +37,11 @@ public:
   // Evaluates every pair and every bonded joint at positions x [3N] [m] and velocities v
   // [3N] [m/s] over the step dt [s] into the slots. Parallel over pairs, no allocation.
   // moved: a bound on every node's displacement since the last set_pairs [m] (the detector's
-  // max_displacement(); negative: none known). With it, a pair whose boxes were apart by g at
-  // its last evaluation, when the bound was m0, is skipped while moved < g/2 - m0 (less a
-  // relative 1e-9): its boxes are still apart, so it would give zero force again, and its
-  // slots, history and state already hold exactly that. Bitwise the same as evaluating it.
+  // max_displacement(); negative: none known). With it, a pair that a plane separated with
+  // clearance g at its last evaluation (the box test's axis or the face test's face plane,
+  // PotentialContact::clearance), when the bound was m0, is skipped while moved < g/2 - m0
+  // (less small margins): the same plane still separates the tets, so they would give zero
+  // force again, and the pair's slots, history and state already hold exactly that.
   // Checkpoint restore (fdem/crater_state.cpp): adopts a saved pair list [2P] with its
   // friction history [3P] [N], bonded entries [Q] with their slip anchors [9Q] [m] and the
   // slots [24P + 18Q] [N], exactly as pairs(), friction_history(), bonded(), bonded_anchors()

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace jetgroove::fdem {
 namespace {
@@ -200,18 +201,31 @@ double lambda_scale(const double lp[4][4]) {
   return big;
 }
 
-// True if S lies beyond one face plane of P by a margin: lambda_m < -1e-9 scale at all four
+// Face m of P if S lies beyond its plane by a margin (else -1): lambda_m < -1e-9 scale at all four
 // corners of S (lp, scale = lambda_scale(lp)) for some m. Then neither direction integrates
 // anything: S's faces fail the face test of surface_in_potential (all corners at
 // lambda_m < 0), and a point the clips make from P's faces is a convex combination of P's
 // corners (lambda_m >= 0, to a few ulp), ~1e-9 of P's height away from S, while the clips'
 // rounding is a few ulp of |lambda| in S: it cannot pass all four. So skipping the pair gives
 // the same forces, bitwise.
-bool beyond_a_face(const double lp[4][4], double scale) {
+int beyond_a_face(const double lp[4][4], double scale) {
   const double margin = 1e-9 * scale;
   for (int m = 0; m < 4; ++m)
-    if (lp[0][m] < -margin && lp[1][m] < -margin && lp[2][m] < -margin && lp[3][m] < -margin) return true;
-  return false;
+    if (lp[0][m] < -margin && lp[1][m] < -margin && lp[2][m] < -margin && lp[3][m] < -margin) return m;
+  return -1;
+}
+
+// Gap between tet P (xp) and the corners of S (xs) across the plane of P's face m, when S lies
+// beyond it: the smallest distance of S's corners from the plane [m], P being on the other side
+// (its face on the plane, its corner m inside); 0 if rounding puts a corner on the plane.
+double face_clearance(const double xp[12], int m, const double xs[12]) {
+  double n[3];
+  face_normal(xp, m, n);
+  const double* a = &xp[3 * kFace[m][0]];
+  double gap = std::numeric_limits<double>::infinity();
+  for (int c = 0; c < 4; ++c)
+    gap = std::min(gap, n[0] * (xs[3 * c] - a[0]) + n[1] * (xs[3 * c + 1] - a[1]) + n[2] * (xs[3 * c + 2] - a[2]));
+  return std::max(gap, 0.0);
 }
 
 }  // namespace
@@ -220,7 +234,10 @@ PotentialContact potential_contact(const double xa[12], const double xb[12], dou
                                    double f[24]) {
   PotentialContact r;
   std::fill(f, f + 24, 0.0);
-  if (box_gap(xa, xb) > 0.0) return r;
+  if (const double gap = box_gap(xa, xb); gap > 0.0) {
+    r.clearance = gap;
+    return r;
+  }
   // A collapsed tet has no potential; tets separated by a face plane have no overlap (each
   // test before the next map is made: most candidate pairs stop at the first).
   const Bary ba = make_bary(xa);
@@ -228,12 +245,18 @@ PotentialContact potential_contact(const double xa[12], const double xb[12], dou
   double a_in_b[4][4], b_in_a[4][4];
   corners_in(xb, ba, b_in_a);
   const double b_scale = lambda_scale(b_in_a);
-  if (beyond_a_face(b_in_a, b_scale)) return r;
+  if (const int m = beyond_a_face(b_in_a, b_scale); m >= 0) {
+    r.clearance = face_clearance(xa, m, xb);
+    return r;
+  }
   const Bary bb = make_bary(xb);
   if (!bb.ok) return r;
   corners_in(xa, bb, a_in_b);
   const double a_scale = lambda_scale(a_in_b);
-  if (beyond_a_face(a_in_b, a_scale)) return r;
+  if (const int m = beyond_a_face(a_in_b, a_scale); m >= 0) {
+    r.clearance = face_clearance(xb, m, xa);
+    return r;
+  }
   double pa[4] = {0, 0, 0, 0}, pb[4] = {0, 0, 0, 0};
   Acc ab{0.0, 0.0, pa, pb}, ba_acc{0.0, 0.0, pb, pa};
   surface_in_potential(xa, a_in_b, a_scale, penalty, f, f + 12, ab);
@@ -305,6 +328,7 @@ PairEval contact_pair(const double xa[12], const double xb[12], const double va[
   const PotentialContact pc = potential_contact(xa, xb, law.normal_penalty, f);
   if (!pc.touching) {
     ft[0] = ft[1] = ft[2] = 0.0;
+    ev.clearance = pc.clearance;
     return ev;
   }
   const double nf = std::sqrt(pc.force[0] * pc.force[0] + pc.force[1] * pc.force[1] +

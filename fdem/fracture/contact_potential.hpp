@@ -22,6 +22,9 @@ struct PotentialContact {
   double point_a[4] = {0, 0, 0, 0};  // barycentric coordinates in a of the contact point [-]
   double point_b[4] = {0, 0, 0, 0};  // ... in b (force-weighted centroid of the tractions)
   bool touching = false;          // the tets overlap with a non-zero pressure
+  // > 0: a plane separates the tets with this gap [m] (the axis of the box test, or the face
+  // plane the face test rejected them by); 0: none found (touching, or the clipping gave zero).
+  double clearance = 0.0;
 };
 
 // xa, xb: [12] corner coordinates, xyz per corner [m] (either orientation). penalty: p_n [Pa].
@@ -50,6 +53,7 @@ struct PairEval {
   double damping_dissipated = 0.0;  // normal damping work of this call [J]
   double area = 0.0;              // contact area [m2]
   bool touching = false, slipping = false;
+  double clearance = 0.0;         // PotentialContact::clearance [m]
 };
 
 // Mean edge length of a tet from its corner coordinates xt [12] [m].

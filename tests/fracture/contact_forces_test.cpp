@@ -50,43 +50,72 @@ TEST(ContactForces, GatherConservesMomentumAndIsThreadIndependent) {
   for (double s : sum) EXPECT_LT(std::abs(s), 1e-11 * fmax * nn);
 }
 
-TEST(ContactForces, ApartPairIsSkippedOnlyWhileItsBoxesCannotMeet) {
-  // Two tets face to face 1e-3 apart, each moving 1e-5 per step towards the other: the boxes
-  // meet after 50 steps. With the bound `moved` (each node's displacement since set_pairs, here
-  // exact), the skip may leave the pair out only while 2 x moved < the gap at its last
-  // evaluation; evaluating every step (skip off) must give the same slots at every step, and the
-  // same first touching step. A bound that forgot the other tet's motion (moved < gap) would
-  // skip to step 100 and miss the contact.
+// Two tets face to face 1e-3 apart, each moving 1e-5 per step towards the other, the whole
+// scene turned by `tilt` [rad] about x then z (0: the faces horizontal, so the boxes are apart
+// until step 50; tilted, the boxes overlap from the start and the tets are told apart by a face
+// plane). Both ContactForces get the bound `moved` (each node's displacement since set_pairs,
+// here exact); one skips, the other evaluates every step. Returns the evaluations skipped;
+// first_touch: the first step at which each touches.
+int approach(double tilt, int first_touch[2], double* box_gap_at_start) {
   const std::vector<int32_t> tets = {0, 1, 2, 3, 4, 5, 6, 7};
   const double gap0 = 1e-3, step = 1e-5;
   const std::vector<double> x0 = {-1, -1, 0, 2, -1, 0, -1, 2, 0, 0, 0, -1,
                                   0.05, 0.0, gap0, -0.025, 0.0433, gap0, -0.025, -0.0433, gap0, 0.0, 0.0, 0.08 + gap0};
+  const double ca = std::cos(tilt), sa = std::sin(tilt), cb = std::cos(0.6 * tilt), sb = std::sin(0.6 * tilt);
+  auto turn = [&](double* p) {  // about x by tilt, then about z by 0.6 tilt
+    const double y = ca * p[1] - sa * p[2], z = sa * p[1] + ca * p[2];
+    const double x = cb * p[0] - sb * y, y2 = sb * p[0] + cb * y;
+    p[0] = x, p[1] = y2, p[2] = z;
+  };
   const std::vector<double> v(24, 0.0);
   ContactForces on(tets, 8, ContactLaw{1e9, 1e11, 0.6}), off(tets, 8, ContactLaw{1e9, 1e11, 0.6});
   off.set_skip_apart(false);
   const std::vector<int32_t> pair = {0, 1};
   on.set_pairs(pair);
   off.set_pairs(pair);
-  int skipped = 0, first_touch_on = -1, first_touch_off = -1;
+  int skipped = 0;
+  first_touch[0] = first_touch[1] = -1;
   for (int k = 0; k < 80; ++k) {
     std::vector<double> x = x0;
-    for (int c = 0; c < 8; ++c) x[3 * c + 2] += (c < 4 ? 1.0 : -1.0) * step * k;
+    for (int c = 0; c < 8; ++c) {
+      x[3 * c + 2] += (c < 4 ? 1.0 : -1.0) * step * k;
+      turn(&x[3 * c]);
+    }
+    if (k == 0) *box_gap_at_start = box_gap(x.data(), x.data() + 12);
     const double moved = step * k;
     const ContactTotals a = on.compute(x, v, 1e-6, moved), b = off.compute(x, v, 1e-6, moved);
     skipped += a.skipped;
     EXPECT_EQ(b.skipped, 0);
-    if (a.touching > 0 && first_touch_on < 0) first_touch_on = k;
-    if (b.touching > 0 && first_touch_off < 0) first_touch_off = k;
-    ASSERT_EQ(on.slots(), off.slots()) << "step " << k;
+    if (a.touching > 0 && first_touch[0] < 0) first_touch[0] = k;
+    if (b.touching > 0 && first_touch[1] < 0) first_touch[1] = k;
+    EXPECT_EQ(on.slots(), off.slots()) << "step " << k;
   }
-  std::printf("skipped %d of 80 evaluations; first touching step %d (skip) / %d (no skip)\n", skipped,
-              first_touch_on, first_touch_off);
-  EXPECT_GT(first_touch_off, 50);  // the boxes meet at step 50, the tets overlap after it
-  EXPECT_EQ(first_touch_on, first_touch_off);
-  EXPECT_GT(skipped, 40);  // about half the approach: the gap halves the allowance each time
   // Without a bound nothing is skipped.
   on.set_pairs(pair);
   EXPECT_EQ(on.compute(x0, v, 1e-6).skipped, 0);
+  return skipped;
+}
+
+TEST(ContactForces, ApartPairIsSkippedOnlyWhileAPlaneSeparatesIt) {
+  // The skip may leave a pair out only while 2 x moved < the clearance of the plane that
+  // separated it at its last evaluation, so the slots must equal the every-step evaluation's at
+  // every step and the first touching step must be the same. A bound that forgot the other
+  // tet's motion (moved < clearance) would skip to step 100 and miss the contact, checked.
+  for (const double tilt : {0.0, 0.7}) {
+    int touch[2];
+    double gap = 0.0;
+    const int skipped = approach(tilt, touch, &gap);
+    std::printf("tilt %.1f: box gap at the start %.3e m; skipped %d of 80 evaluations; first touching step %d "
+                "(skip) / %d (no skip)\n", tilt, gap, skipped, touch[0], touch[1]);
+    if (tilt == 0.0) {
+      EXPECT_GT(gap, 0.0);  // the box test separates them
+    } else {
+      EXPECT_EQ(gap, 0.0);  // the boxes overlap: a face plane separates them
+    }
+    EXPECT_GE(touch[1], 50);  // the faces meet at step 50 (to rounding, once turned)
+    EXPECT_EQ(touch[0], touch[1]);
+    EXPECT_GT(skipped, 40);  // about half the approach: each evaluation halves the allowance
+  }
 }
 
 TEST(ContactForces, FrictionHistoryFollowsThePair) {
