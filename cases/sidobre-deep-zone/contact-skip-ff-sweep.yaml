@@ -10,6 +10,16 @@
 # Written down before the runs (session 17, 14:05 UTC): craters bitwise the same; in the quiet
 # windows few joints break, so the limits live longer: more than half of the evaluations
 # skipped (run.log "contact pairs" line) and the contact kernel 15-35 % lower.
+# Result (binary 5395c1e: the box test's skip only; 8 min per run beside three other runs): the
+# craters bitwise the same (crater.yaml, energy.csv: held); 60.9 % of 575 M evaluations skipped
+# (held), but the contact kernel only 6.9 % lower (202.5 s against 217.6 s; missed), the stage
+# 3.2 % (464.2 s against 479.3 s): a pair stopped at the box test costs ~43 ns, the face-rejected
+# and clipped ones the rest. The fast forward jumped once, from the spike's crater to 10 ms, so
+# this too measured the step-by-step phase.
+# Rerun with 83849a7 (the face test's rejections skipped too, by their face plane's clearance),
+# written down before (session 17, 15:00 UTC): craters bitwise the same as above; more than 85 %
+# of the evaluations skipped (the face tests stop 35 % of them in the probe); the contact kernel
+# 20-40 % below the no-skip run's.
 sweep:
   name: sidobre-contact-skip-ff
   base: .
