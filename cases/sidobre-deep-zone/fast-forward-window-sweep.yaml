@@ -8,6 +8,12 @@
 # and the crater inside the model's run-to-run noise (a 1 % shorter step moved K by +63 % in
 # session 14): depth at 0.2 s 3-6 mm, K / w0^2 inside the fifteen settings' spread (5.3-7.5e4 so
 # far) widened by that noise.
+# Result (session 17, binary 7053f91, 67 min at one thread beside two to four other runs):
+# 302 870 steps, 0.444 of the reference's (missed, just below 0.45: the window's steps fell by
+# more than 3/5), 335 jumps against 338 (held); depth 3.15 mm at 0.1 s as the reference and 4.29
+# mm at 0.2 s against 4.56 (held), 11.92 mm3 and 242 fragments against 12.77 / 259, K / w0^2
+# 5.11e4 against 6.21e4 (inside the eight settings' 3.94-8.88e4: held). A 2 us window drills the
+# same crater within the model's noise in 2.25x fewer steps.
 sweep:
   name: sidobre-fast-forward-window
   base: .
