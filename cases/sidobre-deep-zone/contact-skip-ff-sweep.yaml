@@ -20,6 +20,13 @@
 # written down before (session 17, 15:00 UTC): craters bitwise the same as above; more than 85 %
 # of the evaluations skipped (the face tests stop 35 % of them in the probe); the contact kernel
 # 20-40 % below the no-skip run's.
+# Result (binary 83849a7, 10-12 min per run beside three other runs; the other kernels within
+# 3 % of each other, so the load was even): skip on and off bitwise the same (crater.yaml,
+# energy.csv), but not the same as 5395c1e's pair (missed): 203 against 201 fragments, 3211
+# against 3210 broken joints, depth, width, volume and removed fragments identical; the code
+# change moved the compiler's round-off (-march=native with FMA contraction), not the skip.
+# 95.3 % of 582 M evaluations skipped (held); the contact kernel 211.2 s against 323.6 s
+# (-34.7 %: held), the fdem stage 617.8 s against 726.3 s (-14.9 %).
 sweep:
   name: sidobre-contact-skip-ff
   base: .
