@@ -2,7 +2,7 @@
 // detection instead of the tets with a free face. The detector finds more candidate pairs;
 // a fracturing run changes only through the few extra pairs that touch (an enclosed tet's
 // edge or vertex against a tet of another fragment), by a small, bounded force.
-// fdem.contact.skip_apart: skipping the pairs whose boxes are provably still apart leaves a
+// fdem.contact.skip_apart: skipping the pairs that a plane provably still separates leaves a
 // fracturing run bitwise the same.
 #include <gtest/gtest.h>
 
