@@ -76,16 +76,20 @@ int cmd_sweep(const Args& a) {
   Sweep s = load_sweep(a.positional()[0], a.get("runs-dir", "runs"));
   expand_sweep(s);
   const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+  const std::string only = a.get("only");
+  if (a.flag("only") && (a.flag("emit-snakemake") || a.flag("compare")))
+    throw common::ConfigError("jetgroove sweep: --only picks runs to start or show; the comparison and the Snakemake "
+                              "workflow cover the whole grid (snakemake takes its own targets)");
   if (a.flag("emit-snakemake")) {
     emit_snakemake(s, a.get("emit-snakemake"), self);
     return 0;
   }
   if (a.flag("status"))
-    print_status(s, std::cout);
+    print_status(s, std::cout, only);
   else if (a.flag("compare"))
     write_comparison(s);
   else
-    run_sweep_local(s, a.get_int("jobs", 1), self);
+    run_sweep_local(s, a.get_int("jobs", 1), self, only);
   return 0;
 }
 
@@ -214,6 +218,7 @@ const std::vector<Command>& commands() {
         {"emit-snakemake", "DIR", "write a Snakemake workflow to DIR instead of running"},
         {"compare", "", "only write the comparison table from the runs already made"},
         {"status", "", "only say where each run stands (done, started: stage and simulated time, pending)"},
+        {"only", "GLOBS", "run (with --status: show) only the runs matching these comma-separated globs"},
         {"runs-dir", "DIR", "where run directories go (default runs)"}},
        cmd_sweep},
       {"calibrate", "fit one case input so that a crater output hits a target",

@@ -1,6 +1,7 @@
 // Sweep expansion, local execution, Snakemake emission and the comparison table.
 #include "pipelines/sweep.hpp"
 
+#include <fnmatch.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
@@ -214,7 +215,31 @@ std::string threads_per_run(int jobs) {
   return std::to_string(std::max<long>(1, (cores > 0 ? cores : 1) / std::max(1, jobs)));
 }
 
-void run_sweep_local(const Sweep& s, int jobs, const std::string& bin) {
+std::vector<size_t> select_variants(const Sweep& s, const std::string& only) {
+  std::vector<size_t> picked;
+  if (only.empty()) {
+    for (size_t i = 0; i < s.variants.size(); ++i) picked.push_back(i);
+    return picked;
+  }
+  std::vector<bool> in(s.variants.size(), false);
+  std::stringstream globs(only);
+  std::string glob;
+  while (std::getline(globs, glob, ',')) {
+    bool matched = false;
+    for (size_t i = 0; i < s.variants.size(); ++i)
+      if (::fnmatch(glob.c_str(), s.variants[i].name.c_str(), 0) == 0) in[i] = matched = true;
+    if (!matched)
+      throw common::ConfigError(cat(s.file.string(), ": --only '", glob, "' matches none of the sweep's ",
+                                    s.variants.size(), " run names (`jetgroove sweep ", s.file.string(),
+                                    " --status` lists them)"));
+  }
+  for (size_t i = 0; i < s.variants.size(); ++i)
+    if (in[i]) picked.push_back(i);
+  return picked;
+}
+
+void run_sweep_local(const Sweep& s, int jobs, const std::string& bin, const std::string& only) {
+  const std::vector<size_t> picked = select_variants(s, only);
   const std::string threads = threads_per_run(jobs);
   common::log_info("sweep") << jobs << " run(s) at a time, " << threads << " thread(s) each"
                             << (std::getenv("OMP_NUM_THREADS") ? " (OMP_NUM_THREADS)" : " (cores / jobs)");
@@ -252,9 +277,9 @@ void run_sweep_local(const Sweep& s, int jobs, const std::string& bin) {
       ::usleep(100000);
     }
   };
-  while ((next < s.variants.size() && passed_on == 0) || !running.empty()) {
-    if (next < s.variants.size() && int(running.size()) < jobs && common::interrupt_signal() == 0) {
-      const SweepVariant& v = s.variants[next++];
+  while ((next < picked.size() && passed_on == 0) || !running.empty()) {
+    if (next < picked.size() && int(running.size()) < jobs && common::interrupt_signal() == 0) {
+      const SweepVariant& v = s.variants[picked[next++]];
       const fs::path log = s.runs_dir / s.name / v.name / "run.log";
       fs::create_directories(log.parent_path());
       const pid_t pid = ::fork();
@@ -281,12 +306,12 @@ void run_sweep_local(const Sweep& s, int jobs, const std::string& bin) {
   }
   if (const int sig = passed_on ? passed_on : common::interrupt_signal())
     throw common::InterruptedError(cat("sweep ", s.name, ": stopped by signal ", sig, " (", strsignal(sig), "): ",
-                                       s.variants.size() - next + stopped, " of ", s.variants.size(),
-                                       " runs not finished (", stopped, " cut, they resume; ", s.variants.size() - next,
+                                       picked.size() - next + stopped, " of ", picked.size(),
+                                       " runs not finished (", stopped, " cut, they resume; ", picked.size() - next,
                                        " not started); run the same command again to go on"),
                                    sig);
-  write_comparison(s);  // with failed runs too: their rows are empty
-  if (failed) throw common::NumericsError(cat("sweep ", s.name, ": ", failed, " of ", s.variants.size(), " runs failed"));
+  write_comparison(s);  // the whole grid, with failed and unselected runs too: their rows are empty
+  if (failed) throw common::NumericsError(cat("sweep ", s.name, ": ", failed, " of ", picked.size(), " runs failed"));
 }
 
 void emit_snakemake(const Sweep& s, const fs::path& dir, const std::string& bin) {
@@ -372,12 +397,14 @@ void write_seed_summary(const Sweep& s, const std::vector<std::string>& cols,
     numeric_x = axis_number(s.parameters[x_axis].key, s.variants[i].values[x_axis].second).has_value();
   plot << s.name << ": mean +- std over " << s.parameters[seed_axis].values.size() << " seeds\n"
        << (numeric_x ? axis_label(s.parameters[x_axis].key) : std::string("point")) << "\n";
+  size_t points = 0;
   for (const auto& [g, members] : groups)
     for (const auto& c : cols) {
       std::vector<double> v;
       for (size_t i : members)
         if (const auto it = rows[i].find(c); it != rows[i].end()) v.push_back(it->second);
       if (v.empty()) continue;
+      ++points;
       double mean = 0, var = 0;
       for (double x : v) mean += x / static_cast<double>(v.size());
       for (double x : v) var += (x - mean) * (x - mean) / std::max<double>(1.0, static_cast<double>(v.size() - 1));
@@ -391,18 +418,21 @@ void write_seed_summary(const Sweep& s, const std::vector<std::string>& cols,
     }
   common::write_file_atomic(dir / "comparison_by_seed.csv", csv.str());
   common::write_file_atomic(dir / "comparison_by_seed.md", md.str());
-  if (!numeric_x) return;  // a named axis (e.g. a jet target): the table says it all
+  // A named axis (e.g. a jet target): the table says it all; no run finished yet: nothing to plot.
+  if (!numeric_x || points == 0) return;
   common::write_file_atomic(dir / "comparison_by_seed_plot.csv", plot.str());
   common::run_plot_script("pipelines/plot/seed_scatter.py", dir / "comparison_by_seed_plot.csv",
                           dir / "comparison_by_seed.png", "the sweep's seed scatter plot");
 }
 }  // namespace
 
-void print_status(const Sweep& s, std::ostream& os) {
+void print_status(const Sweep& s, std::ostream& os, const std::string& only) {
   const std::string last = s.last_stage.empty() ? stages().back().name : s.last_stage;
+  const std::vector<size_t> picked = select_variants(s, only);
   std::ostringstream rows;
   size_t done = 0, started = 0;
-  for (const auto& v : s.variants) {
+  for (const size_t i : picked) {
+    const SweepVariant& v = s.variants[i];
     const fs::path dir = s.runs_dir / s.name / v.name;
     std::string state = "pending", detail;
     if (fs::exists(dir / last / "inputs.sha256")) {
@@ -432,9 +462,10 @@ void print_status(const Sweep& s, std::ostream& os) {
     }
     rows << "| " << v.name << " | " << state << " | " << (detail.empty() ? "-" : detail) << " |\n";
   }
-  os << "sweep " << s.name << " (" << (s.runs_dir / s.name).string() << "): " << s.variants.size() << " runs, "
-     << done << " done, " << started << " started (running or cut: the next `jetgroove sweep` resumes them), "
-     << s.variants.size() - done - started << " pending\n\n| variant | state | where |\n|---|---|---|\n"
+  os << "sweep " << s.name << " (" << (s.runs_dir / s.name).string() << "): " << picked.size() << " runs"
+     << (picked.size() < s.variants.size() ? cat(" of ", s.variants.size(), " (--only)") : "") << ", " << done
+     << " done, " << started << " started (running or cut: the next `jetgroove sweep` resumes them), "
+     << picked.size() - done - started << " pending\n\n| variant | state | where |\n|---|---|---|\n"
      << rows.str();
 }
 

@@ -40,11 +40,16 @@ Sweep load_sweep(const std::filesystem::path& file, const std::filesystem::path&
 // Writes one case file per grid point under runs/<sweep>/cases/<variant>/case.yaml, each
 // validated against the case schema (a bad key path or value is reported against the sweep file).
 void expand_sweep(Sweep& s);
-// Runs every variant with `jetgroove run` in at most `jobs` concurrent processes, then writes
-// the comparison (write_comparison); if runs failed, after the table of the others, throws
-// common::NumericsError naming how many. A SIGINT / SIGTERM / SIGHUP is passed on to the
-// running runs, no further run starts, and it throws common::InterruptedError (no comparison).
-void run_sweep_local(const Sweep& s, int jobs, const std::string& jetgroove_binary);
+// jetgroove sweep --only: the indices (in grid order) of the variants whose names match one of
+// the comma-separated shell globs in `only`, e.g. "seed-3_*feldspar*"; every variant when it is
+// empty. A glob that matches no variant is a ConfigError naming it.
+std::vector<size_t> select_variants(const Sweep& s, const std::string& only);
+// Runs the variants `only` picks (select_variants; all when empty) with `jetgroove run` in at most `jobs` concurrent
+// processes, then writes the comparison of the whole grid (write_comparison); if runs failed,
+// after the table of the others, throws common::NumericsError naming how many. A SIGINT /
+// SIGTERM / SIGHUP is passed on to the running runs, no further run starts, and it throws
+// common::InterruptedError (no comparison).
+void run_sweep_local(const Sweep& s, int jobs, const std::string& jetgroove_binary, const std::string& only = "");
 // Emits DIR/Snakefile whose rules call the stage commands; `snakemake --cores N` runs it.
 void emit_snakemake(const Sweep& s, const std::filesystem::path& dir, const std::string& jetgroove_binary);
 // Reads each variant's crater.yaml and writes runs/<sweep>/comparison.{csv,md} and a plot.
@@ -52,7 +57,8 @@ void write_comparison(const Sweep& s);
 // jetgroove sweep --status: where each variant stands, read from its run directory (no run is
 // started): done (its last stage complete), started (the stage it is in; for fdem the
 // simulated time and depth of crater.csv's last row and the newest checkpoint's step), or
-// pending. A started run may be running or cut: the next `jetgroove sweep` resumes it.
-void print_status(const Sweep& s, std::ostream& os);
+// pending. A started run may be running or cut: the next `jetgroove sweep` resumes it. With
+// `only`, just the variants it picks (select_variants).
+void print_status(const Sweep& s, std::ostream& os, const std::string& only = "");
 
 }  // namespace jetgroove::pipelines

@@ -191,6 +191,48 @@ TEST(SweepStatus, DoneStartedAndPendingRunsWithTheCutRunsTimeDepthAndCheckpoint)
   fs::remove_all(runs);
 }
 
+// --only: the runs whose names match one of the comma-separated globs, in grid order; only they
+// start (a stand-in binary that just says it ran) and only they are in the status table; the
+// comparison still covers the whole grid (here with no run finished: no seed plot is tried,
+// which once failed on an empty figure). A glob matching nothing is refused, naming it.
+TEST(SweepOnly, GlobsPickTheRunsThatStartAndThoseTheStatusShows) {
+  namespace jc = jetgroove::common;
+  const fs::path runs = fs::temp_directory_path() / "jetgroove_sweep_only";
+  jp::Sweep s = depth_sweep("only", runs);
+  s.file = "only-sweep.yaml";
+  s.parameters = {{"fdem.granite.seed", {"2", "3"}, {}}, {"fdem.granite.defect_intensity", {"0.2", "0.25"}, {}}};
+  for (const char* seed : {"2", "3"})
+    for (const char* di : {"0.2", "0.25"})
+      s.variants.push_back({std::string("seed-") + seed + "_di-" + di,
+                            {{"fdem.granite.seed", seed}, {"fdem.granite.defect_intensity", di}}, {}, runs / "unused.yaml"});
+  EXPECT_EQ(jp::select_variants(s, ""), (std::vector<size_t>{0, 1, 2, 3}));
+  EXPECT_EQ(jp::select_variants(s, "seed-3_*"), (std::vector<size_t>{2, 3}));
+  EXPECT_EQ(jp::select_variants(s, "*-0.25,seed-2_di-0.2"), (std::vector<size_t>{0, 1, 3}));
+  EXPECT_EQ(jp::select_variants(s, "seed-2_di-0.2,seed-2_*"), (std::vector<size_t>{0, 1}));  // each once
+  try {
+    jp::select_variants(s, "seed-3_*,seed-9_*");
+    ADD_FAILURE() << "a glob matching no run was accepted";
+  } catch (const jc::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("only-sweep.yaml: --only 'seed-9_*' matches none of the sweep's 4 run names"),
+              std::string::npos) << e.what();
+  }
+  const fs::path fake = runs / "fake-jetgroove";
+  jc::write_file_atomic(fake, "#!/bin/sh\necho ran\n");
+  fs::permissions(fake, fs::perms::owner_all);
+  jp::run_sweep_local(s, 2, fake.string(), "*_di-0.2");
+  for (const auto& v : s.variants)
+    EXPECT_EQ(fs::exists(runs / "only" / v.name / "run.log"), v.name.ends_with("_di-0.2")) << v.name;
+  std::ostringstream os;
+  jp::print_status(s, os, "seed-3_*");
+  const std::string out = os.str();
+  EXPECT_NE(out.find("2 runs of 4 (--only), 0 done, 1 started"), std::string::npos) << out;
+  EXPECT_NE(out.find("| seed-3_di-0.25 | pending | - |"), std::string::npos) << out;
+  EXPECT_EQ(out.find("seed-2"), std::string::npos) << out;
+  const std::string table = jc::read_file(runs / "only" / "comparison.csv");
+  for (const auto& v : s.variants) EXPECT_NE(table.find("\n" + v.name + ","), std::string::npos) << table;
+  fs::remove_all(runs);
+}
+
 // SIGTERM to the sweep process alone (not its group) while two of three runs are running: the
 // sweep passes it on to both, starts no third run, writes no comparison and throws
 // InterruptedError (exit code 143); a run's log is appended to, each invocation under a header.
