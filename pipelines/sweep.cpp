@@ -434,16 +434,21 @@ void print_status(const Sweep& s, std::ostream& os, const std::string& only) {
   for (const size_t i : picked) {
     const SweepVariant& v = s.variants[i];
     const fs::path dir = s.runs_dir / s.name / v.name;
-    std::string state = "pending", detail;
-    if (fs::exists(dir / last / "inputs.sha256")) {
+    // The first stage up to the last not complete is the one it is in: a stage that reruns
+    // (after a rebuild, say) drops its marker while the later stages still hold theirs.
+    std::string state = "pending", detail, in;
+    for (const auto& st : stages()) {
+      if (!fs::exists(dir / st.name / "inputs.sha256")) {
+        in = st.name;
+        break;
+      }
+      if (st.name == last) break;
+    }
+    if (in.empty()) {
       state = "done", ++done;
     } else if (fs::exists(dir / "run.log")) {
       state = "started", ++started;
-      for (const auto& st : stages())  // the first stage not complete is the one it is in
-        if (!fs::exists(dir / st.name / "inputs.sha256")) {
-          detail = st.name;
-          break;
-        }
+      detail = in;
       try {
         const DepthSeries d = read_depth_series(dir / "fdem" / "crater.csv");
         if (!d.t.empty()) {

@@ -55,7 +55,8 @@ void emit_snakemake(const Sweep& s, const std::filesystem::path& dir, const std:
 // Reads each variant's crater.yaml and writes runs/<sweep>/comparison.{csv,md} and a plot.
 void write_comparison(const Sweep& s);
 // jetgroove sweep --status: where each variant stands, read from its run directory (no run is
-// started): done (its last stage complete), started (the stage it is in; for fdem the
+// started): done (every stage up to its last complete), started (the first stage not complete,
+// e.g. one rerunning after a rebuild while the later ones still hold old results; for fdem the
 // simulated time and depth of crater.csv's last row and the newest checkpoint's step), or
 // pending. A started run may be running or cut: the next `jetgroove sweep` resumes it. With
 // `only`, just the variants it picks (select_variants).

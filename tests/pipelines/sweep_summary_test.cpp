@@ -164,17 +164,21 @@ TEST(SweepNames, TheSameRunTwiceIsRefusedNamingTheFileAndTheValues) {
   fs::remove_all(runs);
 }
 
-// jetgroove sweep --status on run directories made by hand: a run whose last stage is complete
+// jetgroove sweep --status on run directories made by hand: a run whose stages are all complete
 // (inputs.sha256), one cut in fdem (cfd and coupling complete, crater.csv rows up to t 0.05 s at
-// 2.5 mm, two checkpoints, the newest step 250) and one never started.
+// 2.5 mm, two checkpoints, the newest step 250), one never started, and one whose fdem stage
+// reruns (its marker dropped, as after a rebuild) while the last stage still holds its old one.
 TEST(SweepStatus, DoneStartedAndPendingRunsWithTheCutRunsTimeDepthAndCheckpoint) {
   namespace jc = jetgroove::common;
   const fs::path runs = fs::temp_directory_path() / "jetgroove_sweep_status";
   jp::Sweep s = depth_sweep("st", runs);
-  for (const char* n : {"a", "b", "c"}) s.variants.push_back({n, {}, {}, {}});
-  const fs::path a = runs / "st" / "a", b = runs / "st" / "b";
-  jc::write_file_atomic(a / "run.log", "");
-  jc::write_file_atomic(a / jp::stages().back().name / "inputs.sha256", "key\n");
+  for (const char* n : {"a", "b", "c", "d"}) s.variants.push_back({n, {}, {}, {}});
+  const fs::path a = runs / "st" / "a", b = runs / "st" / "b", d = runs / "st" / "d";
+  for (const fs::path& r : {a, d}) {
+    jc::write_file_atomic(r / "run.log", "");
+    for (const auto& st : jp::stages()) jc::write_file_atomic(r / st.name / "inputs.sha256", "key\n");
+  }
+  fs::remove(d / "fdem" / "inputs.sha256");
   jc::write_file_atomic(b / "run.log", "");
   for (const char* st : {"cfd", "coupling"}) jc::write_file_atomic(b / st / "inputs.sha256", "key\n");
   jc::write_file_atomic(b / "fdem" / "crater.csv", "time_s,max_depth_m,width_m\n0,0,0\n0.05,0.0025,0.001\n");
@@ -183,7 +187,8 @@ TEST(SweepStatus, DoneStartedAndPendingRunsWithTheCutRunsTimeDepthAndCheckpoint)
   std::ostringstream os;
   jp::print_status(s, os);
   const std::string out = os.str();
-  EXPECT_NE(out.find("3 runs, 1 done, 1 started"), std::string::npos) << out;
+  EXPECT_NE(out.find("4 runs, 1 done, 2 started"), std::string::npos) << out;
+  EXPECT_NE(out.find("| d | started | fdem |"), std::string::npos) << out;
   EXPECT_NE(out.find("1 pending"), std::string::npos) << out;
   EXPECT_NE(out.find("| a | done | - |"), std::string::npos) << out;
   EXPECT_NE(out.find("| b | started | fdem: t 0.05 s, depth 2.5 mm, newest checkpoint step 250 |"), std::string::npos) << out;
