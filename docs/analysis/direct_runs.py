@@ -12,8 +12,12 @@ removed (point 1), and, per seed and target run at several DI, each DI's removed
 the reference DI's (point 1's second part).
 
 With --plot PNG: depth against time of every finished run, the range shaded.
+With --keep DIR: each finished run's fdem/crater.csv, crater.yaml and manifest.yaml copied to
+DIR/<sweep>/<run>/fdem/ (a few hundred kB a run), which this script reads as it reads a run
+directory: the results outlive the machine's run directories (docs/data/, committed).
 
 Usage: docs/analysis/direct_runs.py RUN_OR_SWEEP_DIR... [--range 2e-3 6e-3] [--reference-di 0.3] [--plot PNG]
+                                   [--keep DIR]
 A directory holding fdem/ is a run; any other is a sweep whose subdirectories are runs (those
 without fdem/crater.yaml are listed as unfinished and not counted). Reads SI units; prints ms,
 mm, mm3, min.
@@ -21,8 +25,12 @@ mm, mm3, min.
 import argparse
 import csv
 import pathlib
+import shutil
 
 import yaml
+
+
+KEPT = ("crater.csv", "crater.yaml", "manifest.yaml")  # all that read_run reads
 
 
 def run_dirs(paths):
@@ -128,14 +136,20 @@ def main():
     ap.add_argument("--range", nargs=2, type=float, default=[2e-3, 6e-3], metavar=("LO", "HI"))
     ap.add_argument("--reference-di", type=float, default=0.3)
     ap.add_argument("--plot", help="write depth against time of every finished run to this PNG")
+    ap.add_argument("--keep", help="copy each finished run's crater and manifest files under this directory")
     a = ap.parse_args()
     runs, unfinished = [], []
     for d in run_dirs(a.paths):
         r = read_run(d)
         if r is None:
             unfinished.append(d.name)
-        else:
-            runs.append(r)
+            continue
+        runs.append(r)
+        if a.keep:
+            dest = pathlib.Path(a.keep) / d.parent.name / d.name / "fdem"
+            dest.mkdir(parents=True, exist_ok=True)
+            for f in KEPT:
+                shutil.copy2(d / "fdem" / f, dest / f)
     runs.sort(key=lambda r: (r["seed"], r["target"], r["di"]))
     print(table(runs))
     lo, hi = a.range
