@@ -1,0 +1,38 @@
+# Issue 9 point 4(c) and issue 11 point 2 on the calibrated setting, whose depth is the rock's
+# (not the benchmark's zone floor, bench/results/2026-12-23T1900-vm-benchmark-resolution-seeds.md):
+# the crater depth against the element size of the fracturable zone (h_fine 0.7 / 0.6 / 0.5 mm)
+# against wall time, for two seeds on the feldspar centre, with the keys of
+# spike-targets-direct-sweep.yaml (DI 0.3, the 1 GPa / 1 us spike, w0 0.034 um under
+# fill_width fixed, the fast forward) but 50 ms of jetting instead of 0.2 s, so that the finest
+# level (cost ~ h^-4 at fixed simulated time: ~2x h 0.6's) fits in a session at one thread.
+# Written down before the runs (session 18, 16:35 UTC), from the campaign's h 0.6 runs (seed 3
+# feldspar centre at DI 0.20: 1.88 mm after the spike, 2.54 mm at 50 ms) and the rate law's h
+# dependence (docs/validation.md, "Mesh-objective filling": the drilling rate goes roughly as
+# h^-2 under the default fill_length hop): for each seed the depth at 50 ms grows as h falls
+# (0.7 <= 0.6 <= 0.5 mm), with 0.5 mm 5-25 % deeper than 0.6 mm (the spike's crater, ~3/4 of the
+# depth at 50 ms, changing less than the drilling); fdem wall time against h 0.6's: 0.4-0.7 at
+# 0.7 mm, 1.7-2.5 at 0.5 mm. Table: docs/analysis/resolution_table.py RUNS/sidobre-resolution-direct
+# --default 0.6e-3.
+sweep:
+  name: sidobre-resolution-direct
+  base: .
+  parameters:
+    - key: fdem.granite.seed
+      values: [3, 4]
+    - key: fdem.mesh.h_fine
+      values: [0.7 mm, 0.6 mm, 0.5 mm]
+    - key: coupling.time.spike_peak
+      values: [1 GPa]
+    - key: coupling.time.spike_duration
+      values: [1 us]
+    - key: fdem.fracture.fill_width
+      values: [fixed]
+    - key: fdem.time.fast_forward.enabled
+      values: [true]
+    - key: fdem.fracture.fill_aperture
+      values: [0.034e-6]
+    - key: fdem.time.end_time
+      values: [0.05]
+    - key: fdem.output.vtu_interval
+      values: [10e-3]
+  metrics: [max_depth_m, width_m, removed_volume_m3, removed_fragments, broken_joints, broken_flaw, end_time_s, fdem_wall_s, fdem_steps]
