@@ -10,6 +10,10 @@
 # 2.78 / 4.86; seed 3 3.07 / 4.94, 2.84 / 4.42; seed 4 2.70 / 4.36, 2.84 / 4.53; and removes a
 # volume within +-30 % of the same seed's DI 0.30 run: no marked difference in removal, so the
 # point's "markedly less or no removal at DI 0.20 and 0.25" is not what this model does.
+# Results (binary 5e928de, one thread; kept in docs/data/ with docs/analysis/direct_runs.py
+# --keep): session 18, seed 3 DI 0.20 4.58 mm (inside its bounds; 17:15 UTC), 310 fragments and
+# 1.01x the volume of seed 3's DI 0.30 run (4.58 mm, 310 fragments): the same removal, while 26 %
+# fewer joints broke (2898 against 3903).
 sweep:
   name: sidobre-spike-di-direct
   base: .

@@ -21,7 +21,10 @@
 # 4.19 mm (inside; 09:05 UTC), seed 7 quartz 3.82 mm (inside; 09:17 UTC); session 16: seed 3
 # boundary 4.17 mm (inside; 11:27 UTC), seed 3 quartz 4.90 mm (0.25 mm above; 11:34 UTC);
 # session 17: seed 4 boundary 4.11 mm (inside; 13:21 UTC), seed 6 feldspar 4.88 mm (inside;
-# 13:33 UTC).
+# 13:33 UTC). Session 18 (a fresh machine: the run directories above were lost, their figures
+# are in docs/validation.md; binary 5e928de, `--only` to run what fits in a session, finished
+# runs kept with `docs/analysis/direct_runs.py RUNS/sidobre-spike-targets-direct --keep
+# docs/data`): seed 3 feldspar 4.58 mm (inside; 17:35 UTC).
 sweep:
   name: sidobre-spike-targets-direct
   base: .
