@@ -266,7 +266,9 @@ private:
     while (sim_.time() < s_.end_time - 1e-12 * sim_.dt()) {
       sim_.run(std::min(s_.end_time, sim_.time() + chunk), [this](const Simulation&) { after_step(); }, 1);
       const std::array<int64_t, 3> now = progress();
-      const bool due = sim_.crater() && sim_.crater()->next_wetting_in() < s_.end_time - sim_.time();
+      // The time the next crack is full, not the time left from the last refresh: after a fast-forward
+      // jump that is most of the jump (a wetting due at once looked due after end_time).
+      const bool due = sim_.crater() && sim_.crater()->next_wetting_at() < s_.end_time;
       if (now != last || due) {
         last = now;
         quiet_since = sim_.time();

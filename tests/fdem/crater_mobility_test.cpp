@@ -407,5 +407,37 @@ TEST(FastForward, AnEarlyStopJumpsToEndTimeWithTheSameCrater) {
   std::filesystem::remove_all(dir);
 }
 
+// The early stop right after a fast-forward jump longer than the time left: a 150 us run of the
+// filling cube jumps from ~7 us to its first wetting (~97 us), with 53 us left; that wetting is
+// due at once and must be made before the stop, so the run has the fast-forward-only run's
+// crater. (The stop once compared the time to the wetting counted from the last refresh, ~90 us
+// here, with the time left, and held the state without the wetting.)
+TEST(FastForward, AnEarlyStopAfterALongJumpStillMakesTheWettingDueThen) {
+  const auto dir = std::filesystem::temp_directory_path() / ("jetgroove_ff_long_jump_test_" + std::to_string(getpid()));
+  CubeRun o = filling(2e-6);
+  o.end_time = 150e-6;
+  o.fast_forward = {true, 3e-6, 1e-6};
+  o.out = dir / "ff";
+  const StopRun ff = run_weak_cube(o);
+  o.early_stop = true;
+  o.window = 2e-6;
+  o.out = dir / "stop";
+  const StopRun stop = run_weak_cube(o);
+  const auto hf = wetting_history(dir / "ff"), hs = wetting_history(dir / "stop");
+  std::printf("fast forward: %zu wettings, %zu wetted, %lld jumps; with early stop: stop %.4e s, %zu wettings, %zu wetted, "
+              "%lld jumps\n",
+              hf.size(), ff.wetted, static_cast<long long>(ff.result.fast_forward_jumps), stop.result.early_stop_time,
+              hs.size(), stop.wetted, static_cast<long long>(stop.result.fast_forward_jumps));
+  ASSERT_GE(hf.size(), 2u);  // the wetting at ~97 us happened in the fast-forward-only run
+  EXPECT_GT(hf[1].first, 80e-6);
+  EXPECT_LT(hf[1].first, 150e-6);
+  EXPECT_GT(stop.result.early_stop_time, hf[1].first);
+  EXPECT_EQ(stop.time, 150e-6);
+  EXPECT_EQ(stop.wetted, ff.wetted);
+  EXPECT_EQ(stop.broken, ff.broken);
+  EXPECT_EQ(stop.removed_tets, ff.removed_tets);
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace jetgroove::fdem
