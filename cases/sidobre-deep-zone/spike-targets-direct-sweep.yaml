@@ -24,7 +24,8 @@
 # 13:33 UTC). Session 18 (a fresh machine: the run directories above were lost, their figures
 # are in docs/validation.md; binary 5e928de, `--only` to run what fits in a session, finished
 # runs kept with `docs/analysis/direct_runs.py RUNS/sidobre-spike-targets-direct --keep
-# docs/data`): seed 3 feldspar 4.58 mm (inside; 17:35 UTC).
+# docs/data`): seed 3 feldspar 4.58 mm (inside; 17:35 UTC; the depth at 0.197 s: the early-stop
+# fault fixed in 61b2cd5 held its last 3 ms, docs/validation.md). The rest on the fixed binary.
 sweep:
   name: sidobre-spike-targets-direct
   base: .
