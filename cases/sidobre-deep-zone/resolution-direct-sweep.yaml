@@ -13,6 +13,13 @@
 # depth at 50 ms, changing less than the drilling); fdem wall time against h 0.6's: 0.4-0.7 at
 # 0.7 mm, 1.7-2.5 at 0.5 mm. Table: docs/analysis/resolution_table.py RUNS/sidobre-resolution-direct
 # --default 0.6e-3.
+# Session 18: the first runs (binary 269a509) found a fault: at 0.7 and 0.6 mm the first jump (to
+# the water's arrival, ~26 ms) is longer than the 24 ms left after it, and the early stop then
+# held the spike's crater to 50 ms (1.57-1.74 mm); fixed in 61b2cd5 (docs/fdem.md "Fast
+# forward"), and the runs redone on it. h 0.5 mm costs more than predicted: its water arrives at
+# 15.3 ms (the finer crater drills sooner) and it steps at 69 steps/s against ~140 at 0.6 mm, so
+# ~4x h 0.6's wall time to 50 ms, not 1.7-2.5x (missed); cut at 17 ms to fit the session, left
+# for a session of its own (~2 h for both seeds at once).
 sweep:
   name: sidobre-resolution-direct
   base: .
