@@ -370,21 +370,27 @@ TEST(FastForward, SameWettingsAsTheStepByStepRunInAFractionOfTheSteps) {
   std::filesystem::remove_all(dir);
 }
 
-// The early stop beside the fast forward: once nothing is due before end_time the stop jumps the
-// held state to end_time (a 40 us run of the filling cube: its first wetting, ~97 us, is after
-// it, so the quiet rock stops one early-stop window after it settles), with the fast-forward-only
-// run's crater, and crater.csv's times strictly increasing (no row twice at the stop).
-TEST(FastForward, AnEarlyStopJumpsToEndTimeWithTheSameCrater) {
-  const auto dir = std::filesystem::temp_directory_path() / ("jetgroove_ff_stop_test_" + std::to_string(getpid()));
+// The filling cube (w 2 um) to end_time under the fast forward, without and with the early stop
+// (2 us window); their outputs in dir/ff and dir/stop.
+std::pair<StopRun, StopRun> fast_forward_without_and_with_stop(double end_time, const std::filesystem::path& dir) {
   CubeRun o = filling(2e-6);
-  o.end_time = 40e-6;
+  o.end_time = end_time;
   o.fast_forward = {true, 3e-6, 1e-6};
   o.out = dir / "ff";
   const StopRun ff = run_weak_cube(o);
   o.early_stop = true;
   o.window = 2e-6;
   o.out = dir / "stop";
-  const StopRun stop = run_weak_cube(o);
+  return {ff, run_weak_cube(o)};
+}
+
+// The early stop beside the fast forward: once nothing is due before end_time the stop jumps the
+// held state to end_time (a 40 us run of the filling cube: its first wetting, ~97 us, is after
+// it, so the quiet rock stops one early-stop window after it settles), with the fast-forward-only
+// run's crater, and crater.csv's times strictly increasing (no row twice at the stop).
+TEST(FastForward, AnEarlyStopJumpsToEndTimeWithTheSameCrater) {
+  const auto dir = std::filesystem::temp_directory_path() / ("jetgroove_ff_stop_test_" + std::to_string(getpid()));
+  const auto [ff, stop] = fast_forward_without_and_with_stop(40e-6, dir);
   std::printf("fast forward: %lld steps, %lld jumps, end %.4e s; with early stop: stop %.4e s, %lld steps, %lld jumps, "
               "end %.4e s\n",
               static_cast<long long>(ff.result.steps), static_cast<long long>(ff.result.fast_forward_jumps), ff.time,
@@ -414,15 +420,7 @@ TEST(FastForward, AnEarlyStopJumpsToEndTimeWithTheSameCrater) {
 // here, with the time left, and held the state without the wetting.)
 TEST(FastForward, AnEarlyStopAfterALongJumpStillMakesTheWettingDueThen) {
   const auto dir = std::filesystem::temp_directory_path() / ("jetgroove_ff_long_jump_test_" + std::to_string(getpid()));
-  CubeRun o = filling(2e-6);
-  o.end_time = 150e-6;
-  o.fast_forward = {true, 3e-6, 1e-6};
-  o.out = dir / "ff";
-  const StopRun ff = run_weak_cube(o);
-  o.early_stop = true;
-  o.window = 2e-6;
-  o.out = dir / "stop";
-  const StopRun stop = run_weak_cube(o);
+  const auto [ff, stop] = fast_forward_without_and_with_stop(150e-6, dir);
   const auto hf = wetting_history(dir / "ff"), hs = wetting_history(dir / "stop");
   std::printf("fast forward: %zu wettings, %zu wetted, %lld jumps; with early stop: stop %.4e s, %zu wettings, %zu wetted, "
               "%lld jumps\n",
