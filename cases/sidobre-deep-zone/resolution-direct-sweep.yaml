@@ -20,6 +20,12 @@
 # 15.3 ms (the finer crater drills sooner) and it steps at 69 steps/s against ~140 at 0.6 mm, so
 # ~4x h 0.6's wall time to 50 ms, not 1.7-2.5x (missed); cut at 17 ms to fit the session, left
 # for a session of its own (~2 h for both seeds at once).
+# Results so far (61b2cd5, one thread; kept in docs/data/sidobre-resolution-direct): h 0.7 mm
+# seed 3 1.96 mm (324 s, 52 646 steps, 16 jumps), seed 4 1.74 mm (436 s, 70 242 steps, 29
+# jumps); h 0.6 mm seed 4 2.24 mm (2136 s, half of it beside a CI run; 162 590 steps, 69 jumps):
+# deeper as h falls (held so far), +29 % from 0.7 to 0.6 mm on seed 4; tet-steps 3.8x h 0.7's
+# (the wall-time ratio 4.9x is load-inflated; predicted 1.4-2.5x for 0.7 -> 0.6: missed). Seed 3
+# at h 0.6 mm cut by SIGTERM at 41.9 ms; h 0.5 mm not run on the fixed binary.
 sweep:
   name: sidobre-resolution-direct
   base: .
