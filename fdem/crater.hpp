@@ -108,10 +108,9 @@ public:
   double removed_energy() const { return removed_energy_; }  // cumulative [J]
   int32_t removal_events() const { return events_; }
   int32_t broken_joints() const { return n_broken_; }
-  // Crack filling: simulated time until the next crack is full at the rates of the last
-  // refresh [s] (infinity when none is filling or filling is off).
-  double next_wetting_in() const { return next_wet_in_; }
-  // The load time at which that crack is full [s] (infinity as above).
+  // Crack filling: the load time at which the next crack is full at the rates of the last
+  // refresh [s] (infinity when none is filling or filling is off). An absolute time: the last
+  // refresh may lie a fast-forward jump back.
   double next_wetting_at() const { return t_fill_ + next_wet_in_; }
   const FractureSettings& settings() const { return fs_; }
 
