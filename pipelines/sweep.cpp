@@ -216,13 +216,8 @@ std::string threads_per_run(int jobs) {
 }
 
 std::vector<size_t> select_variants(const Sweep& s, const std::string& only) {
-  std::vector<size_t> picked;
-  if (only.empty()) {
-    for (size_t i = 0; i < s.variants.size(); ++i) picked.push_back(i);
-    return picked;
-  }
   std::vector<bool> in(s.variants.size(), false);
-  std::stringstream globs(only);
+  std::stringstream globs(only.empty() ? "*" : only);
   std::string glob;
   while (std::getline(globs, glob, ',')) {
     bool matched = false;
@@ -233,6 +228,7 @@ std::vector<size_t> select_variants(const Sweep& s, const std::string& only) {
                                     s.variants.size(), " run names (`jetgroove sweep ", s.file.string(),
                                     " --status` lists them)"));
   }
+  std::vector<size_t> picked;
   for (size_t i = 0; i < s.variants.size(); ++i)
     if (in[i]) picked.push_back(i);
   return picked;
