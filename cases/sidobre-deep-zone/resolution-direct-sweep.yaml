@@ -25,7 +25,9 @@
 # jumps); h 0.6 mm seed 4 2.24 mm (2136 s, half of it beside a CI run; 162 590 steps, 69 jumps):
 # deeper as h falls (held so far), +29 % from 0.7 to 0.6 mm on seed 4; tet-steps 3.8x h 0.7's
 # (the wall-time ratio 4.9x is load-inflated; predicted 1.4-2.5x for 0.7 -> 0.6: missed). Seed 3
-# at h 0.6 mm cut by SIGTERM at 41.9 ms; h 0.5 mm not run on the fixed binary.
+# at h 0.6 mm cut by SIGTERM at 41.9 ms, resumed in session 19: quiet since 41.9 ms, no wetting
+# due before 50 ms, so the fast forward jumped to the end: 2.54 mm (2276 s over both sessions,
+# 158 184 steps, 73 jumps), +30 % over its h 0.7 mm. h 0.5 mm not run on the fixed binary.
 sweep:
   name: sidobre-resolution-direct
   base: .
