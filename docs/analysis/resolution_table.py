@@ -7,7 +7,8 @@ Per level: seeds, how many ignited (depth above --ignited, default 1 mm: a crate
 start has removed a few single tets), depth mean, sample std, min and max, removed volume
 mean, cost (mean fdem wall time and tet-steps, model_tets x steps), and the depth error
 against the finest level: |mean - mean_finest| with its standard error
-sqrt(s^2 / n + s_finest^2 / n_finest). A level is on the Pareto front of (wall time, error)
+sqrt(s^2 / n + s_finest^2 / n_finest), both over the seeds the level shares with the finest
+level (the table names them when the finest level lacks some of the level's seeds). A level is on the Pareto front of (wall time, error)
 if no other level is as cheap and as accurate and better in one of them (the finest level,
 the reference, has error 0).
 
@@ -70,8 +71,18 @@ def levels(runs, ignited):
         })
     ref = out[-1]  # the finest level
     for lv in out:
-        lv["error"] = abs(lv["depth_mean"] - ref["depth_mean"])
-        lv["error_se"] = 0.0 if lv is ref else math.sqrt(lv["depth_std"] ** 2 / lv["n"] + ref["depth_std"] ** 2 / ref["n"])
+        # Against the finest level's seeds only (and those of the finest level it has): a seed
+        # missing from one level would otherwise count as a change of element size.
+        common = sorted(set(lv["seeds"]) & set(ref["seeds"]))
+        if not common:
+            raise SystemExit(f"h_fine {lv['h']:g} m: no seed in common with the finest level "
+                             f"(seeds {lv['seeds']} against {ref['seeds']})")
+        mine = [r["depth"] for r in runs if r["h"] == lv["h"] and r["seed"] in common]
+        theirs = [r["depth"] for r in runs if r["h"] == ref["h"] and r["seed"] in common]
+        (m, s), (mf, sf) = mean_std(mine), mean_std(theirs)
+        lv["compared_seeds"] = common
+        lv["error"] = abs(m - mf)
+        lv["error_se"] = 0.0 if lv is ref else math.sqrt(s ** 2 / len(mine) + sf ** 2 / len(theirs))
     for lv in out:
         lv["pareto"] = not any(
             o is not lv and o["wall_mean"] <= lv["wall_mean"] and o["error"] <= lv["error"]
@@ -86,6 +97,8 @@ def table(lvs, default=None):
     for lv in lvs:
         h = f"{lv['h'] * 1e3:g}" + (" (default)" if default is not None and abs(lv["h"] - default) < 1e-12 else "")
         err = "reference" if lv is lvs[-1] else f"{lv['error'] * 1e3:.2f} +- {lv['error_se'] * 1e3:.2f}"
+        if lv is not lvs[-1] and lv["compared_seeds"] != lv["seeds"]:
+            err += " (seed" + ("s " if len(lv["compared_seeds"]) > 1 else " ") + ", ".join(map(str, lv["compared_seeds"])) + ")"
         rows.append(f"| {h} | {lv['n']} | {lv['ignited']} | {lv['depth_mean'] * 1e3:.2f} +- {lv['depth_std'] * 1e3:.2f} "
                     f"| {lv['depth_min'] * 1e3:.2f}-{lv['depth_max'] * 1e3:.2f} | {lv['volume_mean'] * 1e9:.2f} "
                     f"| {lv['wall_mean']:.0f} | {lv['tet_steps_mean']:.3g} | {err} | {'yes' if lv['pareto'] else 'no'} |")
