@@ -27,7 +27,15 @@
 # (the wall-time ratio 4.9x is load-inflated; predicted 1.4-2.5x for 0.7 -> 0.6: missed). Seed 3
 # at h 0.6 mm cut by SIGTERM at 41.9 ms, resumed in session 19: quiet since 41.9 ms, no wetting
 # due before 50 ms, so the fast forward jumped to the end: 2.54 mm (2276 s over both sessions,
-# 158 184 steps, 73 jumps), +30 % over its h 0.7 mm. h 0.5 mm not run on the fixed binary.
+# 158 184 steps, 73 jumps), +30 % over its h 0.7 mm. Session 19, h 0.5 mm: seed 4 2.04 mm,
+# 9.61 mm3 (6262 s: 2333 s at one thread, the rest at two; 517 584 steps, 220 jumps): shallower
+# than at 0.6 mm (-9 %; predicted 5-25 % deeper: missed), because the depth at 50 ms is mostly
+# the spike's crater (1.89 / 1.63 / 1.74 mm at 0.5 / 0.6 / 0.7 mm), which moves with h without a
+# trend; the volume grows as h falls (6.84 / 7.49 / 9.61 mm3). Cost 5.1x h 0.6's tet-steps
+# (predicted 1.7-2.5x: missed). Seed 3 at 0.5 mm did not finish (checkpointed; 1.98 mm at
+# 22.8 ms). Written before it ends: the default 0.6 mm stays on the front of the two-seed table
+# if seed 3 ends deeper than 2.20 mm at 0.5 mm, and falls off it otherwise.
+# bench/results/2026-12-24T2030-vm-benchmark-resolution-direct.md.
 sweep:
   name: sidobre-resolution-direct
   base: .
