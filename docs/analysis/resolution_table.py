@@ -8,9 +8,9 @@ start has removed a few single tets), depth mean, sample std, min and max, remov
 mean, cost (mean fdem wall time and tet-steps, model_tets x steps), and the depth error
 against the finest level: |mean - mean_finest| with its standard error
 sqrt(s^2 / n + s_finest^2 / n_finest), both over the seeds the level shares with the finest
-level (the table names them when the finest level lacks some of the level's seeds). A level is on the Pareto front of (wall time, error)
-if no other level is as cheap and as accurate and better in one of them (the finest level,
-the reference, has error 0).
+level (the table names them when the finest level lacks some of the level's seeds). A level
+is on the Pareto front of (wall time, error) if no other level is as cheap and as accurate
+and better in one of them (the finest level, the reference, has error 0).
 
 Usage: docs/analysis/resolution_table.py SWEEP_DIR [--ignited 1e-3] [--default H]
 SWEEP_DIR holds one `jetgroove run` directory per variant (fdem/manifest.yaml and
@@ -71,8 +71,8 @@ def levels(runs, ignited):
         })
     ref = out[-1]  # the finest level
     for lv in out:
-        # Against the finest level's seeds only (and those of the finest level it has): a seed
-        # missing from one level would otherwise count as a change of element size.
+        # Over the seeds this level shares with the finest one: a seed missing from either would
+        # otherwise count as a change of element size.
         common = sorted(set(lv["seeds"]) & set(ref["seeds"]))
         if not common:
             raise SystemExit(f"h_fine {lv['h']:g} m: no seed in common with the finest level "

@@ -2,10 +2,11 @@
 """docs/analysis/resolution_table.py on synthetic sweep directories: three levels x two seeds
 whose depths, volumes and costs are chosen so the statistics are exact, plus a run without a
 crater.yaml (listed as failed, not counted) and a seed the finest level lacks (counted in its
-level, left out of that level's error against the finest). Checked: the per-level mean, sample std and
-ignition count, the error against the finest level and its standard error, and the Pareto
-flags (a level both slower and less accurate than another is off the front; the cheapest
-level and the reference are on it). Tolerance 1e-12 relative: the sums are of a few decimals."""
+level, left out of that level's error against the finest). Checked: the per-level mean,
+sample std and ignition count, the error against the finest level and its standard error,
+and the Pareto flags (a level both slower and less accurate than another is off the front;
+the cheapest level and the reference are on it). Tolerance 1e-12 relative: the sums are of a
+few decimals."""
 import importlib.util
 import math
 import pathlib
