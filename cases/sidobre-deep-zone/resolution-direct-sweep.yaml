@@ -34,7 +34,7 @@
 # trend; the volume grows as h falls (6.84 / 7.49 / 9.61 mm3). Cost 5.1x h 0.6's tet-steps
 # (predicted 1.7-2.5x: missed). Seed 3 at 0.5 mm did not finish (checkpointed; 1.98 mm at
 # 22.8 ms). Written before it ends: the default 0.6 mm stays on the front of the two-seed table
-# if seed 3 ends deeper than 2.20 mm at 0.5 mm, and falls off it otherwise.
+# if seed 3 ends deeper than 2.196 mm at 0.5 mm, and falls off it otherwise.
 # bench/results/2026-12-24T2030-vm-benchmark-resolution-direct.md.
 sweep:
   name: sidobre-resolution-direct
