@@ -32,8 +32,9 @@
 # than at 0.6 mm (-9 %; predicted 5-25 % deeper: missed), because the depth at 50 ms is mostly
 # the spike's crater (1.89 / 1.63 / 1.74 mm at 0.5 / 0.6 / 0.7 mm), which moves with h without a
 # trend; the volume grows as h falls (6.84 / 7.49 / 9.61 mm3). Cost 5.1x h 0.6's tet-steps
-# (predicted 1.7-2.5x: missed). Seed 3 at 0.5 mm did not finish (checkpointed; 1.98 mm at
-# 22.8 ms). Written before it ends: the default 0.6 mm stays on the front of the two-seed table
+# (predicted 1.7-2.5x: missed). Seed 3 at 0.5 mm did not finish: cut by SIGTERM at 34.7 ms
+# (2.15 mm, 8.50 mm3, 319 fragments; checkpoint at step 356 964; binary 61b2cd5 resumes it, a
+# build with other fdem code starts it again). Written before it ends: the default 0.6 mm stays on the front of the two-seed table
 # if seed 3 ends deeper than 2.196 mm at 0.5 mm, and falls off it otherwise.
 # bench/results/2026-12-24T2030-vm-benchmark-resolution-direct.md.
 sweep:
