@@ -14,7 +14,10 @@ the reference DI's (point 1's second part).
 With --plot PNG: depth against time of every finished run, the range shaded.
 With --keep DIR: each finished run's fdem/crater.csv, crater.yaml and manifest.yaml copied to
 DIR/<sweep>/<run>/fdem/ (a few hundred kB a run), which this script reads as it reads a run
-directory: the results outlive the machine's run directories (docs/data/, committed).
+directory: the results outlive the machine's run directories (docs/data/, committed). Beside
+them progress.csv, the run's progress from its run.log (simulated time, step, fdem wall time
+summed over the invocations that led to the result, broken joints, removed fragments), so that a
+run's cost up to an intermediate time can be read back too.
 
 Usage: docs/analysis/direct_runs.py RUN_OR_SWEEP_DIR... [--range 2e-3 6e-3] [--reference-di 0.3] [--plot PNG]
                                    [--keep DIR]
@@ -25,12 +28,55 @@ mm, mm3, min.
 import argparse
 import csv
 import pathlib
+import re
 import shutil
 
 import yaml
 
 
 KEPT = ("crater.csv", "crater.yaml", "manifest.yaml")  # all that read_run reads
+
+
+PROGRESS_LINE = re.compile(r"INFO  fdem: t (\S+) s .*\bstep (\d+) .*\bbroken (\d+) .*\bremoved fragments (\d+) .*\bwall (\S+) s")
+RESUMED_LINE = re.compile(r"INFO  fdem: resumed from .*\(step (\d+),")
+
+
+def progress(log_lines):
+    """(t [s], step, wall [s], broken joints, removed fragments) of each progress line of a run.log
+    that the result descends from. The log is appended by every invocation: a resumed one starts
+    at its checkpoint's step (rows past it, from the interrupted invocation, are dropped; its wall
+    time continues from the last row kept); an invocation that restarts from scratch (wall time
+    falls without a resume) discards everything before it."""
+    rows, offset, last_wall = [], 0.0, 0.0
+    for line in log_lines:
+        m = RESUMED_LINE.search(line)
+        if m:
+            rows = [r for r in rows if r[1] <= int(m.group(1))]
+            offset, last_wall = (rows[-1][2] if rows else 0.0), 0.0
+            continue
+        m = PROGRESS_LINE.search(line)
+        if not m:
+            continue
+        wall = float(m.group(5))
+        if wall < last_wall:
+            rows, offset = [], 0.0
+        last_wall = wall
+        rows.append((float(m.group(1)), int(m.group(2)), offset + wall, int(m.group(3)), int(m.group(4))))
+    return rows
+
+
+def keep(run, dest):
+    """Copy KEPT and write progress.csv (from run.log, when there is one) to dest."""
+    dest.mkdir(parents=True, exist_ok=True)
+    for f in KEPT:
+        shutil.copy2(run / "fdem" / f, dest / f)
+    log = run / "run.log"
+    if log.exists():
+        with open(log, errors="replace") as f:
+            rows = progress(f)
+        with open(dest / "progress.csv", "w") as f:
+            f.write("time_s,step,wall_s,broken_joints,removed_fragments\n")
+            f.writelines(f"{t:.6g},{step},{wall:.1f},{broken},{frags}\n" for t, step, wall, broken, frags in rows)
 
 
 def run_dirs(paths):
@@ -146,10 +192,7 @@ def main():
             continue
         runs.append(r)
         if a.keep:
-            dest = pathlib.Path(a.keep) / d.parent.name / d.name / "fdem"
-            dest.mkdir(parents=True, exist_ok=True)
-            for f in KEPT:
-                shutil.copy2(d / "fdem" / f, dest / f)
+            keep(d, pathlib.Path(a.keep) / d.parent.name / d.name / "fdem")
     runs.sort(key=lambda r: (r["seed"], r["target"], r["di"]))
     print(table(runs))
     lo, hi = a.range

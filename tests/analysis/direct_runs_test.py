@@ -5,8 +5,11 @@ counted). Checked: the first removal (the first crater.csv row with a removed te
 half the end time (the last row at or before it), the count inside [2, 6] mm with fragments
 removed (the run without removal is out though its depth is inside), and the DI volume ratio
 against DI 0.30 of the same seed and target, the wall time's mark for a resumed run whose
-manifest counts only its last invocation, and that the plot is written. Tolerance 1e-12
-relative: the values are decimals read back."""
+manifest counts only its last invocation, and that the plot is written. progress() on a
+synthetic run.log of three invocations (one restarted from scratch, then one cut and resumed from
+a checkpoint older than its last progress line): the rows the result descends from, the wall time
+summed over them; keep() writes them to progress.csv. Tolerance 1e-12 relative: the values are
+decimals read back."""
 import importlib.util
 import pathlib
 import sys
@@ -34,6 +37,21 @@ def make_run(root, name, seed, di, rows, volume, fragments, finished=True, resum
         t, h, _ = rows[-1]
         (fdem / "crater.yaml").write_text(f"end_time_s: {t}\nmax_depth_m: {h}\nwidth_m: 0.002\n"
                                           f"removed_volume_m3: {volume}\nremoved_fragments: {fragments}\n")
+
+
+def progress_line(t, step, wall, broken=10, fragments=2):
+    return (f"[ {wall + 1:7.1f}s] INFO  fdem: t {t:.4e} s  dt 2.659e-09 s  step {step}  KE 5.6e-04 J  "
+            f"broken {broken}  softening 30  removed fragments {fragments} (3 tets)  residual 5.6e-04  wall {wall:.1f} s\n")
+
+
+LOG = ("[     0.1s] INFO  fdem: contact: candidates free_faces\n"
+       + progress_line(1e-6, 100, 10.0) + progress_line(2e-6, 200, 20.0)  # an attempt dropped by a restart
+       + "jetgroove: interrupted:\n"
+       + progress_line(1e-6, 90, 12.0) + progress_line(2e-6, 180, 22.0) + progress_line(3e-6, 270, 32.0, 11, 3)
+       + "jetgroove: interrupted:\n"
+       + "[     1.7s] INFO  fdem: resumed from /x/checkpoint_000000000250.h5 (step 250, t = 2.8e-06 s)\n"
+       + progress_line(3e-6, 275, 10.0, 11, 3) + progress_line(4e-6, 350, 20.0, 12, 4))
+WANT_PROGRESS = [(1e-6, 90, 12.0, 10, 2), (2e-6, 180, 22.0, 10, 2), (3e-6, 275, 32.0, 11, 3), (4e-6, 350, 42.0, 12, 4)]
 
 
 def close(a, b):
@@ -73,6 +91,17 @@ def main():
         marked = [r["name"] for r in runs if r["wall_last_only"]]
         if marked != ["c"] or "| 10* |" not in direct.table(runs):
             failures.append(f"last-invocation wall marks {marked}:\n" + direct.table(runs))
+        got = direct.progress(LOG.splitlines(keepends=True))
+        if len(got) != len(WANT_PROGRESS) or not all(
+                g[1:2] + g[3:] == w[1:2] + w[3:] and close(g[0], w[0]) and close(g[2], w[2]) for g, w in zip(got, WANT_PROGRESS)):
+            failures.append(f"progress {got}")
+        (root / "a" / "run.log").write_text(LOG)
+        kept = pathlib.Path(tmp) / "kept"
+        direct.keep(root / "a", kept)
+        lines = (kept / "progress.csv").read_text().splitlines()
+        if lines[0] != "time_s,step,wall_s,broken_joints,removed_fragments" or lines[-1] != "4e-06,350,42.0,12,4" \
+                or len(lines) != 1 + len(WANT_PROGRESS) or not (kept / "crater.yaml").exists():
+            failures.append("kept progress.csv:\n" + "\n".join(lines))
         png = pathlib.Path(tmp) / "direct.png"
         direct.plot(runs, 2e-3, 6e-3, png)
         if not png.exists() or png.read_bytes()[:8] != b"\x89PNG\r\n\x1a\n":
