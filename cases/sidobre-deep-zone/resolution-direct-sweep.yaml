@@ -36,6 +36,11 @@
 # (2.15 mm, 8.50 mm3, 319 fragments; checkpoint at step 356 964; binary 61b2cd5 resumes it, a
 # build with other fdem code starts it again). Written before it ends: the default 0.6 mm stays on the front of the two-seed table
 # if seed 3 ends deeper than 2.196 mm at 0.5 mm, and falls off it otherwise.
+# Session 20: seed 3 at 0.5 mm resumed from 34.7 ms: 2.61 mm, 8.92 mm3, 336 fragments (10 170 s
+# over sessions 19-20, one thread; 577 932 steps, 252 jumps): deeper than 2.196 mm, so the
+# default stays on the front: depth error against the 0.5 mm mean (2.33 mm) 0.06 mm at 0.6 mm,
+# 0.48 mm at 0.7 mm (standard errors 0.31-0.32 mm). Between the two finest levels seed 3
+# +3 % (2.54 -> 2.61 mm), seed 4 -9 %, the mean -3 %; volume +16 % (mean 7.95 -> 9.26 mm3).
 # bench/results/2026-12-24T2030-vm-benchmark-resolution-direct.md.
 sweep:
   name: sidobre-resolution-direct
