@@ -26,6 +26,7 @@
 # runs kept with `docs/analysis/direct_runs.py RUNS/sidobre-spike-targets-direct --keep
 # docs/data`): seed 3 feldspar 4.58 mm (inside; 17:35 UTC; the depth at 0.197 s: the early-stop
 # fault fixed in 61b2cd5 held its last 3 ms, docs/validation.md). The rest on the fixed binary.
+# Session 20 (61b2cd5): seed 2 feldspar 4.58 mm (0.11 mm above its upper bound; 23:49 UTC).
 sweep:
   name: sidobre-spike-targets-direct
   base: .
