@@ -34,8 +34,9 @@
 # trend; the volume grows as h falls (6.84 / 7.49 / 9.61 mm3). Cost 5.1x h 0.6's tet-steps
 # (predicted 1.7-2.5x: missed). Seed 3 at 0.5 mm did not finish: cut by SIGTERM at 34.7 ms
 # (2.15 mm, 8.50 mm3, 319 fragments; checkpoint at step 356 964; binary 61b2cd5 resumes it, a
-# build with other fdem code starts it again). Written before it ends: the default 0.6 mm stays on the front of the two-seed table
-# if seed 3 ends deeper than 2.196 mm at 0.5 mm, and falls off it otherwise.
+# build with other fdem code starts it again). Written before it ends: the default 0.6 mm stays
+# on the front of the two-seed table if seed 3 ends deeper than 2.196 mm at 0.5 mm, and falls off
+# it otherwise.
 # Session 20: seed 3 at 0.5 mm resumed from 34.7 ms: 2.61 mm, 8.92 mm3, 336 fragments (10 170 s
 # over sessions 19-20, one thread; 577 932 steps, 252 jumps): deeper than 2.196 mm, so the
 # default stays on the front: depth error against the 0.5 mm mean (2.33 mm) 0.06 mm at 0.6 mm,

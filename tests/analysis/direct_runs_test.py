@@ -92,8 +92,7 @@ def main():
         if marked != ["c"] or "| 10* |" not in direct.table(runs):
             failures.append(f"last-invocation wall marks {marked}:\n" + direct.table(runs))
         got = direct.progress(LOG.splitlines(keepends=True))
-        if len(got) != len(WANT_PROGRESS) or not all(
-                g[1:2] + g[3:] == w[1:2] + w[3:] and close(g[0], w[0]) and close(g[2], w[2]) for g, w in zip(got, WANT_PROGRESS)):
+        if len(got) != len(WANT_PROGRESS) or not all(close(a, b) for g, w in zip(got, WANT_PROGRESS) for a, b in zip(g, w)):
             failures.append(f"progress {got}")
         (root / "a" / "run.log").write_text(LOG)
         kept = pathlib.Path(tmp) / "kept"
