@@ -55,6 +55,7 @@ void Crater::save_state(H5::Group& g) const {
     const WettedSurface::State ws = w_.state();
     H5::Group wg = g.createGroup("wetted");
     common::h5::set_attr(wg, "fill_time", t_fill_);
+    common::h5::set_attr(wg, "next_wet_in", next_wet_in_);
     ckpt::write_u8(wg, "wet", ws.wet);
     ckpt::write_u8(wg, "flooded", ws.flooded);
     ckpt::write_u8(wg, "reached", ws.reached);
@@ -216,6 +217,10 @@ void Crater::load_state(const H5::Group& g, const CraterJournal& j) {
     const H5::Group wg = g.openGroup("wetted");
     const WettedSurface::State now = w_.state();
     t_fill_ = common::h5::attr_double(wg, "fill_time");
+    // The time to the next crack's filling as of the last refresh, which the fast forward's
+    // jump and the early stop read until the next refresh. A checkpoint without it (before
+    // 2026-12-25) counts as "due now": neither jumps nor stops before that refresh recomputes it.
+    next_wet_in_ = common::h5::has_attr(wg, "next_wet_in") ? common::h5::attr_double(wg, "next_wet_in") : 0.0;
     w_.set_state({ckpt::read_u8(wg, "wet", now.wet.size()), now.broken, now.removed,
                   ckpt::read_u8(wg, "flooded", now.flooded.size()),
                   ckpt::read_u8(wg, "reached", now.reached.size()), ckpt::read_i32(wg, "pending", ckpt::kAnySize),

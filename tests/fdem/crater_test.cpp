@@ -495,6 +495,10 @@ TEST_P(CraterFillingResume, CheckpointResumeIsBitwiseIdentical) {
     resumed->load_state(f.openGroup("simulation"));
   }
   std::filesystem::remove(file);
+  // The time to the next filling, read by the fast forward and the early stop between refreshes
+  // (a resumed run once saw none until its first refresh and jumped to end_time).
+  ASSERT_TRUE(std::isfinite(first->crater()->next_wetting_at()));
+  EXPECT_EQ(resumed->crater()->next_wetting_at(), first->crater()->next_wetting_at());
   while (resumed->step_count() < full->step_count()) resumed->step();
   EXPECT_TRUE(full->crater()->wetted().filling().empty());  // every hop done
   EXPECT_EQ(resumed->crater()->wetted().wetted(), full->crater()->wetted().wetted());
