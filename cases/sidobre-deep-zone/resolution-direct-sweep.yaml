@@ -43,6 +43,13 @@
 # 0.48 mm at 0.7 mm (standard errors 0.31-0.32 mm). Between the two finest levels seed 3
 # +3 % (2.54 -> 2.61 mm), seed 4 -9 %, the mean -3 %; volume +16 % (mean 7.95 -> 9.26 mm3).
 # bench/results/2026-12-24T2030-vm-benchmark-resolution-direct.md.
+# Session 21: that jump to the end was a fault, not the physics: a resumed run whose first
+# fast-forward check came before its first crater refresh saw no filling due (the time to it
+# was not in the checkpoint; fixed in 3a0c282) and jumped to end_time. Seed 3 at h 0.6 mm's
+# 2.54 mm is its depth at 41.9 ms; it reruns from scratch on 61b2cd5 (uninterrupted: the
+# fault is in resume only). Written before it ends: it ends at >= 2.54 mm (the depth never
+# falls), and the default stays on the front iff it ends below 3.37 mm (the 0.6 mm mean's error
+# against the 0.5 mm mean, 2.325 mm, then stays below 0.7 mm's 0.48 mm).
 sweep:
   name: sidobre-resolution-direct
   base: .
