@@ -50,6 +50,10 @@
 # fault is in resume only). Written before it ends: it ends at >= 2.54 mm (the depth never
 # falls), and the default stays on the front iff it ends below 3.37 mm (the 0.6 mm mean's error
 # against the 0.5 mm mean, 2.325 mm, then stays below 0.7 mm's 0.48 mm).
+# Result: 2.54 mm again (2.541 mm: the crater bottom did not move in the last 8 ms), 8.67 mm3
+# (was 8.41), 199 fragments, 204 926 steps, 99 jumps, 2935 s beside another run; bitwise the cut
+# run's crater rows up to 41.9 ms. Held; the default stays on the front (0.06 against 0.48 mm);
+# between the two finest levels the volume now +15 % in the mean (8.08 -> 9.26 mm3).
 sweep:
   name: sidobre-resolution-direct
   base: .

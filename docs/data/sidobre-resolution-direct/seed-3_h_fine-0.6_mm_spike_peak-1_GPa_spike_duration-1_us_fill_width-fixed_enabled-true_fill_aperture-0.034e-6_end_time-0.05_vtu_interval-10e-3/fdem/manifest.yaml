@@ -21,21 +21,19 @@ versions:
   jetgroove: 0.1.0
   vtk: 9.1.0
 timings_s:
-  this_invocation: 0.38389654099955806
-  total: 2275.8118111839995
+  total: 2935.0307684649961
 notes:
-  broken_joints: 3591
-  early_stop_time_s: 0.05
+  broken_joints: 3598
+  early_stop_time_s: 0.04941793371
   equilibrium_steps: 7800
-  fast_forward_jumps: 73
-  fast_forward_skipped_s: 0.04951988352
+  fast_forward_jumps: 99
+  fast_forward_skipped_s: 0.04937065485
   jet_axis_m: -5.305519808e-05, -0.0001458610135
   max_relative_energy_residual: 0.002363244448
   model_joints: 23199
   model_nodes: 46695
   model_tets: 16384
-  resumed_from_step: 158175
-  steps: 158184
+  steps: 204926
   surround: continuum
   surround_interface_joints: 1579
   surround_joints: 0
