@@ -27,6 +27,10 @@
 # docs/data`): seed 3 feldspar 4.58 mm (inside; 17:35 UTC; the depth at 0.197 s: the early-stop
 # fault fixed in 61b2cd5 held its last 3 ms, docs/validation.md). The rest on the fixed binary.
 # Session 20 (61b2cd5): seed 2 feldspar 4.58 mm (0.11 mm above its upper bound; 23:49 UTC).
+# Session 21: seed 2 boundary 4.64 mm (inside; 61b2cd5, resumed from 34.5 ms; 02:17 UTC). Seed 2
+# quartz's session-20 run resumed into the resume fault fixed in 3a0c282 (jumped from 98 ms to
+# 0.2 s, docs/validation.md): discarded, rerun from scratch on 3a0c282, whose uninterrupted
+# runs are bitwise 61b2cd5's.
 sweep:
   name: sidobre-spike-targets-direct
   base: .
