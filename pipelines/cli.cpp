@@ -162,6 +162,13 @@ const std::vector<OptionSpec> kStageOptions = {
     {"runs-dir", "DIR", "where run directories go (default runs)"},
 };
 
+const std::vector<OptionSpec> kFdemOptions = {
+    kStageOptions[0],
+    {"resume", "", "continue an interrupted run from its last checkpoint"},
+    kStageOptions[1],
+    kStageOptions[2],
+};
+
 const std::vector<OptionSpec> kRunOptions = {
     {"from", "STAGE", "start at this stage (earlier stages must be complete)"},
     {"to", "STAGE", "stop after this stage"},
@@ -202,7 +209,7 @@ const std::vector<Command>& commands() {
       {"fdem", "run the FDEM stage", "jetgroove fdem CASE [options]",
        "Reads runs/<case>/coupling/boundary_table.h5, writes runs/<case>/fdem/.\n"
        "`jetgroove fdem brazilian FILE.yaml`: Brazilian-disc test (docs/fdem.md), results in runs/brazilian/<file>/.",
-       kStageOptions, cmd_fdem},
+       kFdemOptions, cmd_fdem},
       {"report", "write runs/<case>/report/report.{md,html}", "jetgroove report CASE [options]",
        "Collects the outputs of the earlier stages into one report.", kStageOptions, cmd_report},
       {"regress", "compare a run's pressure profiles, fits and maps with a golden set",

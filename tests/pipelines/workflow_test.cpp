@@ -177,6 +177,13 @@ TEST(Runner, InterruptedStageKeepsItsDirectoryChangedInputsDoNot) {
   EXPECT_TRUE(fs::exists(fdem / "left_by_the_interrupted_run"));
   EXPECT_TRUE(fs::exists(fdem / "inputs.sha256"));
   EXPECT_FALSE(fs::exists(fdem / "inputs.pending"));
+  // The same through the fdem stage alone, with --resume (docs/reliability.md).
+  fs::remove(fdem / "inputs.sha256");
+  common::write_file_atomic(fdem / "inputs.pending", key + "\n");
+  const Outcome alone = run_binary("fdem tests/pipelines/tiny --resume --runs-dir " + runs.string());
+  ASSERT_EQ(alone.status, 0) << alone.output;
+  EXPECT_NE(alone.output.find("its directory is kept"), std::string::npos) << alone.output;
+  EXPECT_TRUE(fs::exists(fdem / "left_by_the_interrupted_run"));
   // An interrupted run of other inputs is not continued: its files are gone.
   fs::remove(fdem / "inputs.sha256");
   common::write_file_atomic(fdem / "inputs.pending", std::string(64, '0') + "\n");
