@@ -31,6 +31,8 @@
 # quartz's session-20 run resumed into the resume fault fixed in 3a0c282 (jumped from 98 ms to
 # 0.2 s, docs/validation.md): discarded, rerun from scratch on 3a0c282, whose uninterrupted
 # runs are bitwise 61b2cd5's.
+# Session 22 (3a0c282): seed 2 quartz 5.70 mm (1.01 mm above its upper bound, by a 1.07 mm burst
+# at 0.178 s; 03:21 UTC).
 sweep:
   name: sidobre-spike-targets-direct
   base: .
