@@ -468,8 +468,9 @@ TEST(CraterFilling, FixedWidthFillsAtTheClosedCrackApertureWhateverTheOpening) {
 }
 
 // A run saved while cracks are filling (about half way) and resumed ends bitwise where the
-// uninterrupted run does: the filled fractions and the wetted state are in the checkpoint (for
-// fill_length `distance` the distances are recomputed from them).
+// uninterrupted run does: the filled fractions, the wetted state and the time to the next
+// filling are in the checkpoint (for fill_length `distance` the distances are recomputed from
+// them).
 class CraterFillingResume : public ::testing::TestWithParam<bool> {};
 
 TEST_P(CraterFillingResume, CheckpointResumeIsBitwiseIdentical) {
