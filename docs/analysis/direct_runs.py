@@ -5,7 +5,7 @@ cases/sidobre-deep-zone/spike-targets-direct-sweep.yaml.
 
 Per run: seed, jet target, DI, the first removal (the first crater.csv row with a removed tet),
 the depth at half the run's end time and at its end (the last doubling of simulated time,
-point 2), width, removed volume and fragments, steps, fast-forward jumps, the fdem wall time
+point 2), width, removed volume and fragments, broken joints, steps, fast-forward jumps, the fdem wall time
 (the manifest's total; a resumed run's manifest written before 3517386 counts only its last
 invocation, marked *) and the largest energy-audit residual. Then: how many runs end inside [lo, hi] with fragments
 removed (point 1), and, per seed and target run at several DI, each DI's removed volume against
@@ -13,8 +13,10 @@ the reference DI's (point 1's second part).
 
 With --plot PNG: depth against time of every finished run, the range shaded.
 With --keep DIR: each finished run's fdem/crater.csv, crater.yaml and manifest.yaml copied to
-DIR/<sweep>/<run>/fdem/ (a few hundred kB a run), which this script reads as it reads a run
-directory: the results outlive the machine's run directories (docs/data/, committed). Beside
+DIR/<sweep>/<run>/fdem/ (a few hundred kB a run), and its coupling/manifest.yaml (the standoff
+law docs/analysis/filling_rate_law.py reads) to DIR/<sweep>/<run>/coupling/, which this script
+and that one read as they read a run directory: the results outlive the machine's run
+directories (docs/data/, committed). Beside
 them progress.csv, the run's progress from its run.log (simulated time, step, fdem wall time
 summed over the invocations that led to the result, broken joints, removed fragments), so that a
 run's cost up to an intermediate time can be read back too.
@@ -65,11 +67,17 @@ def progress(log_lines):
     return rows
 
 
-def keep(run, dest):
-    """Copy KEPT and write progress.csv (from run.log, when there is one) to dest."""
+def keep(run, dest_run):
+    """Copy KEPT to dest_run/fdem with progress.csv (from run.log, when there is one), and
+    coupling/manifest.yaml (when there is one) to dest_run/coupling."""
+    dest = dest_run / "fdem"
     dest.mkdir(parents=True, exist_ok=True)
     for f in KEPT:
         shutil.copy2(run / "fdem" / f, dest / f)
+    coupling = run / "coupling" / "manifest.yaml"
+    if coupling.exists():
+        (dest_run / "coupling").mkdir(exist_ok=True)
+        shutil.copy2(coupling, dest_run / "coupling" / "manifest.yaml")
     log = run / "run.log"
     if log.exists():
         with open(log, errors="replace") as f:
@@ -115,6 +123,7 @@ def read_run(run):
         "width": float(c["width_m"]),
         "volume": float(c["removed_volume_m3"]),
         "fragments": int(c["removed_fragments"]),
+        "broken": int(c["broken_joints"]),
         "steps": int(float(notes.get("steps", 0))),
         "jumps": int(float(notes.get("fast_forward_jumps", 0))),
         "wall": float(m["timings_s"]["total"]),
@@ -126,13 +135,13 @@ def read_run(run):
 
 def table(runs):
     out = ["| seed | target | DI | first removal [ms] | depth at end / 2 [mm] | depth [mm] | end [s] | width [mm] "
-           "| volume [mm3] | fragments | steps | jumps | fdem wall [min] | max residual |",
-           "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+           "| volume [mm3] | fragments | broken joints | steps | jumps | fdem wall [min] | max residual |",
+           "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in runs:
         first = "none" if r["first_removal"] is None else f"{r['first_removal'] * 1e3:.4g}"
         out.append(f"| {r['seed']} | {r['target']} | {r['di']:.2f} | {first} | {r['depth_half'] * 1e3:.2f} | "
                    f"{r['depth'] * 1e3:.2f} | {r['end']:.4g} | {r['width'] * 1e3:.2f} | {r['volume'] * 1e9:.2f} | "
-                   f"{r['fragments']} | {r['steps']} | {r['jumps']} | {r['wall'] / 60:.0f}{'*' if r['wall_last_only'] else ''} | "
+                   f"{r['fragments']} | {r['broken']} | {r['steps']} | {r['jumps']} | {r['wall'] / 60:.0f}{'*' if r['wall_last_only'] else ''} | "
                    f"{r['residual'] * 100:.2f} % |")
     if any(r["wall_last_only"] for r in runs):
         out.append("\n\\* the last invocation of a resumed run only (manifest written before 3517386)")
@@ -192,7 +201,7 @@ def main():
             continue
         runs.append(r)
         if a.keep:
-            keep(d, pathlib.Path(a.keep) / d.parent.name / d.name / "fdem")
+            keep(d, pathlib.Path(a.keep) / d.parent.name / d.name)
     runs.sort(key=lambda r: (r["seed"], r["target"], r["di"]))
     print(table(runs))
     lo, hi = a.range

@@ -4,11 +4,11 @@
 counted). Checked: the first removal (the first crater.csv row with a removed tet), the depth at
 half the end time (the last row at or before it), the count inside [2, 6] mm with fragments
 removed (the run without removal is out though its depth is inside), and the DI volume ratio
-against DI 0.30 of the same seed and target, the wall time's mark for a resumed run whose
+against DI 0.30 of the same seed and target, the table row (broken joints read from crater.yaml), the wall time's mark for a resumed run whose
 manifest counts only its last invocation, and that the plot is written. progress() on a
 synthetic run.log of three invocations (one restarted from scratch, then one cut and resumed from
 a checkpoint older than its last progress line): the rows the result descends from, the wall time
-summed over them; keep() writes them to progress.csv. Tolerance 1e-12 relative: the values are
+summed over them; keep() writes them to progress.csv and keeps coupling/manifest.yaml. Tolerance 1e-12 relative: the values are
 decimals read back."""
 import importlib.util
 import pathlib
@@ -36,7 +36,8 @@ def make_run(root, name, seed, di, rows, volume, fragments, finished=True, resum
     if finished:
         t, h, _ = rows[-1]
         (fdem / "crater.yaml").write_text(f"end_time_s: {t}\nmax_depth_m: {h}\nwidth_m: 0.002\n"
-                                          f"removed_volume_m3: {volume}\nremoved_fragments: {fragments}\n")
+                                          f"removed_volume_m3: {volume}\nremoved_fragments: {fragments}\n"
+                                          f"broken_joints: {3 * fragments + 1}\n")
 
 
 def progress_line(t, step, wall, broken=10, fragments=2):
@@ -86,7 +87,7 @@ def main():
         pairs = direct.di_pairs(runs, 0.3)
         if len(pairs) != 1 or pairs[0][:3] != (2, "feldspar_center", 0.2) or not close(pairs[0][3], 0.25):
             failures.append(f"DI pairs {pairs}")
-        if "| 2 | feldspar_center | 0.20 | 80 | 0.50 | 2.50 |" not in direct.table(runs):
+        if "| 2 | feldspar_center | 0.20 | 80 | 0.50 | 2.50 | 0.2 | 2.00 | 2.00 | 30 | 91 | 1000 |" not in direct.table(runs):
             failures.append("table row of run b:\n" + direct.table(runs))
         marked = [r["name"] for r in runs if r["wall_last_only"]]
         if marked != ["c"] or "| 10* |" not in direct.table(runs):
@@ -95,8 +96,13 @@ def main():
         if len(got) != len(WANT_PROGRESS) or not all(close(a, b) for g, w in zip(got, WANT_PROGRESS) for a, b in zip(g, w)):
             failures.append(f"progress {got}")
         (root / "a" / "run.log").write_text(LOG)
-        kept = pathlib.Path(tmp) / "kept"
-        direct.keep(root / "a", kept)
+        (root / "a" / "coupling").mkdir()
+        (root / "a" / "coupling" / "manifest.yaml").write_text("stage: coupling\n")
+        kept_run = pathlib.Path(tmp) / "kept"
+        direct.keep(root / "a", kept_run)
+        if (kept_run / "coupling" / "manifest.yaml").read_text() != "stage: coupling\n":
+            failures.append("coupling/manifest.yaml not kept")
+        kept = kept_run / "fdem"
         lines = (kept / "progress.csv").read_text().splitlines()
         if lines[0] != "time_s,step,wall_s,broken_joints,removed_fragments" or lines[-1] != "4e-06,350,42.0,12,4" \
                 or len(lines) != 1 + len(WANT_PROGRESS) or not (kept / "crater.yaml").exists():
