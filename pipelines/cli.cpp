@@ -162,12 +162,12 @@ const std::vector<OptionSpec> kStageOptions = {
     {"runs-dir", "DIR", "where run directories go (default runs)"},
 };
 
-const std::vector<OptionSpec> kFdemOptions = {
-    kStageOptions[0],
-    {"resume", "", "continue an interrupted run from its last checkpoint"},
-    kStageOptions[1],
-    kStageOptions[2],
-};
+// The fdem stage alone can also be told to resume (the other stages have nothing to resume).
+const std::vector<OptionSpec> kFdemOptions = [] {
+  std::vector<OptionSpec> o = kStageOptions;
+  o.push_back({"resume", "", "continue an interrupted run from its last checkpoint"});
+  return o;
+}();
 
 const std::vector<OptionSpec> kRunOptions = {
     {"from", "STAGE", "start at this stage (earlier stages must be complete)"},

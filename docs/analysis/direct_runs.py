@@ -5,9 +5,9 @@ cases/sidobre-deep-zone/spike-targets-direct-sweep.yaml.
 
 Per run: seed, jet target, DI, the first removal (the first crater.csv row with a removed tet),
 the depth at half the run's end time and at its end (the last doubling of simulated time,
-point 2), width, removed volume and fragments, broken joints, steps, fast-forward jumps, the fdem wall time
-(the manifest's total; a resumed run's manifest written before 3517386 counts only its last
-invocation, marked *) and the largest energy-audit residual. Then: how many runs end inside [lo, hi] with fragments
+point 2), width, removed volume and fragments, broken joints, steps, fast-forward jumps, the
+fdem wall time (the manifest's total; a resumed run's manifest written before 3517386 counts
+only its last invocation, marked *) and the largest energy-audit residual. Then: how many runs end inside [lo, hi] with fragments
 removed (point 1), and, per seed and target run at several DI, each DI's removed volume against
 the reference DI's (point 1's second part).
 
@@ -16,10 +16,10 @@ With --keep DIR: each finished run's fdem/crater.csv, crater.yaml and manifest.y
 DIR/<sweep>/<run>/fdem/ (a few hundred kB a run), and its coupling/manifest.yaml (the standoff
 law docs/analysis/filling_rate_law.py reads) to DIR/<sweep>/<run>/coupling/, which this script
 and that one read as they read a run directory: the results outlive the machine's run
-directories (docs/data/, committed). Beside
-them progress.csv, the run's progress from its run.log (simulated time, step, fdem wall time
-summed over the invocations that led to the result, broken joints, removed fragments), so that a
-run's cost up to an intermediate time can be read back too.
+directories (docs/data/, committed). Beside them progress.csv, the run's progress from its
+run.log (simulated time, step, fdem wall time summed over the invocations that led to the
+result, broken joints, removed fragments), so that a run's cost up to an intermediate time can
+be read back too.
 
 Usage: docs/analysis/direct_runs.py RUN_OR_SWEEP_DIR... [--range 2e-3 6e-3] [--reference-di 0.3] [--plot PNG]
                                    [--keep DIR]

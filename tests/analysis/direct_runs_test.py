@@ -3,13 +3,13 @@
 0.30 and 0.20, seed 3 at DI 0.30 with no removal) and one without crater.yaml (unfinished, not
 counted). Checked: the first removal (the first crater.csv row with a removed tet), the depth at
 half the end time (the last row at or before it), the count inside [2, 6] mm with fragments
-removed (the run without removal is out though its depth is inside), and the DI volume ratio
-against DI 0.30 of the same seed and target, the table row (broken joints read from crater.yaml), the wall time's mark for a resumed run whose
-manifest counts only its last invocation, and that the plot is written. progress() on a
-synthetic run.log of three invocations (one restarted from scratch, then one cut and resumed from
-a checkpoint older than its last progress line): the rows the result descends from, the wall time
-summed over them; keep() writes them to progress.csv and keeps coupling/manifest.yaml. Tolerance 1e-12 relative: the values are
-decimals read back."""
+removed (the run without removal is out though its depth is inside), the DI volume ratio
+against DI 0.30 of the same seed and target, a table row (broken joints from crater.yaml), the
+wall time's mark for a resumed run whose manifest counts only its last invocation, and that the
+plot is written. progress() on a synthetic run.log of three invocations (one restarted from
+scratch, then one cut and resumed from a checkpoint older than its last progress line): the rows
+the result descends from, the wall time summed over them; keep() writes them to progress.csv and
+keeps coupling/manifest.yaml. Tolerance 1e-12 relative: the values are decimals read back."""
 import importlib.util
 import pathlib
 import sys
