@@ -32,8 +32,8 @@
 # 0.2 s, docs/validation.md): discarded, rerun from scratch on 3a0c282, whose uninterrupted
 # runs are bitwise 61b2cd5's.
 # Session 22 (3a0c282): seed 2 quartz 5.70 mm (1.01 mm above its upper bound, by a 1.07 mm burst
-# at 0.178 s; 03:21 UTC), seed 4 feldspar 4.41 mm (0.05 mm above; 04:16 UTC), seed 6 boundary 4.19 mm (inside;
-# 05:14 UTC).
+# at 0.178 s; 03:21 UTC), seed 4 feldspar 4.41 mm (0.05 mm above; 04:16 UTC), seed 6 boundary
+# 4.19 mm (inside; 05:14 UTC).
 sweep:
   name: sidobre-spike-targets-direct
   base: .

@@ -7,9 +7,9 @@ Per run: seed, jet target, DI, the first removal (the first crater.csv row with 
 the depth at half the run's end time and at its end (the last doubling of simulated time,
 point 2), width, removed volume and fragments, broken joints, steps, fast-forward jumps, the
 fdem wall time (the manifest's total; a resumed run's manifest written before 3517386 counts
-only its last invocation, marked *) and the largest energy-audit residual. Then: how many runs end inside [lo, hi] with fragments
-removed (point 1), and, per seed and target run at several DI, each DI's removed volume against
-the reference DI's (point 1's second part).
+only its last invocation, marked *) and the largest energy-audit residual. Then: how many runs
+end inside [lo, hi] with fragments removed (point 1), and, per seed and target run at several
+DI, each DI's removed volume against the reference DI's (point 1's second part).
 
 With --plot PNG: depth against time of every finished run, the range shaded.
 With --keep DIR: each finished run's fdem/crater.csv, crater.yaml and manifest.yaml copied to

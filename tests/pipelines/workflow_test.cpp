@@ -47,6 +47,13 @@ fs::path write_tiny_sweep(const fs::path& dir) {
 
 const std::vector<std::string> kVariants = {"standoff-3_mm", "standoff-4_mm"};
 
+// What an interrupted run leaves in its stage directory: inputs.pending with its key, no
+// inputs.sha256.
+void interrupted(const fs::path& stage_dir, const std::string& key) {
+  fs::remove(stage_dir / "inputs.sha256");
+  common::write_file_atomic(stage_dir / "inputs.pending", key + "\n");
+}
+
 }  // namespace
 
 // Acceptance 4 on the tiny case: the same sweep run by `jetgroove sweep --jobs 2` and by
@@ -166,9 +173,7 @@ TEST(Runner, InterruptedStageKeepsItsDirectoryChangedInputsDoNot) {
   // The code of the stage's modules is part of every stage's key.
   EXPECT_NE(marker.find("\njetgroove "), std::string::npos);
   EXPECT_NE(marker.find(" code "), std::string::npos);
-  // What an interrupted run leaves: inputs.pending with its key, no inputs.sha256.
-  fs::remove(fdem / "inputs.sha256");
-  common::write_file_atomic(fdem / "inputs.pending", key + "\n");
+  interrupted(fdem, key);
   common::write_file_atomic(fdem / "left_by_the_interrupted_run", "x");
   const Outcome again = run_binary("run tests/pipelines/tiny --runs-dir " + runs.string());
   ASSERT_EQ(again.status, 0) << again.output;
@@ -178,15 +183,13 @@ TEST(Runner, InterruptedStageKeepsItsDirectoryChangedInputsDoNot) {
   EXPECT_TRUE(fs::exists(fdem / "inputs.sha256"));
   EXPECT_FALSE(fs::exists(fdem / "inputs.pending"));
   // The same through the fdem stage alone, with --resume (docs/reliability.md).
-  fs::remove(fdem / "inputs.sha256");
-  common::write_file_atomic(fdem / "inputs.pending", key + "\n");
+  interrupted(fdem, key);
   const Outcome alone = run_binary("fdem tests/pipelines/tiny --resume --runs-dir " + runs.string());
   ASSERT_EQ(alone.status, 0) << alone.output;
   EXPECT_NE(alone.output.find("its directory is kept"), std::string::npos) << alone.output;
   EXPECT_TRUE(fs::exists(fdem / "left_by_the_interrupted_run"));
   // An interrupted run of other inputs is not continued: its files are gone.
-  fs::remove(fdem / "inputs.sha256");
-  common::write_file_atomic(fdem / "inputs.pending", std::string(64, '0') + "\n");
+  interrupted(fdem, std::string(64, '0'));
   const Outcome other = run_binary("run tests/pipelines/tiny --runs-dir " + runs.string());
   ASSERT_EQ(other.status, 0) << other.output;
   EXPECT_EQ(other.output.find("its directory is kept"), std::string::npos) << other.output;
@@ -220,8 +223,7 @@ TEST(Runner, ReplacedCompleteResultIsKeptOneGeneration) {
   // An interrupted run (no inputs.sha256) of other inputs is not complete: it is removed, and
   // the kept generation stays as it was.
   common::write_file_atomic(previous / "kept", "x");
-  fs::remove(fdem / "inputs.sha256");
-  common::write_file_atomic(fdem / "inputs.pending", std::string(64, '0') + "\n");
+  interrupted(fdem, std::string(64, '0'));
   const Outcome other = run_binary("run tests/pipelines/tiny --runs-dir " + runs.string());
   ASSERT_EQ(other.status, 0) << other.output;
   EXPECT_TRUE(fs::exists(previous / "kept"));
