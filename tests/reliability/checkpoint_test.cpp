@@ -1,21 +1,24 @@
 // Checkpoint/restart (issue 10 point 3): a small jointed block under the benchmark jet with
 // the crater chain on (contact off, then on), run to the end in one go, and run in a forked
 // child that is SIGKILLed after its first checkpoint past step 0 (or SIGTERMed: it then
-// checkpoints the step it was at and exits 143) and then resumed, must end
-// bitwise identical (x, v, joint states, crater metrics, contact state) with byte-identical
-// outputs (frames, .pvd, energy.csv, crater.csv, crater.yaml). Also: refusal of another
-// case's checkpoint, a truncated newest checkpoint, and the non-finite guard naming the kernel
-// and writing the last good state.
+// checkpoints the step it was at and exits 143; or stops itself so on a chosen step, the one
+// before a fast-forward jump) and then resumed, must end bitwise identical (x, v, joint states,
+// crater metrics, contact state) with byte-identical outputs (frames, .pvd, energy.csv,
+// crater.csv, crater.yaml). Also: refusal of another case's checkpoint, a truncated newest
+// checkpoint, and the non-finite guard naming the kernel and writing the last good state.
 #include <H5Cpp.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <limits>
+#include <memory>
 
 #include "common/error.hpp"
 #include "common/files.hpp"
@@ -153,17 +156,13 @@ struct KillReport {
   int64_t jumps_at_kill = 0, jumps_at_end = 0;  // fdem.time.fast_forward
 };
 
-// Runs s to the end in one go and in a child killed `after` steps past its first checkpoint,
-// then resumed; everything must match bitwise and every output byte for byte.
-KillReport kill_and_resume(const FdemSettings& s, const std::string& name, int64_t after, int sig = SIGKILL) {
-  const fs::path base = fs::temp_directory_path() / (name + "_" + std::to_string(getpid()));
-  fs::remove_all(base);
+using ModelFn = std::function<Model(const FdemSettings&)>;
+
+// Runs s to the end in one go and resumes the checkpoint a stopped run (base / "resumed", its
+// newest at step killed_at) left; everything must match bitwise and every output byte for byte.
+KillReport resume_and_compare(const FdemSettings& s, const fs::path& base, int64_t killed_at,
+                              const ModelFn& model) {
   KillReport k;
-  // Fork first: the parent has not started OpenMP yet.
-  const int64_t killed_at = run_and_kill(s, base / "resumed", after, sig);
-  EXPECT_GT(killed_at, 0) << "the child must be stopped after a checkpoint past the start (and, for "
-                             "SIGTERM, exit 128 + 15 after checkpointing the step it was at)";
-  if (killed_at <= 0) return k;
   {
     const H5::H5File f(list_checkpoints(base / "resumed" / "checkpoints").front().string(), H5F_ACC_RDONLY);
     const H5::Group cg = f.openGroup("simulation/crater");
@@ -177,8 +176,8 @@ KillReport kill_and_resume(const FdemSettings& s, const std::string& name, int64
     }
   }
   Final ref, res;
-  const RunResult rr = run_model(s, block_model(s), base / "reference", [&](const Simulation& sim) { ref = capture(sim); });
-  const RunResult r2 = run_model(s, block_model(s), base / "resumed", [&](const Simulation& sim) { res = capture(sim); },
+  const RunResult rr = run_model(s, model(s), base / "reference", [&](const Simulation& sim) { ref = capture(sim); });
+  const RunResult r2 = run_model(s, model(s), base / "resumed", [&](const Simulation& sim) { res = capture(sim); },
                                  options(base / "resumed", ResumeMode::Required));
   std::printf("killed after the checkpoint at step %lld of %lld; resumed from step %lld; removal events %lld "
               "before, %d at the end; broken joints %d; contact pairs %lld, paired joints %lld, handed over %lld "
@@ -212,6 +211,19 @@ KillReport kill_and_resume(const FdemSettings& s, const std::string& name, int64
   return k;
 }
 
+// Runs s to the end in one go and in a child killed `after` steps past its first checkpoint,
+// then resumed (resume_and_compare).
+KillReport kill_and_resume(const FdemSettings& s, const std::string& name, int64_t after, int sig = SIGKILL) {
+  const fs::path base = fs::temp_directory_path() / (name + "_" + std::to_string(getpid()));
+  fs::remove_all(base);
+  // Fork first: the parent has not started OpenMP yet.
+  const int64_t killed_at = run_and_kill(s, base / "resumed", after, sig);
+  EXPECT_GT(killed_at, 0) << "the child must be stopped after a checkpoint past the start (and, for "
+                             "SIGTERM, exit 128 + 15 after checkpointing the step it was at)";
+  if (killed_at <= 0) return {};
+  return resume_and_compare(s, base, killed_at, [](const FdemSettings& t) { return block_model(t); });
+}
+
 TEST(CheckpointResume, KilledRunResumesBitwiseIdentical) {
   const KillReport k = kill_and_resume(block(), "jetgroove_checkpoint", 450);
   EXPECT_GT(k.events_at_kill, 0) << "fragments removed before the checkpoint";
@@ -232,20 +244,115 @@ TEST(CheckpointResume, KilledRunWithContactResumesBitwiseIdentical) {
   EXPECT_GT(k.events_at_end, k.events_at_kill) << "and after it";
 }
 
-// fdem.time.fast_forward with crack filling (w 3 um; the block's cracks fill within ~0.1-3 us
-// of each other, so over 20 us it jumps ~15 times over the quiet waits, ~7 us in all): the
-// quiet test's state is in the checkpoint and tested at absolute step numbers, so a run killed
-// between jumps and resumed jumps where the uninterrupted one does and ends bitwise the same.
-TEST(CheckpointResume, KilledFastForwardRunResumesBitwiseIdentical) {
+// The block with fdem.time.fast_forward and crack filling (w 3 um; its cracks fill within
+// ~0.1-3 us of each other, so over 20 us it jumps ~15 times over the quiet waits, ~7 us in all).
+FdemSettings fast_forward_block() {
   FdemSettings s = block();
   s.end_time = 20e-6;
   s.fracture.fill_aperture = 3e-6;
   s.fracture.still_pressure = jet().back_pressure();
   s.fast_forward = {true, 0.5e-6, 0.1e-6};
   s.load_steady_from = jet().steady_interval()[0];
-  const KillReport k = kill_and_resume(s, "jetgroove_checkpoint_fast_forward", 3000);
+  return s;
+}
+
+// The quiet test's state is in the checkpoint and tested at absolute step numbers, so a run
+// killed between jumps and resumed jumps where the uninterrupted one does and ends bitwise the same.
+TEST(CheckpointResume, KilledFastForwardRunResumesBitwiseIdentical) {
+  const KillReport k = kill_and_resume(fast_forward_block(), "jetgroove_checkpoint_fast_forward", 3000);
   EXPECT_GT(k.jumps_at_kill, 0) << "jumps before the checkpoint";
   EXPECT_GT(k.jumps_at_end, k.jumps_at_kill) << "and after it";
+}
+
+// The block's model plus a zero-pressure load on one face whose field, evaluated once per step
+// (equilibrium and loading, outside the parallel region: loads.cpp), records the step's time;
+// at its call `raise_at` (0-based: call c is step c + 1's) it raises SIGTERM, which the run
+// defers to the end of that step and checkpoints there: a stop at a chosen step.
+struct Tripwire {
+  int64_t raise_at = -1;
+  std::shared_ptr<std::vector<double>> times = std::make_shared<std::vector<double>>();
+};
+
+Model tripwired_model(const FdemSettings& s, const Tripwire& w) {
+  Model m = block_model(s);
+  PressureLoad l;
+  l.name = "tripwire";
+  l.faces = {m.loads.at(0).faces.back()};
+  l.field = [w](const double*, std::size_t n, double t, double* p) {
+    if (static_cast<int64_t>(w.times->size()) == w.raise_at) raise(SIGTERM);
+    w.times->push_back(t);
+    std::fill(p, p + n, 0.0);
+  };
+  l.prepare();
+  m.loads.push_back(std::move(l));
+  return m;
+}
+
+// The steps J after which a run's clock jumped (fdem.time.fast_forward), from its tripwire's
+// times: step J + 1 starts more than one time step after step J.
+std::vector<int64_t> jump_steps(const std::vector<double>& times, double dt) {
+  std::vector<int64_t> j;
+  for (size_t c = 1; c < times.size(); ++c)
+    if (times[c] - times[c - 1] > 1.5 * dt) j.push_back(static_cast<int64_t>(c));
+  return j;
+}
+
+// The killed fast-forward run above resumes from a periodic checkpoint, with crater refreshes
+// (every removal_interval steps: cracks filled, next wetting time recomputed) between it and
+// the next jump, which rebuild part of the state the jump reads. Here the run stops on the step
+// just before a jump whose step has no refresh, so that jump reads only what the checkpoint
+// restored (the quiet clock and progress, the filling's next wetting time, the broken and
+// wetted counts): the resumed run must jump there too and end bitwise the same.
+TEST(CheckpointResume, RunStoppedTheStepBeforeAJumpResumesBitwiseIdentical) {
+  const FdemSettings s = fast_forward_block();
+  const fs::path base = fs::temp_directory_path() / ("jetgroove_checkpoint_before_jump_" + std::to_string(getpid()));
+  fs::remove_all(base);
+  fs::create_directories(base);
+  // Fork first (the parent has not started OpenMP yet); the child runs s once to find the jumps,
+  // picks one, writes its step to `chosen` and runs s again with the tripwire set on the step before.
+  const pid_t pid = fork();
+  if (pid == 0) {
+    common::install_interrupt_handlers();
+    try {
+      const Tripwire probe;
+      const RunResult r = run_model(s, tripwired_model(s, probe), {});
+      if (static_cast<int64_t>(probe.times->size()) != r.steps) _exit(4);  // not once per step
+      const int64_t ff_every = std::max<int64_t>(1, std::lround(s.fast_forward.window / 20.0 / r.time_step.dt));
+      std::vector<int64_t> picked;
+      for (int64_t j : jump_steps(*probe.times, r.time_step.dt)) {
+        if (j % ff_every != 0) _exit(5);  // jumps are tested every ff_every steps only
+        if (j % s.fracture.removal_interval != 0 && j - 1 > r.equilibrium_steps) picked.push_back(j);
+      }
+      if (picked.size() < 3) _exit(6);
+      const int64_t j = picked[picked.size() / 2];  // jumps before and after it
+      common::write_file_atomic(base / "chosen", std::to_string(j));
+      CheckpointOptions ck = options(base / "resumed", ResumeMode::Never);
+      ck.settings.interval_steps = std::numeric_limits<int32_t>::max();  // the first and the stop's only
+      run_model(s, tripwired_model(s, Tripwire{j - 2}), base / "resumed", {}, ck);
+    } catch (const common::InterruptedError& e) {
+      _exit(static_cast<int>(e.exit_code()));
+    } catch (...) {
+      _exit(3);
+    }
+    _exit(0);  // the tripwire did not stop it
+  }
+  int status = 0;
+  const test_support::ChildWatch w = test_support::watch_child(pid, [] { return false; }, status);
+  ASSERT_NE(w, test_support::ChildWatch::Hung) << test_support::hung_message("its end");
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 128 + SIGTERM)
+      << "the child must stop on its tripwire and exit 143; exit " << WEXITSTATUS(status)
+      << " (4: the load is not evaluated once per step, 5: a jump off the test's steps, 6: fewer "
+         "than 3 jumps on steps without a refresh, 0: not stopped, 3: another error)";
+  const int64_t jump = std::stoll(common::read_file(base / "chosen"));
+  const int64_t killed_at = step_of(list_checkpoints(base / "resumed" / "checkpoints").front());
+  EXPECT_EQ(killed_at, jump - 1) << "checkpointed on the step before the jump";
+  std::printf("stopped at step %lld, the step before the jump after step %lld\n", static_cast<long long>(killed_at),
+              static_cast<long long>(jump));
+  const KillReport k = resume_and_compare(s, base, killed_at, [](const FdemSettings& t) {
+    return tripwired_model(t, Tripwire{});
+  });
+  EXPECT_GT(k.jumps_at_kill, 0) << "jumps before the checkpoint";
+  EXPECT_GT(k.jumps_at_end, k.jumps_at_kill + 1) << "the jump right after it, and more";
 }
 
 // SIGTERM (a job scheduler's stop, Ctrl-C is SIGINT alike) is deferred to the end of the step
