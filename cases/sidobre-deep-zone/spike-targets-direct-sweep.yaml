@@ -33,7 +33,8 @@
 # runs are bitwise 61b2cd5's.
 # Session 22 (3a0c282): seed 2 quartz 5.70 mm (1.01 mm above its upper bound, by a 1.07 mm burst
 # at 0.178 s; 03:21 UTC), seed 4 feldspar 4.41 mm (0.05 mm above; 04:16 UTC), seed 6 boundary
-# 4.19 mm (inside; 05:14 UTC).
+# 4.19 mm (inside; 05:14 UTC). Session 23 (3a0c282): seed 7 boundary 4.61 mm (inside; resumed
+# from 148.2 ms; 06:32 UTC), the last: all fifteen inside 2-6 mm, five above their upper bounds.
 sweep:
   name: sidobre-spike-targets-direct
   base: .
