@@ -13,7 +13,9 @@
 # Results (binary 5e928de, one thread; kept in docs/data/ with docs/analysis/direct_runs.py
 # --keep): session 18, seed 3 DI 0.20 4.58 mm (inside its bounds; 17:15 UTC), 310 fragments and
 # 1.01x the volume of seed 3's DI 0.30 run (4.58 mm, 310 fragments): the same removal, while 26 %
-# fewer joints broke (2898 against 3903).
+# fewer joints broke (2898 against 3903). Session 23 (binary 3a0c282): seed 2 DI 0.20 5.33 mm
+# (0.66 mm above its upper bound, by a 1.08 mm burst at 0.158 s; 07:22 UTC), 318 fragments and
+# 1.07x the volume of seed 2's DI 0.30 run (4.58 mm, 297 fragments), 16 % fewer broken joints.
 sweep:
   name: sidobre-spike-di-direct
   base: .
