@@ -8,8 +8,10 @@ the depth at half the run's end time and at its end (the last doubling of simula
 point 2), width, removed volume and fragments, broken joints, steps, fast-forward jumps, the
 fdem wall time (the manifest's total; a resumed run's manifest written before 3517386 counts
 only its last invocation, marked *) and the largest energy-audit residual. Then: how many runs
-end inside [lo, hi] with fragments removed (point 1), and, per seed and target run at several
-DI, each DI's removed volume against the reference DI's (point 1's second part).
+end inside [lo, hi] with fragments removed (point 1), per run the largest rise of its depth within
+5 us after the first 0.1 ms (a burst, against the filling-limited drilling the predicted bounds
+assume), and, per seed and target run at several DI, each DI's removed volume against the
+reference DI's (point 1's second part).
 
 With --plot PNG: depth against time of every finished run, the range shaded.
 With --keep DIR: each finished run's fdem/crater.csv, crater.yaml and manifest.yaml copied to
@@ -148,6 +150,23 @@ def table(runs):
     return "\n".join(out)
 
 
+def largest_rise(rows, window=5e-6, after=1e-4):
+    """The largest rise of the depth within `window` [s] of simulated time, from `after` [s] on (past
+    the spike's crater, drilling only): (rise [m], depth before, depth after [m], removed tets
+    gained, time the rise ended [s]), or None if the run ends before after + window. The depth
+    before is that of the last row at or before the window's start."""
+    best, j = None, 0
+    for i, (t, h, n) in enumerate(rows):
+        if t - window < after:
+            continue
+        while j + 1 < len(rows) and rows[j + 1][0] <= t - window:
+            j += 1
+        rise = h - rows[j][1]
+        if best is None or rise > best[0]:
+            best = (rise, rows[j][1], h, n - rows[j][2], t)
+    return best
+
+
 def inside(runs, lo, hi):
     """Runs ending inside [lo, hi] with fragments removed."""
     return [r for r in runs if lo <= r["depth"] <= hi and r["fragments"] > 0]
@@ -212,6 +231,12 @@ def main():
               f"change over the last doubling of time (end / 2 -> end): "
               + ", ".join(f"{(r['depth'] / r['depth_half'] - 1) * 100:+.0f} %" if r["depth_half"] > 0 else "from 0"
                           for r in runs))
+    for r in runs:
+        rise = largest_rise(r["rows"])
+        if rise:
+            print(f"seed {r['seed']} {r['target']} DI {r['di']:.2f}: largest depth rise within 5 us after 0.1 ms "
+                  f"{rise[0] * 1e3:.2f} mm ({rise[1] * 1e3:.2f} -> {rise[2] * 1e3:.2f} mm, {rise[3]:+d} removed tets) "
+                  f"by {rise[4]:.6g} s")
     for seed, target, di, ratio in di_pairs(runs, a.reference_di):
         print(f"seed {seed} {target}: DI {di:.2f} removes {ratio:.2f}x the volume of DI {a.reference_di:.2f}")
     if a.plot and runs:

@@ -5,8 +5,9 @@ counted). Checked: the first removal (the first crater.csv row with a removed te
 half the end time (the last row at or before it), the count inside [2, 6] mm with fragments
 removed (the run without removal is out though its depth is inside), the DI volume ratio
 against DI 0.30 of the same seed and target, a table row (broken joints from crater.yaml), the
-wall time's mark for a resumed run whose manifest counts only its last invocation, and that the
-plot is written. progress() on a synthetic run.log of three invocations (one restarted from
+wall time's mark for a resumed run whose manifest counts only its last invocation, the largest
+depth rise within 5 us after 0.1 ms (a burst after a larger spike crater), and that the plot is
+written. progress() on a synthetic run.log of three invocations (one restarted from
 scratch, then one cut and resumed from a checkpoint older than its last progress line): the rows
 the result descends from, the wall time summed over them; keep() writes them to progress.csv and
 keeps coupling/manifest.yaml. Tolerance 1e-12 relative: the values are decimals read back."""
@@ -92,6 +93,15 @@ def main():
         marked = [r["name"] for r in runs if r["wall_last_only"]]
         if marked != ["c"] or "| 10* |" not in direct.table(runs):
             failures.append(f"last-invocation wall marks {marked}:\n" + direct.table(runs))
+        # A 1.5 mm spike crater at 50 us (before 0.1 ms: not counted), then a burst of 0.9 mm within
+        # 4 us at 10 ms (from the depth held since the spike, 1.5 mm, to 2.4 mm, 5 tets), then 0.1 mm.
+        burst = [(0.0, 0.0, 0), (5e-5, 1.5e-3, 5), (0.01, 1.6e-3, 6), (0.010002, 1.9e-3, 8), (0.010004, 2.4e-3, 10),
+                 (0.02, 2.5e-3, 11)]
+        rise = direct.largest_rise(burst)
+        if rise is None or not all(close(a, b) for a, b in zip(rise, (0.9e-3, 1.5e-3, 2.4e-3, 5, 0.010004))):
+            failures.append(f"largest rise {rise}")
+        if direct.largest_rise([(0.0, 0.0, 0), (5e-5, 1e-3, 1)]) is not None:
+            failures.append("largest rise of a run ending before 0.1 ms + 5 us")
         got = direct.progress(LOG.splitlines(keepends=True))
         if len(got) != len(WANT_PROGRESS) or not all(close(a, b) for g, w in zip(got, WANT_PROGRESS) for a, b in zip(g, w)):
             failures.append(f"progress {got}")
