@@ -156,7 +156,7 @@ def largest_rise(rows, window=5e-6, after=1e-4):
     gained, time the rise ended [s]), or None if the run ends before after + window. The depth
     before is that of the last row at or before the window's start."""
     best, j = None, 0
-    for i, (t, h, n) in enumerate(rows):
+    for t, h, n in rows:
         if t - window < after:
             continue
         while j + 1 < len(rows) and rows[j + 1][0] <= t - window:
