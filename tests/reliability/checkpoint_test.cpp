@@ -93,6 +93,23 @@ CheckpointOptions options(const fs::path& out, ResumeMode mode) {
 
 int64_t step_of(const fs::path& file) { return std::stoll(file.stem().string().substr(11)); }
 
+// Forks a child that runs body() with the interrupt handlers installed and exits 0 when it returns,
+// 128 + the signal when it stops on one (InterruptedError), 3 on any other error; body may _exit
+// with codes of its own. Returns the child's pid to the parent.
+pid_t fork_run(const std::function<void()>& body) {
+  const pid_t pid = fork();
+  if (pid != 0) return pid;
+  common::install_interrupt_handlers();
+  try {
+    body();
+  } catch (const common::InterruptedError& e) {
+    _exit(static_cast<int>(e.exit_code()));
+  } catch (...) {
+    _exit(3);
+  }
+  _exit(0);
+}
+
 // Forks a child that runs the block with checkpoints and stops it with `sig` once a
 // checkpoint `after` steps past the first one (the start of the loading phase) exists.
 // SIGKILL: the newest periodic checkpoint is what is left. SIGTERM: periodic checkpoints are
@@ -101,18 +118,8 @@ int64_t step_of(const fs::path& file) { return std::stoll(file.stem().string().s
 int64_t run_and_kill(const FdemSettings& s, const fs::path& out, int64_t after, int sig) {
   CheckpointOptions ck = options(out, ResumeMode::Never);
   if (sig != SIGKILL) ck.settings.interval_steps = std::numeric_limits<int32_t>::max();
-  const pid_t pid = fork();
-  if (pid == 0) {
-    common::install_interrupt_handlers();
-    try {
-      run_model(s, block_model(s), out, {}, ck);
-    } catch (const common::InterruptedError& e) {
-      _exit(static_cast<int>(e.exit_code()));
-    } catch (...) {
-      _exit(3);
-    }
-    _exit(0);  // finished before the kill: the parent reports it
-  }
+  // Exit 0: finished before the kill, the parent reports it.
+  const pid_t pid = fork_run([&] { run_model(s, block_model(s), out, {}, ck); });
   int status = 0;
   int64_t first = -1;
   // No wall-clock deadline: the child is stopped on its own progress (checkpoint files), so a
@@ -310,32 +317,23 @@ TEST(CheckpointResume, RunStoppedTheStepBeforeAJumpResumesBitwiseIdentical) {
   fs::create_directories(base);
   // Fork first (the parent has not started OpenMP yet); the child runs s once to find the jumps,
   // picks one, writes its step to `chosen` and runs s again with the tripwire set on the step before.
-  const pid_t pid = fork();
-  if (pid == 0) {
-    common::install_interrupt_handlers();
-    try {
-      const Tripwire probe;
-      const RunResult r = run_model(s, tripwired_model(s, probe), {});
-      if (static_cast<int64_t>(probe.times->size()) != r.steps) _exit(4);  // not once per step
-      const int64_t ff_every = std::max<int64_t>(1, std::lround(s.fast_forward.window / 20.0 / r.time_step.dt));
-      std::vector<int64_t> picked;
-      for (int64_t j : jump_steps(*probe.times, r.time_step.dt)) {
-        if (j % ff_every != 0) _exit(5);  // jumps are tested every ff_every steps only
-        if (j % s.fracture.removal_interval != 0 && j - 1 > r.equilibrium_steps) picked.push_back(j);
-      }
-      if (picked.size() < 3) _exit(6);
-      const int64_t j = picked[picked.size() / 2];  // jumps before and after it
-      common::write_file_atomic(base / "chosen", std::to_string(j));
-      CheckpointOptions ck = options(base / "resumed", ResumeMode::Never);
-      ck.settings.interval_steps = std::numeric_limits<int32_t>::max();  // the first and the stop's only
-      run_model(s, tripwired_model(s, Tripwire{j - 2}), base / "resumed", {}, ck);
-    } catch (const common::InterruptedError& e) {
-      _exit(static_cast<int>(e.exit_code()));
-    } catch (...) {
-      _exit(3);
+  const pid_t pid = fork_run([&] {
+    const Tripwire probe;
+    const RunResult r = run_model(s, tripwired_model(s, probe), {});
+    if (static_cast<int64_t>(probe.times->size()) != r.steps) _exit(4);  // not once per step
+    const int64_t ff_every = std::max<int64_t>(1, std::lround(s.fast_forward.window / 20.0 / r.time_step.dt));
+    std::vector<int64_t> picked;
+    for (int64_t j : jump_steps(*probe.times, r.time_step.dt)) {
+      if (j % ff_every != 0) _exit(5);  // jumps are tested every ff_every steps only
+      if (j % s.fracture.removal_interval != 0 && j - 1 > r.equilibrium_steps) picked.push_back(j);
     }
-    _exit(0);  // the tripwire did not stop it
-  }
+    if (picked.size() < 3) _exit(6);
+    const int64_t j = picked[picked.size() / 2];  // jumps before and after it
+    common::write_file_atomic(base / "chosen", std::to_string(j));
+    CheckpointOptions ck = options(base / "resumed", ResumeMode::Never);
+    ck.settings.interval_steps = std::numeric_limits<int32_t>::max();  // the first and the stop's only
+    run_model(s, tripwired_model(s, Tripwire{j - 2}), base / "resumed", {}, ck);  // exit 0: not stopped
+  });
   int status = 0;
   const test_support::ChildWatch w = test_support::watch_child(pid, [] { return false; }, status);
   ASSERT_NE(w, test_support::ChildWatch::Hung) << test_support::hung_message("its end");
