@@ -16,6 +16,13 @@
 # fewer joints broke (2898 against 3903). Session 23 (binary 3a0c282): seed 2 DI 0.20 5.33 mm
 # (0.66 mm above its upper bound, by a 1.08 mm burst at 0.158 s; 07:22 UTC), 318 fragments and
 # 1.07x the volume of seed 2's DI 0.30 run (4.58 mm, 297 fragments), 16 % fewer broken joints.
+# Session 24 (fresh machine: session 23's checkpoints lost; binary e93a605, whose fdem, coupling
+# and cfd code is 3a0c282's), seed 4 DI 0.20 and seed 3 DI 0.25 rerun from scratch, two at a time.
+# Written before they pass the cut points (09:55 UTC): each reproduces session 23's cut run
+# bitwise (seed 4 DI 0.20 at 160.9 ms: 3.79 mm, 228 fragments, step 501 680; seed 3 DI 0.25 at
+# 187.0 ms: 5.70 mm, 323 fragments, step 704 230); seed 4 DI 0.20 ends inside its bounds (3.79-4.36
+# mm) with a volume within +-30 % of its DI 0.30 run (12.54 mm3) and fewer broken joints (3401);
+# seed 3 DI 0.25 ends above its upper bound 4.42 mm (it was 5.70 mm at 187 ms) and below 6 mm.
 sweep:
   name: sidobre-spike-di-direct
   base: .
