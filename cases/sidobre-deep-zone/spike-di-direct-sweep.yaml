@@ -23,6 +23,14 @@
 # 187.0 ms: 5.70 mm, 323 fragments, step 704 230); seed 4 DI 0.20 ends inside its bounds (3.79-4.36
 # mm) with a volume within +-30 % of its DI 0.30 run (12.54 mm3) and fewer broken joints (3401);
 # seed 3 DI 0.25 ends above its upper bound 4.42 mm (it was 5.70 mm at 187 ms) and below 6 mm.
+# Results (session 24, one thread, two at a time): both passed the cut points as session 23's
+# runs (seed 4 DI 0.20 3.79 mm and 228 fragments from 160.94 ms; seed 3 DI 0.25 5.70 mm and 323
+# fragments at 187.0 ms: the same crater, held; steps not compared, session 23's logs are lost).
+# Seed 4 DI 0.20 (11:01 UTC, 64 min): 4.41 mm, 0.05 mm above its upper bound (missed), 12.42 mm3,
+# 0.99x its DI 0.30 run's volume (held), 248 fragments, 2728 broken joints, 20 % fewer (held).
+# Seed 3 DI 0.25 (11:24 UTC, 89 min): 5.77 mm, above its upper bound and below 6 mm (held),
+# 17.56 mm3, 1.21x (inside +-30 %, held), 348 fragments, 3843 broken joints (2 % fewer); its depth
+# rose 3.09 -> 5.33 mm within 3.5 us at 0.129 s (32 tets), the largest burst of the kept runs.
 sweep:
   name: sidobre-spike-di-direct
   base: .
