@@ -25,7 +25,7 @@
 # seed 3 DI 0.25 ends above its upper bound 4.42 mm (it was 5.70 mm at 187 ms) and below 6 mm.
 # Results (session 24, one thread, two at a time): both passed the cut points as session 23's
 # runs (seed 4 DI 0.20 3.79 mm and 228 fragments from 160.94 ms; seed 3 DI 0.25 5.70 mm and 323
-# fragments at 187.0 ms: the same crater, held; steps not compared, session 23's logs are lost).
+# fragments at 187.0 ms: the same crater; bitwise not checkable, session 23's files are lost).
 # Seed 4 DI 0.20 (11:01 UTC, 64 min): 4.41 mm, 0.05 mm above its upper bound (missed), 12.42 mm3,
 # 0.99x its DI 0.30 run's volume (held), 248 fragments, 2728 broken joints, 20 % fewer (held).
 # Seed 3 DI 0.25 (11:24 UTC, 89 min): 5.77 mm, above its upper bound and below 6 mm (held),
