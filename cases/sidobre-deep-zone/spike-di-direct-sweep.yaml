@@ -31,6 +31,11 @@
 # Seed 3 DI 0.25 (11:24 UTC, 89 min): 5.77 mm, above its upper bound and below 6 mm (held),
 # 17.56 mm3, 1.21x (inside +-30 %, held), 348 fragments, 3843 broken joints (2 % fewer); its depth
 # rose 3.09 -> 5.33 mm within 3.5 us at 0.129 s (32 tets), the largest burst of the kept runs.
+# Seed 4 DI 0.25 (chained, 11:50 UTC, 52 min): 4.60 mm, 0.07 mm above its upper bound (missed),
+# 12.99 mm3, 1.04x (held), 254 fragments, 3102 broken joints (9 % fewer). Seed 2 DI 0.25, chained,
+# resumed at 57.2 ms on two threads once seed 4's ended (bitwise the same forces for 1 and 2
+# threads, docs/fdem.md); written at 68 ms (11:55 UTC): ends inside 2-6 mm, with a volume within
+# +-30 % of its DI 0.30 run's (14.48 mm3) and fewer broken joints (3836).
 sweep:
   name: sidobre-spike-di-direct
   base: .
