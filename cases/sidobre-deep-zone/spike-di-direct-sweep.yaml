@@ -36,6 +36,8 @@
 # resumed at 57.2 ms on two threads once seed 4's ended (bitwise the same forces for 1 and 2
 # threads, docs/fdem.md); written at 68 ms (11:55 UTC): ends inside 2-6 mm, with a volume within
 # +-30 % of its DI 0.30 run's (14.48 mm3) and fewer broken joints (3836).
+# Result (12:27 UTC, 63 min): 5.59 mm, 0.73 mm above its upper bound, by a 1.08 mm burst at 0.149 s
+# (missed), 15.37 mm3, 1.06x (held), 319 fragments, 3762 broken joints, 2 % fewer (held).
 sweep:
   name: sidobre-spike-di-direct
   base: .
