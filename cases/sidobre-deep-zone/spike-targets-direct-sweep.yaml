@@ -44,7 +44,10 @@
 # the spike's crater; round-off then parts the histories, so the recorded figure is reproduced as
 # a sample of the same distribution, not to the digit: each ends inside 2-6 mm, within 0.6 mm of
 # its recorded depth (seed 6 5.05 mm, seed 7 3.82 mm) and within +-20 % of its recorded volume
-# (11.17, 10.98 mm3).
+# (11.17, 10.98 mm3). The other six chained after them, one per core, likewise (recorded depth /
+# volume: seed 3 quartz 4.90 mm / 12.60 mm3, seed 7 feldspar 4.19 / 12.30, seed 4 boundary 4.11 /
+# 11.68, seed 6 feldspar 4.88 / 15.01, seed 3 boundary 4.17 / 12.56, seed 4 quartz 4.56 / 12.77);
+# they span sessions (a cut run resumes from its newest checkpoint on the same binary).
 sweep:
   name: sidobre-spike-targets-direct
   base: .
