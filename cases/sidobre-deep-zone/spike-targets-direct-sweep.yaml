@@ -48,6 +48,10 @@
 # volume: seed 3 quartz 4.90 mm / 12.60 mm3, seed 7 feldspar 4.19 / 12.30, seed 4 boundary 4.11 /
 # 11.68, seed 6 feldspar 4.88 / 15.01, seed 3 boundary 4.17 / 12.56, seed 4 quartz 4.56 / 12.77);
 # they span sessions (a cut run resumes from its newest checkpoint on the same binary).
+# Results (session 25, binary e93a605): seed 6 quartz (13:37 UTC, 59 min) 4.31 mm, 0.74 mm below
+# its recorded 5.05 mm (missed: outside 0.6 mm), 10.73 mm3 (-4 %, held), 196 fragments (203), inside
+# 2-6 mm and inside its bounds (3.09 / 4.68); the same depth at 0.1 s (2.19 mm) and first removal
+# (1.08 us): the two histories part after 0.1 s (docs/figures/direct_runs.png).
 sweep:
   name: sidobre-spike-targets-direct
   base: .
