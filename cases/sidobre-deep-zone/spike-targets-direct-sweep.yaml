@@ -52,6 +52,9 @@
 # its recorded 5.05 mm (missed: outside 0.6 mm), 10.73 mm3 (-4 %, held), 196 fragments (203), inside
 # 2-6 mm and inside its bounds (3.09 / 4.68); the same depth at 0.1 s (2.19 mm) and first removal
 # (1.08 us): the two histories part after 0.1 s (docs/figures/direct_runs.png).
+# Seed 7 quartz (13:45 UTC, 65 min) 3.94 mm, 0.12 mm above its recorded 3.82 mm (held), 10.86 mm3
+# (-1 %, held), 220 fragments (224), inside its bounds (3.14 / 4.92); the same depth at 0.1 s
+# (2.67 mm). Kept in docs/data/ (direct_runs.py --keep), so they stand for the recorded figures.
 sweep:
   name: sidobre-spike-targets-direct
   base: .
