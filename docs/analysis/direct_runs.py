@@ -7,7 +7,9 @@ Per run: seed, jet target, DI, the first removal (the first crater.csv row with 
 the depth at half the run's end time and at its end (the last doubling of simulated time,
 point 2), width, removed volume and fragments, broken joints, steps, fast-forward jumps, the
 fdem wall time (the manifest's total; a resumed run's manifest written before 3517386 counts
-only its last invocation, marked *) and the largest energy-audit residual. Then: how many runs
+only its last invocation, marked *), the largest energy-audit residual and the binary's git
+revision (a run reproduces bitwise on binaries of the same fdem code; across others as a sample,
+docs/validation.md). Then: how many runs
 end inside [lo, hi] with fragments removed (point 1), per run the largest rise of its depth within
 5 us after the first 0.1 ms (a burst, against the filling-limited drilling the predicted bounds
 assume), and, per seed and target run at several DI, each DI's removed volume against the
@@ -132,19 +134,20 @@ def read_run(run):
         "wall_last_only": "resumed_from_step" in notes and "this_invocation" not in m["timings_s"],
         "rows": rows,
         "residual": float(notes.get("max_relative_energy_residual", "nan")),
+        "binary": str(m.get("versions", {}).get("git_revision", "?")),
     }
 
 
 def table(runs):
     out = ["| seed | target | DI | first removal [ms] | depth at end / 2 [mm] | depth [mm] | end [s] | width [mm] "
-           "| volume [mm3] | fragments | broken joints | steps | jumps | fdem wall [min] | max residual |",
-           "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+           "| volume [mm3] | fragments | broken joints | steps | jumps | fdem wall [min] | max residual | binary |",
+           "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in runs:
         first = "none" if r["first_removal"] is None else f"{r['first_removal'] * 1e3:.4g}"
         out.append(f"| {r['seed']} | {r['target']} | {r['di']:.2f} | {first} | {r['depth_half'] * 1e3:.2f} | "
                    f"{r['depth'] * 1e3:.2f} | {r['end']:.4g} | {r['width'] * 1e3:.2f} | {r['volume'] * 1e9:.2f} | "
                    f"{r['fragments']} | {r['broken']} | {r['steps']} | {r['jumps']} | {r['wall'] / 60:.0f}{'*' if r['wall_last_only'] else ''} | "
-                   f"{r['residual'] * 100:.2f} % |")
+                   f"{r['residual'] * 100:.2f} % | {r['binary']} |")
     if any(r["wall_last_only"] for r in runs):
         out.append("\n\\* the last invocation of a resumed run only (manifest written before 3517386)")
     return "\n".join(out)

@@ -22,7 +22,7 @@ direct = importlib.util.module_from_spec(spec)
 spec.loader.exec_module(direct)
 
 
-def make_run(root, name, seed, di, rows, volume, fragments, finished=True, resumed_old=False):
+def make_run(root, name, seed, di, rows, volume, fragments, finished=True, resumed_old=False, revision=None):
     """rows: (time [s], depth [m], removed tets); the last row is the end."""
     fdem = root / name / "fdem"
     fdem.mkdir(parents=True)
@@ -30,6 +30,7 @@ def make_run(root, name, seed, di, rows, volume, fragments, finished=True, resum
               "    jet_target: {location: feldspar_center}\n")
     (fdem / "manifest.yaml").write_text(
         "stage: fdem\nconfig: |\n" + "".join("  " + l + "\n" for l in config.splitlines())
+        + (f"versions:\n  git_revision: {revision}\n" if revision else "")
         + "timings_s:\n  total: 600\nnotes:\n  steps: 1000\n  fast_forward_jumps: 7\n"
         "  max_relative_energy_residual: 0.002\n" + ("  resumed_from_step: 400\n" if resumed_old else ""))
     (fdem / "crater.csv").write_text("time_s,max_depth_m,removed_tets\n"
@@ -66,7 +67,8 @@ def main():
         root = pathlib.Path(tmp) / "sweep"
         make_run(root, "a", 2, 0.3, [(0.0, 0.0, 0), (0.05, 0.0, 0), (0.1, 1e-3, 3), (0.15, 3e-3, 9), (0.2, 4e-3, 20)],
                  8e-9, 100)
-        make_run(root, "b", 2, 0.2, [(0.0, 0.0, 0), (0.08, 0.5e-3, 1), (0.12, 2e-3, 5), (0.2, 2.5e-3, 9)], 2e-9, 30)
+        make_run(root, "b", 2, 0.2, [(0.0, 0.0, 0), (0.08, 0.5e-3, 1), (0.12, 2e-3, 5), (0.2, 2.5e-3, 9)], 2e-9, 30,
+                 revision="e93a605")
         make_run(root, "c", 3, 0.3, [(0.0, 0.0, 0), (0.2, 3e-3, 0)], 0.0, 0, resumed_old=True)
         make_run(root, "d", 4, 0.3, [(0.0, 0.0, 0), (0.01, 0.0, 0)], 0.0, 0, finished=False)
         runs, unfinished = [], []
@@ -88,7 +90,8 @@ def main():
         pairs = direct.di_pairs(runs, 0.3)
         if len(pairs) != 1 or pairs[0][:3] != (2, "feldspar_center", 0.2) or not close(pairs[0][3], 0.25):
             failures.append(f"DI pairs {pairs}")
-        if "| 2 | feldspar_center | 0.20 | 80 | 0.50 | 2.50 | 0.2 | 2.00 | 2.00 | 30 | 91 | 1000 |" not in direct.table(runs):
+        if "| 2 | feldspar_center | 0.20 | 80 | 0.50 | 2.50 | 0.2 | 2.00 | 2.00 | 30 | 91 | 1000 | 7 | 10 | 0.20 % | e93a605 |" \
+                not in direct.table(runs) or "| 0.20 % | ? |" not in direct.table(runs):  # a manifest without versions
             failures.append("table row of run b:\n" + direct.table(runs))
         marked = [r["name"] for r in runs if r["wall_last_only"]]
         if marked != ["c"] or "| 10* |" not in direct.table(runs):
