@@ -55,6 +55,12 @@
 # Seed 7 quartz (13:45 UTC, 65 min) 3.94 mm, 0.12 mm above its recorded 3.82 mm (held), 10.86 mm3
 # (-1 %, held), 220 fragments (224), inside its bounds (3.14 / 4.92); the same depth at 0.1 s
 # (2.67 mm). Kept in docs/data/ (direct_runs.py --keep), so they stand for the recorded figures.
+# Seed 3 quartz (15:11 UTC, 91 min, beside a CI run) 5.08 mm, 0.18 mm above its recorded 4.90 mm
+# (held; 4.09 against 3.66 mm at 0.1 s), 12.83 mm3 (+2 %, held), 251 fragments (247), 0.43 mm
+# above its upper bound 4.65 mm. Seed 6 feldspar (15:15 UTC, 91 min) 5.17 mm, 0.29 mm above its
+# recorded 4.88 mm (held; 2.67 mm at 0.1 s as recorded), 15.49 mm3 (+3 %, held), 313 fragments
+# (297), inside its bounds. Both kept. Seed 7 feldspar and seed 3 boundary cut at the session's
+# end (31.2 and 0.03 ms, checkpointed); seed 4 boundary and seed 4 quartz not started.
 sweep:
   name: sidobre-spike-targets-direct
   base: .
