@@ -61,6 +61,9 @@
 # recorded 4.88 mm (held; 2.67 mm at 0.1 s as recorded), 15.49 mm3 (+3 %, held), 313 fragments
 # (297), inside its bounds. Both kept. Seed 7 feldspar and seed 3 boundary cut at the session's
 # end (31.2 and 0.03 ms, checkpointed); seed 4 boundary and seed 4 quartz not started.
+# Session 26 (the same machine and binary, 15:22 UTC): seed 7 feldspar resumed from 31.2 ms and
+# seed 3 boundary from 0.03 ms, seed 4 boundary and seed 4 quartz chained after them, one thread
+# each, two at a time; the prediction above stands for all four.
 sweep:
   name: sidobre-spike-targets-direct
   base: .
