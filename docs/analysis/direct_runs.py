@@ -12,8 +12,8 @@ revision (a run reproduces bitwise on binaries of the same fdem code; across oth
 docs/validation.md). Then: how many runs
 end inside [lo, hi] with fragments removed (point 1), per run the largest rise of its depth within
 5 us after the first 0.1 ms (a burst, against the filling-limited drilling the predicted bounds
-assume), and, per seed and target run at several DI, each DI's removed volume against the
-reference DI's (point 1's second part).
+assume), and, per seed and target run at several DI, each DI's removed volume and broken joints
+against the reference DI's, with their range per DI (point 1's second part).
 
 With --plot PNG: depth against time of every finished run, the range shaded.
 With --keep DIR: each finished run's fdem/crater.csv, crater.yaml and manifest.yaml copied to
@@ -176,11 +176,15 @@ def inside(runs, lo, hi):
 
 
 def di_pairs(runs, reference):
-    """(seed, target, DI, volume / the reference DI's volume) for each run with a reference partner."""
+    """(seed, target, DI, volume / the reference DI's volume, broken joints / the reference DI's)
+    for each run with a reference partner."""
     ref = {(r["seed"], r["target"]): r for r in runs if abs(r["di"] - reference) < 1e-9}
-    return [(r["seed"], r["target"], r["di"], r["volume"] / ref[(r["seed"], r["target"])]["volume"])
-            for r in runs if abs(r["di"] - reference) >= 1e-9 and (r["seed"], r["target"]) in ref
-            and ref[(r["seed"], r["target"])]["volume"] > 0]
+    pairs = []
+    for r in runs:
+        p = ref.get((r["seed"], r["target"]))
+        if abs(r["di"] - reference) >= 1e-9 and p and p["volume"] > 0 and p["broken"] > 0:
+            pairs.append((r["seed"], r["target"], r["di"], r["volume"] / p["volume"], r["broken"] / p["broken"]))
+    return pairs
 
 
 def plot(runs, lo, hi, path):
@@ -240,8 +244,15 @@ def main():
             print(f"seed {r['seed']} {r['target']} DI {r['di']:.2f}: largest depth rise within 5 us after 0.1 ms "
                   f"{rise[0] * 1e3:.2f} mm ({rise[1] * 1e3:.2f} -> {rise[2] * 1e3:.2f} mm, {rise[3]:+d} removed tets) "
                   f"by {rise[4]:.6g} s")
-    for seed, target, di, ratio in di_pairs(runs, a.reference_di):
-        print(f"seed {seed} {target}: DI {di:.2f} removes {ratio:.2f}x the volume of DI {a.reference_di:.2f}")
+    pairs = di_pairs(runs, a.reference_di)
+    for seed, target, di, volume, broken in pairs:
+        print(f"seed {seed} {target}: DI {di:.2f} removes {volume:.2f}x the volume of DI {a.reference_di:.2f} "
+              f"and breaks {broken:.2f}x its joints")
+    for di in sorted({p[2] for p in pairs}):
+        of = [p for p in pairs if p[2] == di]
+        print(f"DI {di:.2f} against DI {a.reference_di:.2f} over {len(of)} pair(s): volume "
+              f"{min(p[3] for p in of):.2f}-{max(p[3] for p in of):.2f}x, broken joints "
+              f"{min(p[4] for p in of):.2f}-{max(p[4] for p in of):.2f}x")
     if a.plot and runs:
         plot(runs, lo, hi, a.plot)
     if unfinished:

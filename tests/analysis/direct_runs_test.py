@@ -3,8 +3,8 @@
 0.30 and 0.20, seed 3 at DI 0.30 with no removal) and one without crater.yaml (unfinished, not
 counted). Checked: the first removal (the first crater.csv row with a removed tet), the depth at
 half the end time (the last row at or before it), the count inside [2, 6] mm with fragments
-removed (the run without removal is out though its depth is inside), the DI volume ratio
-against DI 0.30 of the same seed and target, a table row (broken joints from crater.yaml), the
+removed (the run without removal is out though its depth is inside), the DI volume and broken-joint
+ratios against DI 0.30 of the same seed and target, a table row (broken joints from crater.yaml), the
 wall time's mark for a resumed run whose manifest counts only its last invocation, the largest
 depth rise within 5 us after 0.1 ms (a burst after a larger spike crater), and that the plot is
 written. progress() on a synthetic run.log of three invocations (one restarted from
@@ -88,7 +88,8 @@ def main():
         if ok != ["a", "b"]:
             failures.append(f"inside [2, 6] mm with removal: {ok}")
         pairs = direct.di_pairs(runs, 0.3)
-        if len(pairs) != 1 or pairs[0][:3] != (2, "feldspar_center", 0.2) or not close(pairs[0][3], 0.25):
+        if len(pairs) != 1 or pairs[0][:3] != (2, "feldspar_center", 0.2) or not close(pairs[0][3], 0.25) \
+                or not close(pairs[0][4], 91 / 301):  # broken joints 3 x fragments + 1
             failures.append(f"DI pairs {pairs}")
         if "| 2 | feldspar_center | 0.20 | 80 | 0.50 | 2.50 | 0.2 | 2.00 | 2.00 | 30 | 91 | 1000 | 7 | 10 | 0.20 % | e93a605 |" \
                 not in direct.table(runs) or "| 0.20 % | ? |" not in direct.table(runs):  # a manifest without versions
