@@ -53,6 +53,7 @@ fdem:
     jet_target: {location: feldspar_center}
   time:
     end_time: 60 us
+    early_stop: {enabled: true, window: 5 us, min_time: 20 us}   # as in sidobre-benchmark
   equilibrium:
     max_time: 100 us
   loads:
@@ -64,6 +65,8 @@ fdem:
     confinement: [125 MPa, 125 MPa, 50 MPa]
     jet: true
   fracture:
-    removal_policy: exposed   # only fragments free to leave (PHYSICS.md section 3)
+    removal_policy: mobile    # as sidobre-benchmark (its case.yaml: why not `exposed`)
+  contact: {enabled: true}    # Coulomb friction on broken compressed joints (docs/fdem.md)
   output:
     vtu_interval: 10 us
+    crater_interval: 1 us

@@ -55,6 +55,7 @@ fdem:
     jet_target: {location: feldspar_center}
   time:
     end_time: 32 ms         # 5 mm at 157 mm/s (31.8 ms) after the jet arrives
+    # No early stop (sidobre-benchmark's): a quiet window does not end a moving jet's cutting.
   equilibrium:
     max_time: 100 us
   loads:
@@ -63,6 +64,8 @@ fdem:
     confinement: [20 MPa, 20 MPa, 20 MPa]   # hydrostatic, sigma_b = sigma_c
     jet: true
   fracture:
-    removal_policy: exposed   # only fragments free to leave (PHYSICS.md section 3)
+    removal_policy: mobile    # as sidobre-benchmark (its case.yaml: why not `exposed`)
+  contact: {enabled: true}    # Coulomb friction on broken compressed joints (docs/fdem.md)
   output:
     vtu_interval: 1 ms
+    crater_interval: 10 us
