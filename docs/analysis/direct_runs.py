@@ -5,7 +5,8 @@ cases/sidobre-deep-zone/spike-targets-direct-sweep.yaml.
 
 Per run: seed, jet target, DI, the first removal (the first crater.csv row with a removed tet),
 the depth at half the run's end time and at its end (the last doubling of simulated time,
-point 2), width, removed volume and fragments, broken joints, steps, fast-forward jumps, the
+point 2), width, removed volume and fragments, broken joints and how many of them are flaws, steps,
+fast-forward jumps, the
 fdem wall time (the manifest's total; a resumed run's manifest written before 3517386 counts
 only its last invocation, marked *), the largest energy-audit residual and the binary's git
 revision (a run reproduces bitwise on binaries of the same fdem code; across others as a sample,
@@ -36,6 +37,7 @@ import csv
 import pathlib
 import re
 import shutil
+import statistics
 
 import yaml
 
@@ -128,6 +130,7 @@ def read_run(run):
         "volume": float(c["removed_volume_m3"]),
         "fragments": int(c["removed_fragments"]),
         "broken": int(c["broken_joints"]),
+        "flaws": int(c["broken_flaw"]) if "broken_flaw" in c else None,
         "steps": int(float(notes.get("steps", 0))),
         "jumps": int(float(notes.get("fast_forward_jumps", 0))),
         "wall": float(m["timings_s"]["total"]),
@@ -140,13 +143,13 @@ def read_run(run):
 
 def table(runs):
     out = ["| seed | target | DI | first removal [ms] | depth at end / 2 [mm] | depth [mm] | end [s] | width [mm] "
-           "| volume [mm3] | fragments | broken joints | steps | jumps | fdem wall [min] | max residual | binary |",
-           "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+           "| volume [mm3] | fragments | broken joints | of them flaws | steps | jumps | fdem wall [min] | max residual | binary |",
+           "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in runs:
         first = "none" if r["first_removal"] is None else f"{r['first_removal'] * 1e3:.4g}"
         out.append(f"| {r['seed']} | {r['target']} | {r['di']:.2f} | {first} | {r['depth_half'] * 1e3:.2f} | "
                    f"{r['depth'] * 1e3:.2f} | {r['end']:.4g} | {r['width'] * 1e3:.2f} | {r['volume'] * 1e9:.2f} | "
-                   f"{r['fragments']} | {r['broken']} | {r['steps']} | {r['jumps']} | {r['wall'] / 60:.0f}{'*' if r['wall_last_only'] else ''} | "
+                   f"{r['fragments']} | {r['broken']} | {'?' if r['flaws'] is None else r['flaws']} | {r['steps']} | {r['jumps']} | {r['wall'] / 60:.0f}{'*' if r['wall_last_only'] else ''} | "
                    f"{r['residual'] * 100:.2f} % | {r['binary']} |")
     if any(r["wall_last_only"] for r in runs):
         out.append("\n\\* the last invocation of a resumed run only (manifest written before 3517386)")
@@ -168,6 +171,13 @@ def largest_rise(rows, window=5e-6, after=1e-4):
         if best is None or rise > best[0]:
             best = (rise, rows[j][1], h, n - rows[j][2], t)
     return best
+
+
+def depth_stats(runs):
+    """(smallest, largest, mean, sample standard deviation) of the runs' depths [m]; the deviation
+    is 0 for a single run."""
+    d = [r["depth"] for r in runs]
+    return min(d), max(d), statistics.mean(d), statistics.stdev(d) if len(d) > 1 else 0.0
 
 
 def inside(runs, lo, hi):
@@ -234,7 +244,8 @@ def main():
     ok = inside(runs, lo, hi)
     print(f"\n{len(ok)} of {len(runs)} finished runs end inside [{lo * 1e3:g}, {hi * 1e3:g}] mm with fragments removed")
     if runs:
-        print(f"depth {min(r['depth'] for r in runs) * 1e3:.2f}-{max(r['depth'] for r in runs) * 1e3:.2f} mm; "
+        lo_d, hi_d, mean_d, std_d = depth_stats(runs)
+        print(f"depth {lo_d * 1e3:.2f}-{hi_d * 1e3:.2f} mm (mean {mean_d * 1e3:.2f}, standard deviation {std_d * 1e3:.2f} mm); "
               f"change over the last doubling of time (end / 2 -> end): "
               + ", ".join(f"{(r['depth'] / r['depth_half'] - 1) * 100:+.0f} %" if r["depth_half"] > 0 else "from 0"
                           for r in runs))

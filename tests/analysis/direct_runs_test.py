@@ -4,8 +4,8 @@
 counted). Checked: the first removal (the first crater.csv row with a removed tet), the depth at
 half the end time (the last row at or before it), the count inside [2, 6] mm with fragments
 removed (the run without removal is out though its depth is inside), the DI volume and broken-joint
-ratios against DI 0.30 of the same seed and target, a table row (broken joints from crater.yaml), the
-wall time's mark for a resumed run whose manifest counts only its last invocation, the largest
+ratios against DI 0.30 of the same seed and target, the depths' range, mean and sample standard
+deviation, a table row (broken joints and flaws from crater.yaml), the wall time's mark for a resumed run whose manifest counts only its last invocation, the largest
 depth rise within 5 us after 0.1 ms (a burst after a larger spike crater), and that the plot is
 written. progress() on a synthetic run.log of three invocations (one restarted from
 scratch, then one cut and resumed from a checkpoint older than its last progress line): the rows
@@ -39,7 +39,7 @@ def make_run(root, name, seed, di, rows, volume, fragments, finished=True, resum
         t, h, _ = rows[-1]
         (fdem / "crater.yaml").write_text(f"end_time_s: {t}\nmax_depth_m: {h}\nwidth_m: 0.002\n"
                                           f"removed_volume_m3: {volume}\nremoved_fragments: {fragments}\n"
-                                          f"broken_joints: {3 * fragments + 1}\n")
+                                          f"broken_joints: {3 * fragments + 1}\nbroken_flaw: {2 * fragments + 1}\n")
 
 
 def progress_line(t, step, wall, broken=10, fragments=2):
@@ -84,6 +84,10 @@ def main():
             if (r["first_removal"] is None) != (first is None) or (first is not None and not close(r["first_removal"], first)) \
                     or not close(r["depth_half"], half) or not close(r["depth"], depth):
                 failures.append(f"{name}: {r}")
+        # depths 4, 2.5 and 3 mm: mean 19/6 mm, sample variance ((5/6)^2 + (2/3)^2 + (1/6)^2) / 2 mm^2
+        stats = direct.depth_stats(runs)
+        if not all(close(a, b) for a, b in zip(stats, (2.5e-3, 4e-3, 19 / 6 * 1e-3, (7 / 12) ** 0.5 * 1e-3))):
+            failures.append(f"depth stats {stats}")
         ok = sorted(r["name"] for r in direct.inside(runs, 2e-3, 6e-3))
         if ok != ["a", "b"]:
             failures.append(f"inside [2, 6] mm with removal: {ok}")
@@ -91,7 +95,7 @@ def main():
         if len(pairs) != 1 or pairs[0][:3] != (2, "feldspar_center", 0.2) or not close(pairs[0][3], 0.25) \
                 or not close(pairs[0][4], 91 / 301):  # broken joints 3 x fragments + 1
             failures.append(f"DI pairs {pairs}")
-        if "| 2 | feldspar_center | 0.20 | 80 | 0.50 | 2.50 | 0.2 | 2.00 | 2.00 | 30 | 91 | 1000 | 7 | 10 | 0.20 % | e93a605 |" \
+        if "| 2 | feldspar_center | 0.20 | 80 | 0.50 | 2.50 | 0.2 | 2.00 | 2.00 | 30 | 91 | 61 | 1000 | 7 | 10 | 0.20 % | e93a605 |" \
                 not in direct.table(runs) or "| 0.20 % | ? |" not in direct.table(runs):  # a manifest without versions
             failures.append("table row of run b:\n" + direct.table(runs))
         marked = [r["name"] for r in runs if r["wall_last_only"]]
