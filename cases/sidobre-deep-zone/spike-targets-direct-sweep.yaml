@@ -64,6 +64,12 @@
 # Session 26 (the same machine and binary, 15:22 UTC): seed 7 feldspar resumed from 31.2 ms and
 # seed 3 boundary from 0.03 ms, seed 4 boundary and seed 4 quartz chained after them, one thread
 # each, two at a time; the prediction above stands for all four.
+# Results (session 26, e93a605): seed 7 feldspar (16:35 UTC, 78 min over both sessions) 4.19 mm,
+# its recorded depth to the digit (held), 12.24 mm3 (-0.5 %, held), 239 fragments (241), the same
+# depth at 0.1 s (2.25 mm); seed 3 boundary (16:40 UTC, 80 min) 5.09 mm, 0.92 mm above its recorded
+# 4.17 mm (missed), 13.11 mm3 (+4 %, held), 257 fragments (249): it stood at 4.17 mm, the recorded
+# end, at 0.1937 s and then burst by 0.93 mm within 1 us (two tets), to 0.002 mm above its upper
+# bound 5.09 mm. Both kept.
 sweep:
   name: sidobre-spike-targets-direct
   base: .
