@@ -70,6 +70,8 @@
 # 4.17 mm (missed), 13.11 mm3 (+4 %, held), 257 fragments (249): it stood at 4.17 mm, the recorded
 # end, at 0.1937 s and then burst by 0.93 mm within 1 us (two tets), to 0.002 mm above its upper
 # bound 5.09 mm. Both kept.
+# Seed 4 boundary (17:35 UTC, 62 min) 4.58 mm, 0.47 mm above its recorded 4.11 mm (held), 11.95 mm3
+# (+2 %, held), 243 fragments (240), the same depth at 0.1 s (2.67 mm), inside its bounds. Kept.
 sweep:
   name: sidobre-spike-targets-direct
   base: .
