@@ -5,16 +5,16 @@ cases/sidobre-deep-zone/spike-targets-direct-sweep.yaml.
 
 Per run: seed, jet target, DI, the first removal (the first crater.csv row with a removed tet),
 the depth at half the run's end time and at its end (the last doubling of simulated time,
-point 2), width, removed volume and fragments, broken joints and how many of them are flaws, steps,
-fast-forward jumps, the
-fdem wall time (the manifest's total; a resumed run's manifest written before 3517386 counts
-only its last invocation, marked *), the largest energy-audit residual and the binary's git
-revision (a run reproduces bitwise on binaries of the same fdem code; across others as a sample,
-docs/validation.md). Then: how many runs
-end inside [lo, hi] with fragments removed (point 1), per run the largest rise of its depth within
-5 us after the first 0.1 ms (a burst, against the filling-limited drilling the predicted bounds
-assume), and, per seed and target run at several DI, each DI's removed volume and broken joints
-against the reference DI's, with their range per DI (point 1's second part).
+point 2), width, removed volume and fragments, broken joints and how many of them are flaws,
+steps, fast-forward jumps, the fdem wall time (the manifest's total; a resumed run's manifest
+written before 3517386 counts only its last invocation, marked *), the largest energy-audit
+residual and the binary's git revision (a run reproduces bitwise on binaries of the same fdem
+code; across others as a sample, docs/validation.md). Then: how many runs end inside [lo, hi]
+with fragments removed (point 1), with the depths' range, mean and standard deviation, per run
+the largest rise of its depth within 5 us after the first 0.1 ms (a burst, against the
+filling-limited drilling the predicted bounds assume), and, per seed and target run at several
+DI, each DI's removed volume and broken joints against the reference DI's, with their range per
+DI (point 1's second part).
 
 With --plot PNG: depth against time of every finished run, the range shaded.
 With --keep DIR: each finished run's fdem/crater.csv, crater.yaml and manifest.yaml copied to
