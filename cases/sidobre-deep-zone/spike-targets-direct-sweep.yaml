@@ -72,6 +72,11 @@
 # bound 5.09 mm. Both kept.
 # Seed 4 boundary (17:35 UTC, 62 min) 4.58 mm, 0.47 mm above its recorded 4.11 mm (held), 11.95 mm3
 # (+2 %, held), 243 fragments (240), the same depth at 0.1 s (2.67 mm), inside its bounds. Kept.
+# Seed 4 quartz (17:51 UTC, 71 min) 4.68 mm, 0.12 mm above its recorded 4.56 mm (held), 12.57 mm3
+# (-2 %, held), 254 fragments (259), the same depth at 0.1 s (3.15 mm), inside its bounds. Kept: all
+# fifteen now from kept data (direct_runs.py docs/data/sidobre-spike-targets-direct: 15 of 15 inside
+# 2-6 mm, 3.94-5.70 mm); of the eight reruns six held the 0.6 mm prediction, two missed (-0.74,
+# +0.92 mm); all eight held +-20 % in volume.
 sweep:
   name: sidobre-spike-targets-direct
   base: .
