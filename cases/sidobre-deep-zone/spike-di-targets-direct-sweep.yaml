@@ -7,7 +7,7 @@
 # `--only` (finished runs are cached, a cut one resumes from its newest checkpoint).
 # Compare: `docs/analysis/direct_runs.py RUNS/sidobre-spike-di-targets-direct
 # docs/data/sidobre-spike-targets-direct --reference-di 0.3`.
-# Written down before the runs (session 26, 15:45 UTC), from the six runs of
+# Written down before the runs (session 26, 15:23 UTC), from the six runs of
 # spike-di-direct-sweep.yaml (0.99-1.21x the volume of their DI 0.30 partners, 2-26 % fewer broken
 # joints, all inside 2-6 mm): every run craters, ends inside 2-6 mm with fragments removed,
 # removes a volume within +-30 % of its DI 0.30 partner's and breaks fewer joints than it: the
