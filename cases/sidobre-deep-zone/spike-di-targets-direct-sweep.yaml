@@ -13,6 +13,8 @@
 # removes a volume within +-30 % of its DI 0.30 partner's and breaks fewer joints than it: the
 # model cracks less at lower DI and removes about the same, on every target, not "markedly less
 # or no removal".
+# Session 26 (binary e93a605, one thread): seed 6 feldspar DI 0.20 from 17:36 UTC and seed 2
+# quartz DI 0.20 from 17:53, cut at the session's end at 93.3 and 45.8 ms (checkpointed).
 sweep:
   name: sidobre-spike-di-targets-direct
   base: .
