@@ -3,9 +3,10 @@
 0.30 and 0.20, seed 3 at DI 0.30 with no removal) and one without crater.yaml (unfinished, not
 counted). Checked: the first removal (the first crater.csv row with a removed tet), the depth at
 half the end time (the last row at or before it), the count inside [2, 6] mm with fragments
-removed (the run without removal is out though its depth is inside), the DI volume and broken-joint
-ratios against DI 0.30 of the same seed and target, the depths' range, mean and sample standard
-deviation, a table row (broken joints and flaws from crater.yaml), the wall time's mark for a resumed run whose manifest counts only its last invocation, the largest
+removed (the run without removal is out though its depth is inside), the DI volume and
+broken-joint ratios against DI 0.30 of the same seed and target, the depths' range, mean and
+sample standard deviation, a table row (broken joints and flaws from crater.yaml), the wall
+time's mark for a resumed run whose manifest counts only its last invocation, the largest
 depth rise within 5 us after 0.1 ms (a burst after a larger spike crater), and that the plot is
 written. progress() on a synthetic run.log of three invocations (one restarted from
 scratch, then one cut and resumed from a checkpoint older than its last progress line): the rows
