@@ -1,5 +1,6 @@
-# Issue 11 point 1, second part, on the other twelve settings of the fifteen: spike-di-direct-sweep.yaml
-# ran DI 0.20 and 0.25 on the feldspar centre of seeds 2-4 only; this sweep runs them on every
+# Issue 11 point 1, second part, on the other twelve settings of the fifteen:
+# spike-di-direct-sweep.yaml ran DI 0.20 and 0.25 on the feldspar centre of seeds 2-4 only; this
+# sweep runs them on every
 # other seed and target of spike-targets-direct-sweep.yaml (seeds 2, 3, 4 on the quartz centre
 # and the biotite-quartz boundary; seeds 6, 7 on all three targets), each paired with the same
 # seed and target at DI 0.30 there (the same spike, w0 0.034 um, fill_width fixed, fast forward,
